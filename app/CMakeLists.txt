@@ -1,0 +1,14 @@
+# The CLI's logic is a library so tests reach every subcommand; executables only forward argv.
+attache_library(attache_cli_lib
+  SOURCES cli.cpp
+          commands/scene_info_command.cpp
+  PUBLIC_DEPS attache_core
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(attache-cli attache_cli_main.cpp)
+target_link_libraries(attache-cli PRIVATE attache_cli_lib)
+
+if(ATTACHE_BUILD_GUI AND TARGET attache_ui_qt)
+  add_executable(attache attache_gui_main.cpp)
+  target_link_libraries(attache PRIVATE attache_ui_qt)
+endif()

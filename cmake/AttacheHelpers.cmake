@@ -1,0 +1,41 @@
+# Shared build settings for every Attaché target.
+
+if(ATTACHE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_program(ATTACHE_CCACHE ccache)
+if(ATTACHE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${ATTACHE_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${ATTACHE_CCACHE}")
+endif()
+
+# attache_library(NAME SOURCES... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# One library per module; headers live beside sources and are included from the repo root.
+function(attache_library name)
+  cmake_parse_arguments(ARG "SHARED" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  if(ARG_SHARED)
+    add_library(${name} SHARED ${ARG_SOURCES})
+  else()
+    add_library(${name} STATIC ${ARG_SOURCES})
+  endif()
+  target_include_directories(${name} PUBLIC "${ATTACHE_SOURCE_ROOT}")
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+# attache_test(NAME SOURCES... DEPS ... [LABELS ...] [TIMEOUT s])
+function(attache_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
+  target_include_directories(${name} PRIVATE "${ATTACHE_SOURCE_ROOT}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

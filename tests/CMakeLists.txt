@@ -1,0 +1,6 @@
+# Tests mirror the modules. Each folder registers its own GoogleTest executables.
+foreach(dir core proximity planner ui app bench fuzz)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
