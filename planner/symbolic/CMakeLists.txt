@@ -1,0 +1,9 @@
+# planner/symbolic: the PDDL/M planner and its public module API. Knows no geometry; depends on
+# attache_core only for core/error.h (SourceLocation, typed errors).
+#
+# SHARED FILE: two developers add sources here (front end/modules/validator and search). Add your
+# files to the list; do not reorder or rewrite the other half.
+attache_library(attache_symbolic
+  SOURCES pddl_ast.cpp
+  PUBLIC_DEPS attache_core
+  PRIVATE_DEPS ${CMAKE_DL_LIBS})
