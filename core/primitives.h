@@ -12,7 +12,8 @@ TriangleMesh make_cylinder(double radius, double length, int segments);
 /// UV sphere with `segments` >= 3 around and `rings` >= 2 from pole to pole:
 /// 2*segments*(rings-1) triangles.
 TriangleMesh make_sphere(double radius, int segments, int rings);
-/// Capsule along z: cylinder of `length` plus two hemispherical caps; `rings` per cap >= 1.
+/// Capsule along z: cylinder of `length` plus two hemispherical caps; `rings` per cap >= 1:
+/// 4*segments*rings triangles.
 TriangleMesh make_capsule(double radius, double length, int segments, int rings);
 
 }  // namespace attache
