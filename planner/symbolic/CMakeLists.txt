@@ -5,5 +5,9 @@
 # files to the list; do not reorder or rewrite the other half.
 attache_library(attache_symbolic
   SOURCES pddl_ast.cpp
+          pddl_lexer.cpp
+          pddl_formula_parser.cpp
+          pddl_parser.cpp
+          pddl_problem_parser.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS ${CMAKE_DL_LIBS})
