@@ -136,6 +136,7 @@ class RobotModelBuilder {
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     if (!root) throw error(xml_.row_for_message(""), "robot has no root link");
     add_link(*model, *root, -1);
+    order_configuration(*model);
     finish_limits(*model);
     compute_adjacency(*model);
     model->tool_link_ = choose_tool(*model, tool_link);
@@ -225,7 +226,8 @@ class RobotModelBuilder {
           throw error(line, "joint '" + ujoint.name + "': negative velocity limit");
         joint.velocity_limit = ujoint.limits->velocity;
       }
-      joint.q_index = static_cast<int>(model.q_joints_.size());
+      joint.q_index =
+          static_cast<int>(model.q_joints_.size());  // renumbered by order_configuration()
       model.q_joints_.push_back(static_cast<int>(model.joints_.size()));
     }
     model.joints_.push_back(std::move(joint));
@@ -309,6 +311,15 @@ class RobotModelBuilder {
     for (const fs::path& c : candidates)
       if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
     return "";
+  }
+
+  /// q follows the file's joint order (what a user reads in the URDF), not the tree order.
+  void order_configuration(RobotModel& model) const {
+    std::stable_sort(model.q_joints_.begin(), model.q_joints_.end(), [&](int a, int b) {
+      return xml_.joint_order(model.joints_[a].name) < xml_.joint_order(model.joints_[b].name);
+    });
+    for (std::size_t i = 0; i < model.q_joints_.size(); ++i)
+      model.joints_[model.q_joints_[i]].q_index = static_cast<int>(i);
   }
 
   static void finish_limits(RobotModel& model) {
@@ -423,7 +434,9 @@ std::shared_ptr<const RobotModel> RobotModel::from_urdf_string(const std::string
     console_bridge::restorePreviousOutputHandler();
     errors = capture.errors();
   }
-  if (!urdf_model)
+  // urdfdom logs some errors yet still returns a model (e.g. it drops a <collision> whose origin
+  // does not parse), so any logged error rejects the file rather than silently losing geometry.
+  if (!urdf_model || !errors.empty())
     throw ParseError(SourceLocation{source, index.row_for_message(errors), 0},
                      "invalid URDF" + (errors.empty() ? std::string() : ": " + errors));
   RobotModelBuilder builder(*urdf_model, index, base_dir, source);

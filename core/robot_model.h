@@ -57,7 +57,7 @@ class RobotModel {
   const std::string& name() const { return name_; }
   const std::vector<Link>& links() const { return links_; }
   const std::vector<Joint>& joints() const { return joints_; }
-  /// Number of actuated (non-fixed) joints = size of q.
+  /// Number of actuated (non-fixed) joints = size of q. q lists them in the URDF's joint order.
   int dof() const { return static_cast<int>(q_joints_.size()); }
   /// Joint index of configuration coordinate i.
   int joint_of_q(int i) const { return q_joints_[i]; }
