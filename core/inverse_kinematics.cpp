@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace attache {
@@ -23,6 +24,8 @@ constexpr double kMaxStep = 0.6;
 /// iterations: it has run into a joint limit or a local minimum, and a restart is cheaper.
 constexpr int kStallWindow = 12;
 constexpr double kStallFactor = 0.95;
+/// A joint origin closer than this to the previous revolute axis counts as lying on it [m].
+constexpr double kOnAxisTolerance = 1e-12;
 
 /// The root→tool chain of actuated joints with the fixed transforms between them folded in,
 /// so each iteration is a handful of small products and no tree walk.
@@ -55,7 +58,36 @@ struct Chain {
       pending = Isometry3::Identity();
     }
     X_last_L = pending;
+    compute_reach();
   }
+
+  /// The tool position stays within `reach` of `anchor_R`, a point no joint can move: the chain
+  /// origin, then each next joint origin that lies on the previous revolute axis (the iiwa's
+  /// shoulder sits on joint 1's axis). Lets unreachable targets fail without any descent.
+  void compute_reach() {
+    Isometry3 X = Isometry3::Identity();
+    std::size_t first_moving = 0;
+    for (; first_moving < elements.size(); ++first_moving) {
+      const Element& e = elements[first_moving];
+      X = X * e.X_prev_J;
+      if (!e.revolute) break;
+      const Vec3 next = first_moving + 1 < elements.size()
+                            ? Vec3(elements[first_moving + 1].X_prev_J.translation())
+                            : Vec3(X_last_L.translation());
+      if (next.cross(e.axis_J).norm() > kOnAxisTolerance) break;
+    }
+    anchor_R = X.translation();
+    reach = 0;
+    for (std::size_t i = first_moving + 1; i < elements.size(); ++i)
+      reach += elements[i].X_prev_J.translation().norm();
+    for (std::size_t i = first_moving; i < elements.size(); ++i)
+      if (!elements[i].revolute)
+        reach += std::max(std::abs(elements[i].lower), std::abs(elements[i].upper));
+    reach += X_last_L.translation().norm();
+  }
+
+  Vec3 anchor_R = Vec3::Zero();
+  double reach = std::numeric_limits<double>::infinity();
   int size() const { return static_cast<int>(elements.size()); }
 };
 
@@ -119,39 +151,65 @@ struct Tolerances {
   }
 };
 
-/// One damped-least-squares descent from x (in place). True when the tolerances are met.
-bool descend(const Chain& chain, const Isometry3& X_RT, const Tolerances& tol, int max_iterations,
-             Eigen::VectorXd& x, Eigen::VectorXd& x_trial, Jacobian& J) {
+/// Per-solve scratch, sized once so the iterations do not allocate.
+struct Workspace {
+  explicit Workspace(int n) : x_trial(n), step(n), J(6, n), J_free(6, n) {}
+  Eigen::VectorXd x_trial, step;
+  Jacobian J, J_free;  ///< J_free: J with the columns of joints blocked at a limit zeroed
+};
+
+/// Damped least-squares step for error e. Joints sitting at a limit whose step would push them
+/// further out are taken out of the solve (active set), so the remaining joints absorb the
+/// motion instead of the clamp silently discarding part of it.
+void dls_step(const Chain& chain, const Eigen::VectorXd& x, const Vec6& e, double lambda,
+              Workspace& w) {
   const int n = chain.size();
-  Isometry3 X = chain_fk(chain, x, &J);
+  constexpr double kAtLimit = 1e-12;
+  w.J_free = w.J;
+  for (int pass = 0; pass <= n; ++pass) {
+    const Eigen::Matrix<double, 6, 6> A =
+        w.J_free * w.J_free.transpose() + lambda * Eigen::Matrix<double, 6, 6>::Identity();
+    const Vec6 y = A.ldlt().solve(e);
+    w.step.noalias() = w.J_free.transpose() * y;
+    bool blocked_more = false;
+    for (int i = 0; i < n; ++i) {
+      const Chain::Element& el = chain.elements[i];
+      const bool pushes_out = (x[i] <= el.lower + kAtLimit && w.step[i] < 0) ||
+                              (x[i] >= el.upper - kAtLimit && w.step[i] > 0);
+      if (pushes_out && w.J_free.col(i).squaredNorm() > 0) {
+        w.J_free.col(i).setZero();
+        blocked_more = true;
+      }
+    }
+    if (!blocked_more) return;
+  }
+}
+
+/// One Levenberg–Marquardt descent from x (in place). True when the tolerances are met.
+bool descend(const Chain& chain, const Isometry3& X_RT, const Tolerances& tol, int max_iterations,
+             Eigen::VectorXd& x, Workspace& w) {
+  const int n = chain.size();
+  Isometry3 X = chain_fk(chain, x, &w.J);
   Vec6 e = pose_error(X_RT, X);
   double err = e.squaredNorm();
   double lambda = kInitialDamping;
   double err_window_start = err;
   for (int it = 0; it < max_iterations; ++it) {
     if (tol.met(e)) return true;
-    const Eigen::Matrix<double, 6, 6> A =
-        J * J.transpose() + lambda * Eigen::Matrix<double, 6, 6>::Identity();
-    const Vec6 y = A.ldlt().solve(e);
-    double step_norm = 0;
-    for (int i = 0; i < n; ++i) {
-      const double d = J.col(i).dot(y);
-      x_trial[i] = d;
-      step_norm = std::max(step_norm, std::abs(d));
-    }
+    dls_step(chain, x, e, lambda, w);
+    const double step_norm = w.step.lpNorm<Eigen::Infinity>();
     const double shrink = step_norm > kMaxStep ? kMaxStep / step_norm : 1.0;
     for (int i = 0; i < n; ++i) {
       const Chain::Element& el = chain.elements[i];
-      x_trial[i] = std::clamp(x[i] + shrink * x_trial[i], el.lower, el.upper);
+      w.x_trial[i] = std::clamp(x[i] + shrink * w.step[i], el.lower, el.upper);
     }
-    const Isometry3 X_trial = chain_fk(chain, x_trial, nullptr);
-    const Vec6 e_trial = pose_error(X_RT, X_trial);
+    const Vec6 e_trial = pose_error(X_RT, chain_fk(chain, w.x_trial, nullptr));
     const double err_trial = e_trial.squaredNorm();
     if (err_trial < err) {
-      x.swap(x_trial);
+      x.swap(w.x_trial);
       e = e_trial;
       err = err_trial;
-      chain_fk(chain, x, &J);
+      chain_fk(chain, x, &w.J);
       lambda = std::max(kMinDamping, lambda * kDampingDecrease);
     } else {
       lambda *= kDampingIncrease;
@@ -178,12 +236,14 @@ std::vector<Eigen::VectorXd> solve_ik(const RobotModel& model, const Isometry3& 
   const Isometry3 X_RL_target = X_WR.inverse() * X_WT * X_LT.inverse();
   const Tolerances tol{options.position_tolerance, options.orientation_tolerance};
 
-  Eigen::VectorXd x(n), x_trial(n), x_seed(n);
-  Jacobian J(6, n);
+  Eigen::VectorXd x(n), x_seed(n);
+  Workspace workspace(n);
   for (int i = 0; i < n; ++i) {
     const Chain::Element& e = chain.elements[i];
     x_seed[i] = std::clamp(q_seed[e.q_index], e.lower, e.upper);
   }
+
+  if ((X_RL_target.translation() - chain.anchor_R).norm() > chain.reach + tol.position) return {};
 
   std::mt19937_64 rng(options.seed);
   std::vector<Eigen::VectorXd> found;  // chain coordinates
@@ -197,7 +257,7 @@ std::vector<Eigen::VectorXd> solve_ik(const RobotModel& model, const Isometry3& 
         x[i] = std::uniform_real_distribution<double>(e.lower, e.upper)(rng);
       }
     }
-    if (!descend(chain, X_RL_target, tol, options.max_iterations, x, x_trial, J)) continue;
+    if (!descend(chain, X_RL_target, tol, options.max_iterations, x, workspace)) continue;
     const bool distinct = std::none_of(found.begin(), found.end(), [&](const Eigen::VectorXd& s) {
       return (s - x).lpNorm<Eigen::Infinity>() < options.distinct_threshold;
     });
