@@ -10,5 +10,6 @@ attache_library(attache_core
           inverse_kinematics.cpp
           scene.cpp
           scene_loader.cpp
+          scene_expression.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS assimp::assimp urdfdom::urdfdom_model yaml-cpp)
