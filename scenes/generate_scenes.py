@@ -1,0 +1,574 @@
+#!/usr/bin/env python3
+"""Generates the paper's two scenes: scenes/tables.yaml, scenes/dexterity.yaml,
+scenes/dexterity_board.yaml and the meshes they use under scenes/meshes/.
+
+Every dimension is a named parameter below. They are assumed values: the paper gives only the
+cube size (60 cm), the hole diameter (15 cm), the small cubes (about 8 cm) and the triangle
+counts (robot 2400, tables scene 2500, dexterity scene 8000), and the NIST drawings are not
+public. docs/scenes.md explains each choice.
+
+The parameters are written into each scene's `parameters:` block, and the scene entries refer
+to them by name, so most dimensions can also be changed in the YAML directly. Parameters marked
+"baked" shape a mesh file; change those here and re-run:
+
+    python3 scenes/generate_scenes.py            # rewrite the scenes and meshes
+    python3 scenes/generate_scenes.py --check    # fail if the committed files differ
+
+Standard library only; the outputs are committed, so building never needs this script.
+"""
+
+import argparse
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MESH_DIR = "meshes"
+
+# Parameters: (name, value or expression over earlier names, comment, baked?). Expressions use
+# the scene-file syntax (docs/formats.md); the ones evaluated here are also valid Python.
+COMMON = [
+    ("gripper_opening", "0.09", "between the pads of the (fixed open) gripper in resources/robot",
+     False),
+    ("grasp_clearance", "0.01", "kept between each pad and the object (the safety distance)",
+     False),
+    ("grasp_max_width", "gripper_opening - 2 * grasp_clearance",
+     "widest object side the fingers may close across", False),
+    ("grasp_top_depth", "0.03",
+     "top grasps: tool point below the top (fingertips 2 cm deeper, palm 2 cm above)", False),
+    ("grasp_side_depth", "0.03",
+     "side grasps of deep objects: tool point inside the near face (palm stays 2 cm off)", False),
+    ("grasp_approach", "0.08", "pre-grasp / retreat distance along the approach", False),
+    ("safety_distance", "0.01", "clearance every valid configuration keeps", False),
+    ("floor_size", "4.0", "square floor slab under everything; its top is z = 0", False),
+    ("floor_thickness", "0.02", "", False),
+]
+
+TABLES = COMMON + [
+    ("table_height", "0.72", "floor to table top", False),
+    ("table_top_thickness", "0.03", "", False),
+    ("table_leg_radius", "0.025", "", False),
+    ("table_leg_segments", "24", "tessellation, chosen for about 2500 environment triangles",
+     False),
+    ("table_leg_inset", "0.06", "leg axis to the table's edges", False),
+    ("front_table_gap", "0.42",
+     "base centre to the front table's near edge (the base ends at x = 0.30)", False),
+    ("front_table_depth", "0.60", "along x", False),
+    ("front_table_width", "1.00", "along y", False),
+    ("side_table_gap", "0.42", "base centre to the near edge of the left/right tables", False),
+    ("side_table_depth", "0.50", "away from the robot (along y)", False),
+    ("side_table_width", "0.70", "along x", False),
+    ("side_table_x", "0.12", "centre of the side tables along x (the arm stands at x = 0.20)",
+     False),
+    ("front_table_x", "front_table_gap + front_table_depth / 2", "derived", False),
+    ("side_table_y", "side_table_gap + side_table_depth / 2", "derived", False),
+    ("place_near_row", "0.12", "near row of places, from a table's near edge", False),
+    ("place_far_row", "0.34", "far row of places, from a table's near edge", False),
+    ("front_place_spread", "0.22", "places either side of the front table's centre line", False),
+    ("side_place_spread", "0.16", "places either side of a side table's centre line", False),
+    ("box_width", "0.06", "red/blue/green/yellow boxes: square footprint", False),
+    ("box_height", "0.12", "", False),
+    ("cereal_depth", "0.19", "cereal boxes: wide side", False),
+    ("cereal_width", "0.06", "cereal boxes: thin side, the fingers close across it", False),
+    ("cereal_height", "0.27", "", False),
+    ("bottle_radius", "0.033", "body radius", True),
+    ("bottle_height", "0.24", "", True),
+    ("bottle_neck_radius", "0.0145", "", True),
+    ("bottle_segments", "24", "tessellation around", True),
+    ("bottle_grasp_height", "0.09", "side grasps around the body", False),
+]
+
+DEXTERITY = COMMON + [
+    ("cube_size", "0.60", "outer edge of the apparatus cubes (paper: 60 cm)", True),
+    ("cube_wall", "0.018", "wall thickness (18 mm plywood)", True),
+    ("hole_diameter", "0.15", "one hole through the middle of every side (paper: 15 cm)", True),
+    ("hole_segments", "44",
+     "polygon approximating each hole; chosen for about 8000 environment triangles", True),
+    ("hole_rest_depth", None,
+     "hole centre to the bottom of a small cube resting on the polygonal rim; computed from "
+     "hole_diameter, hole_segments and small_cube", True),
+    ("small_cube", "0.07",
+     "movable cubes (paper: about 8 cm; 7 cm leaves 1 cm per side in the 9 cm gripper)", False),
+    ("frame_bar", "0.04", "square steel section of the compartment frames", False),
+    ("frame_clearance", "0.02", "gap between a cube and its frame's posts", False),
+    ("frame_height", "1.50", "front/left/right frames: top bars above the two-cube stacks",
+     False),
+    ("rear_frame_height", "1.20", "rear frame: its upper compartment spans 0.6-1.2 m", False),
+    ("panel_thickness", "0.02", "walls, ceilings and the board", False),
+    ("front_gap", "0.90",
+     "base centre to the front stack's robot-facing side; far enough that the gripper can "
+     "enter the upper cube's hole horizontally (the elbow bends at most 120 deg)", False),
+    ("side_gap", "0.70", "base centre to the left/right stacks' robot-facing sides", False),
+    ("side_x", "0.20", "centre of the left/right compartments along x (the arm is at x = 0.2)",
+     False),
+    ("rear_gap", "0.45", "base centre to the rear compartment's robot-facing side", False),
+    ("top_place_inset", "0.12", "top places: from a stack's robot-facing edge", False),
+    ("top_place_spread", "0.16", "top places: either side of the stack's centre line", False),
+    ("rear_board_gap", "0.20",
+     "board variant: opening between the rear cube's top and the board's lower edge", False),
+    ("frame_half", "cube_size / 2 + frame_clearance + frame_bar / 2",
+     "derived: frame post axes from the compartment centre", False),
+    ("front_x", "front_gap + cube_size / 2", "derived: compartment centres", False),
+    ("side_y", "side_gap + cube_size / 2", "derived", False),
+    ("rear_x", "-(rear_gap + cube_size / 2)", "derived", False),
+]
+
+
+def evaluate(params):
+    """Values of the parameters (Python evaluates the scene-file expressions used here)."""
+    env = {"pi": math.pi, "deg": math.pi / 180, "sqrt": math.sqrt}
+    for name, expr, _, _ in params:
+        if expr is not None:
+            env[name] = float(eval(expr, {"__builtins__": {}}, env))  # noqa: S307 - own strings
+    return env
+
+
+def fmt(x):
+    s = "%.6f" % x
+    s = s.rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
+
+
+# --- meshes ------------------------------------------------------------------------------------
+
+class Mesh:
+    def __init__(self):
+        self.v = []
+        self.t = []
+
+    def add(self, p):
+        self.v.append(tuple(p))
+        return len(self.v) - 1
+
+    def tri(self, a, b, c):
+        self.t.append((a, b, c))
+
+    def check_closed(self, name):
+        edges = {}
+        for t in self.t:
+            for k in range(3):
+                e = (t[k], t[(k + 1) % 3])
+                edges[e] = edges.get(e, 0) + 1
+        for (a, b), n in edges.items():
+            # Closed and consistently oriented: every directed edge once, its reverse once.
+            if n != 1 or edges.get((b, a), 0) != 1:
+                sys.exit("generate_scenes: %s is not a closed oriented mesh at edge %d-%d"
+                         % (name, a, b))
+        if self.volume() <= 0:
+            sys.exit("generate_scenes: %s is oriented inwards" % name)
+
+    def volume(self):
+        vol = 0.0
+        for a, b, c in self.t:
+            (ax, ay, az), (bx, by, bz), (cx, cy, cz) = self.v[a], self.v[b], self.v[c]
+            vol += (ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx))
+        return vol / 6.0
+
+    def obj_text(self, name, comment):
+        lines = ["# Generated by scenes/generate_scenes.py - do not edit.",
+                 "# %s: %d vertices, %d triangles, metres; %s" % (name, len(self.v), len(self.t),
+                                                                 comment),
+                 "o %s" % name]
+        lines += ["v %s %s %s" % tuple(fmt(c) for c in p) for p in self.v]
+        lines += ["f %d %d %d" % (a + 1, b + 1, c + 1) for a, b, c in self.t]
+        return "\n".join(lines) + "\n"
+
+
+def lathe(profile, segments):
+    """Solid of revolution about z from (r, z) pairs, bottom to top; r = 0 ends close it."""
+    m = Mesh()
+    rings = []
+    for r, z in profile:
+        if r == 0:
+            rings.append([m.add((0, 0, z))])
+        else:
+            rings.append([m.add((r * math.cos(2 * math.pi * i / segments),
+                                 r * math.sin(2 * math.pi * i / segments), z))
+                          for i in range(segments)])
+    for lo, hi in zip(rings, rings[1:]):
+        for i in range(segments):
+            j = (i + 1) % segments
+            if len(lo) == 1:
+                m.tri(lo[0], hi[j], hi[i])
+            elif len(hi) == 1:
+                m.tri(lo[i], lo[j], hi[0])
+            else:
+                m.tri(lo[i], lo[j], hi[j])
+                m.tri(lo[i], hi[j], hi[i])
+    return m
+
+
+def bottle_mesh(p):
+    """A PET bottle standing on its base centre (the movable-object origin)."""
+    r, h, rn = p["bottle_radius"], p["bottle_height"], p["bottle_neck_radius"]
+    profile = [(0, 0), (r - 0.003, 0), (r, 0.008), (r, 0.625 * h), (r - 0.003, 0.73 * h),
+               (0.6 * r, 0.81 * h), (rn, 0.855 * h), (rn, 0.94 * h), (rn + 0.001, 0.945 * h),
+               (rn + 0.001, h), (0, h)]
+    return lathe(profile, int(p["bottle_segments"]))
+
+
+def holed_square(m, corners, ring, outward):
+    """Triangulates a square face minus a polygonal hole. corners: 4 vertex ids at 45, 135, 225
+    and 315 degrees of the face's (u, v) frame; ring: n vertex ids at 360 i / n degrees, n % 4 == 0.
+    outward: whether (u, v, normal) is right-handed for the solid's outside."""
+    n = len(ring)
+    q = n // 4
+
+    def tri(a, b, c):
+        if outward:
+            m.tri(a, b, c)
+        else:
+            m.tri(a, c, b)
+
+    for k in range(4):
+        c = corners[k]
+        for j in range(k * q, (k + 1) * q):  # fan from corner k over its quarter of the hole
+            tri(c, ring[(j + 1) % n], ring[j])
+        tri(c, corners[(k + 1) % 4], ring[((k + 1) * q) % n])
+
+
+def holed_cube_mesh(p):
+    """Hollow cube centred at the origin: walls of thickness `cube_wall`, and a polygonal hole
+    through the middle of each of its six walls. One closed, outward-oriented mesh."""
+    s, t = p["cube_size"] / 2, p["cube_wall"]
+    r, n = p["hole_diameter"] / 2, int(p["hole_segments"])
+    if n % 4:
+        sys.exit("generate_scenes: hole_segments must be a multiple of 4")
+    m = Mesh()
+    # Six faces: outward normal axis, and (u, v) axes with u x v = normal.
+    faces = [((1, 0, 0), (0, 1, 0), (0, 0, 1)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+             ((0, 1, 0), (0, 0, 1), (1, 0, 0)), ((0, -1, 0), (1, 0, 0), (0, 0, 1)),
+             ((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, -1), (0, 1, 0), (1, 0, 0))]
+    corner_ids = {}
+
+    def corner(h, nrm, u, v, su, sv):
+        key = (h, tuple(h * nrm[i] + h * su * u[i] + h * sv * v[i] for i in range(3)))
+        if key not in corner_ids:
+            corner_ids[key] = m.add(key[1])
+        return corner_ids[key]
+
+    for nrm, u, v in faces:
+        rings = []
+        for h, outward in ((s, True), (s - t, False)):
+            cs = [corner(h, nrm, u, v, su, sv) for su, sv in ((1, 1), (-1, 1), (-1, -1), (1, -1))]
+            ring = [m.add(tuple(h * nrm[i] + r * math.cos(2 * math.pi * j / n) * u[i] +
+                                r * math.sin(2 * math.pi * j / n) * v[i] for i in range(3)))
+                    for j in range(n)]
+            holed_square(m, cs, ring, outward)
+            rings.append(ring)
+        outer, inner = rings
+        for j in range(n):  # the tunnel through the wall, facing the hole's axis
+            k = (j + 1) % n
+            m.tri(outer[j], inner[k], inner[j])
+            m.tri(outer[j], outer[k], inner[k])
+    return m
+
+
+def hole_rest_depth(p):
+    """Depth below the hole centre of the bottom of a small cube resting on the polygonal rim:
+    where the polygon's lower boundary reaches half the cube's width."""
+    r, n, half = p["hole_diameter"] / 2, int(p["hole_segments"]), p["small_cube"] / 2
+    best = None
+    for j in range(n):
+        a0, a1 = 2 * math.pi * j / n, 2 * math.pi * (j + 1) / n
+        (x0, y0), (x1, y1) = (r * math.cos(a0), r * math.sin(a0)), (r * math.cos(a1),
+                                                                     r * math.sin(a1))
+        if y0 > 0 or y1 > 0 or x0 == x1:
+            continue
+        for x in (half, -half):
+            if min(x0, x1) <= x <= max(x0, x1):
+                y = y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+                best = y if best is None else max(best, y)
+    return -best
+
+
+# --- YAML --------------------------------------------------------------------------------------
+
+def parameter_block(params, values):
+    out = ["parameters:"]
+    for name, expr, comment, baked in params:
+        value = expr if expr is not None else fmt(values[name])
+        note = "baked: edit scenes/generate_scenes.py" if baked else ""
+        text = "; ".join(x for x in (comment, note) if x)
+        out.append("  %-22s %s" % (name + ":", value) + ("  # " + text if text else ""))
+    return "\n".join(out) + "\n"
+
+
+def header(title, extra=""):
+    return ("# %s\n# Generated by scenes/generate_scenes.py. Dimensions are named parameters "
+            "(assumed values, see\n# docs/scenes.md); edit them here or in the generator, which "
+            "also writes the meshes.\n%s" % (title, extra))
+
+
+ROBOT = """robot:
+  urdf: robot/attache_arm.urdf          # resolved against resources/ (docs/formats.md)
+  base_pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  # Arm folded up over the base, clear of everything around it.
+  initial_configuration: [0, -30*deg, 0, 90*deg, 0, -60*deg, 0]
+"""
+
+FLOOR = """  - name: floor
+    geometry: {box: [floor_size, floor_size, floor_thickness]}
+    pose: {xyz: [0, 0, -floor_thickness / 2]}
+    color: [0.55, 0.55, 0.52, 1]
+"""
+
+
+def table_static(name, pose, prefix, color):
+    d, w = prefix + "_depth", prefix + "_width"
+    leg_len = "table_height - table_top_thickness"
+    legs = []
+    for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+        legs.append("      - geometry: {cylinder: {radius: table_leg_radius, length: %s, "
+                    "segments: table_leg_segments}}\n"
+                    "        pose: {xyz: [%s(%s / 2 - table_leg_inset), %s(%s / 2 - table_leg_inset),"
+                    " (%s) / 2]}\n" % (leg_len, "" if sx > 0 else "-", d, "" if sy > 0 else "-",
+                                       w, leg_len))
+    return ("  - name: %s\n    pose: %s\n    color: %s\n    parts:\n"
+            "      - geometry: {box: [%s, %s, table_top_thickness]}\n"
+            "        pose: {xyz: [0, 0, table_height - table_top_thickness / 2]}\n%s"
+            % (name, pose, color, d, w, "".join(legs)))
+
+
+def tables_yaml(values):
+    tables = [("table1", "front_table", "{xyz: [front_table_x, 0, 0]}", "front"),
+              ("table2", "side_table", "{xyz: [side_table_x, side_table_y, 0], rpy: [0, 0, pi/2]}",
+               "side"),
+              ("table3", "side_table",
+               "{xyz: [side_table_x, -side_table_y, 0], rpy: [0, 0, -pi/2]}", "side")]
+    wood = "[0.62, 0.45, 0.28, 1]"
+    statics = FLOOR + "".join(table_static(n, pose, prefix, wood) for n, prefix, pose, _ in tables)
+    # Places in each table's frame: x points away from the robot, rows from the near edge.
+    places = []
+    for name, prefix, _, kind in tables:
+        spread = kind + "_place_spread"
+        for i, (row, side) in enumerate((("place_near_row", ""), ("place_near_row", "-"),
+                                         ("place_far_row", ""), ("place_far_row", "-"))):
+            places.append("  - {name: %s_p%d, support: %s, xyz: [-%s_depth / 2 + %s, %s%s, "
+                          "table_height]}\n" % (name, i + 1, name, prefix, row, side, spread))
+    movables = """  - name: red_box
+    place: table1_p1
+    geometry: {box: [box_width, box_width, box_height]}
+    color: [0.85, 0.12, 0.10, 1]
+    grasps: [box]
+  - name: blue_box
+    place: table2_p2
+    geometry: {box: [box_width, box_width, box_height]}
+    color: [0.12, 0.25, 0.85, 1]
+    grasps: [box]
+  - name: green_box
+    place: table3_p1
+    geometry: {box: [box_width, box_width, box_height]}
+    color: [0.10, 0.65, 0.20, 1]
+    grasps: [box]
+  - name: yellow_box
+    place: table3_p4
+    geometry: {box: [box_width, box_width, box_height]}
+    color: [0.95, 0.80, 0.10, 1]
+    grasps: [box]
+  - name: bottle1
+    place: table1_p2
+    geometry: {mesh: meshes/bottle.obj}
+    color: [0.55, 0.80, 0.90, 1]
+    grasps: [bottle]
+  - name: bottle2
+    place: table2_p3
+    geometry: {mesh: meshes/bottle.obj}
+    color: [0.55, 0.80, 0.90, 1]
+    grasps: [bottle]
+  - name: bottle3
+    place: table3_p3
+    geometry: {mesh: meshes/bottle.obj}
+    color: [0.40, 0.70, 0.45, 1]
+    grasps: [bottle]
+  - name: cereal1
+    place: table1_p3
+    geometry: {box: [cereal_depth, cereal_width, cereal_height]}
+    color: [0.95, 0.60, 0.15, 1]
+    grasps: [cereal]
+  - name: cereal2
+    place: table3_p2
+    geometry: {box: [cereal_depth, cereal_width, cereal_height]}
+    color: [0.80, 0.20, 0.50, 1]
+    grasps: [cereal]
+"""
+    grasp_sets = """grasp_sets:
+  # Boxes: the fingers fit across either side, from above or from the side.
+  box:
+    - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+    - {generate: side, count: 4, height_fraction: 0.5, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+  # Bottles: around the body in eight directions, or from above by the neck.
+  bottle:
+    - {generate: side, count: 8, height: bottle_grasp_height, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+    - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+  # Cereal boxes: only across the thin side (max_width drops the other directions); from the
+  # side the palm stops short of the deep box.
+  cereal:
+    - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+    - {generate: side, count: 4, height_fraction: 0.6, depth: grasp_side_depth,
+       max_width: grasp_max_width, approach_distance: grasp_approach}
+"""
+    return (header("Tables scene (paper, Sec. V and Fig. 4): the robot between three tables with "
+                   "boxes, bottles and\n# cereal boxes on them, four places per table.") +
+            "name: tables\n\n" + parameter_block(TABLES, values) + "\n" + ROBOT + "\n" +
+            "options:\n  safety_distance: safety_distance\n"
+            "  default_goal: \"(on red_box table2_p1)\"\n\n" +
+            grasp_sets + "\nstatics:\n" + statics + "\nplaces:\n" + "".join(places) +
+            "\nmovables:\n" + movables +
+            "\ncameras:\n"
+            "  - {name: overview, eye: [-1.6, -1.5, 2.1], target: [0.35, 0, 0.6], fov: 50}\n"
+            "  - {name: top, eye: [0.25, 0, 3.4], target: [0.25, 0, 0.7], up: [1, 0, 0], "
+            "fov: 50}\n"
+            "  - {name: front, eye: [2.4, 0.4, 1.5], target: [0.3, 0, 0.7], fov: 45}\n")
+
+
+def compartment_frame(height):
+    """Posts at the four corners and bars along the top, in the compartment's frame (origin on
+    the floor under the cube centres, x away from the robot)."""
+    parts = []
+    for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+        parts.append("      - geometry: {box: [frame_bar, frame_bar, %s]}\n"
+                     "        pose: {xyz: [%sframe_half, %sframe_half, %s / 2]}\n"
+                     % (height, "" if sx > 0 else "-", "" if sy > 0 else "-", height))
+    for axis, sign in (("x", ""), ("x", "-"), ("y", ""), ("y", "-")):
+        size = ("[2 * frame_half + frame_bar, frame_bar, frame_bar]" if axis == "x"
+                else "[frame_bar, 2 * frame_half + frame_bar, frame_bar]")
+        xyz = ("[0, %sframe_half, %s - frame_bar / 2]" % (sign, height) if axis == "x"
+               else "[%sframe_half, 0, %s - frame_bar / 2]" % (sign, height))
+        parts.append("      - geometry: {box: %s}\n        pose: {xyz: %s}\n" % (size, xyz))
+    return "".join(parts)
+
+
+def dexterity_yaml(values):
+    steel, wood, panel = "[0.35, 0.37, 0.40, 1]", "[0.80, 0.68, 0.48, 1]", "[0.70, 0.62, 0.50, 1]"
+    comps = [("front", "[front_x, 0, %s]", "0", "frame_height"),
+             ("left", "[side_x, side_y, %s]", "pi/2", "frame_height"),
+             ("right", "[side_x, -side_y, %s]", "-pi/2", "frame_height"),
+             ("rear", "[rear_x, 0, %s]", "pi", "rear_frame_height")]
+    statics = [FLOOR]
+    for name, xyz, yaw, height in comps:
+        levels = [("lower", "cube_size / 2")] + ([] if name == "rear" else
+                                                [("upper", "3 * cube_size / 2")])
+        for level, z in levels:
+            statics.append("  - name: %s_%s\n    geometry: {mesh: meshes/dexterity_cube.obj}\n"
+                           "    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
+                           % (name, level, xyz % z, yaw, wood))
+        statics.append("  - name: %s_frame\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n"
+                       "    color: %s\n    parts:\n%s"
+                       % (name, xyz % "0", yaw, steel, compartment_frame(height)))
+        if name in ("left", "right"):
+            statics.append(
+                "  - name: %s_wall\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
+                "    parts:\n      - geometry: {box: [panel_thickness, 2 * frame_half + "
+                "frame_bar, frame_height]}\n        pose: {xyz: [frame_half + frame_bar / 2 + "
+                "panel_thickness / 2, 0, frame_height / 2]}\n"
+                "  - name: %s_ceiling\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
+                "    parts:\n      - geometry: {box: [2 * frame_half + frame_bar, 2 * frame_half "
+                "+ frame_bar, panel_thickness]}\n        pose: {xyz: [0, 0, frame_height + "
+                "panel_thickness / 2]}\n"
+                % (name, xyz % "0", yaw, panel, name, xyz % "0", yaw, panel))
+    places = []
+    for name, _, _, _ in comps:
+        top = "upper" if name != "rear" else "lower"
+        for i, side in enumerate(("", "-")):
+            places.append("  - {name: %s_top%d, support: %s_%s, xyz: [-cube_size / 2 + "
+                          "top_place_inset, %stop_place_spread, cube_size / 2]}\n"
+                          % (name, i + 1, name, top, side))
+        if name != "rear":
+            places.append("  - {name: %s_hole, support: %s_upper, xyz: [-cube_size / 2 + "
+                          "cube_wall / 2, 0, -hole_rest_depth]}\n" % (name, name))
+    movables = []
+    for cube, place in (("cube_front", "front_top1"), ("cube_left", "left_top1"),
+                        ("cube_right", "right_top1"), ("cube_rear1", "rear_top1"),
+                        ("cube_rear2", "rear_top2")):
+        movables.append("  - {name: %s, place: %s, geometry: {box: [small_cube, small_cube, "
+                        "small_cube]},\n     color: [0.90, 0.15, 0.12, 1], grasps: [small_cube]}\n"
+                        % (cube, place))
+    grasp_sets = """grasp_sets:
+  # Small cubes: from above, or from the side with the fingers near the top so the palm keeps
+  # clear of the surface the cube stands on (side grasps also insert it into a hole).
+  small_cube:
+    - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+    - {generate: side, count: 4, height: small_cube - 0.015, max_width: grasp_max_width,
+       approach_distance: grasp_approach}
+"""
+    return (header("Manipulator dexterity scene (paper, Sec. V, Fig. 1 and 3): the NIST "
+                   "apparatus reconstructed\n# around the robot. Holed 60 cm cubes in front, "
+                   "left and right compartments (two high) and a rear\n# compartment whose upper "
+                   "half holds the two rear cubes; dexterity_board.yaml adds the board.") +
+            "name: dexterity\n\n" + parameter_block(DEXTERITY, values) + "\n" + ROBOT + "\n" +
+            "options:\n  safety_distance: safety_distance\n"
+            "  default_goal: \"(on cube_front front_hole)\"\n\n" + grasp_sets +
+            "\nstatics:\n" + "".join(statics) + "\nplaces:\n" + "".join(places) +
+            "\nmovables:\n" + "".join(movables) +
+            "\ncameras:\n"
+            "  - {name: overview, eye: [-2.2, -1.9, 2.6], target: [0.2, 0, 0.7], fov: 50}\n"
+            "  - {name: top, eye: [0, 0, 4.0], target: [0, 0, 0.6], up: [1, 0, 0], fov: 55}\n"
+            "  - {name: rear, eye: [0.9, -1.0, 1.9], target: [-0.7, 0, 0.8], fov: 50}\n")
+
+
+def dexterity_board_yaml():
+    return (header("Manipulator dexterity scene with the vertical board (paper, Fig. 3): the "
+                   "board hangs from the\n# rear frame's top bars over the robot-facing side of "
+                   "the upper rear compartment, leaving\n# `rear_board_gap` above the rear cube "
+                   "to reach the two rear cubes through.") +
+            "name: dexterity_board\nextends: dexterity.yaml\n\nstatics:\n"
+            "  - name: rear_board\n    pose: {xyz: [rear_x, 0, 0], rpy: [0, 0, pi]}\n"
+            "    color: [0.78, 0.70, 0.56, 1]\n    parts:\n"
+            "      - geometry: {box: [panel_thickness, 2 * frame_half + frame_bar, "
+            "rear_frame_height - cube_size - rear_board_gap]}\n"
+            "        pose: {xyz: [-(frame_half + frame_bar / 2 + panel_thickness / 2), 0,\n"
+            "                     (rear_frame_height + cube_size + rear_board_gap) / 2]}\n")
+
+
+def build():
+    t = evaluate(TABLES)
+    d = evaluate([p for p in DEXTERITY if p[1] is not None])
+    d["hole_rest_depth"] = hole_rest_depth(d)
+    bottle = bottle_mesh(t)
+    bottle.check_closed("bottle")
+    cube = holed_cube_mesh(d)
+    cube.check_closed("dexterity_cube")
+    return {
+        os.path.join(MESH_DIR, "bottle.obj"): bottle.obj_text(
+            "bottle", "origin at the centre of its base, z up"),
+        os.path.join(MESH_DIR, "dexterity_cube.obj"): cube.obj_text(
+            "dexterity_cube", "centred, a hole through each of the six walls"),
+        "tables.yaml": tables_yaml(t),
+        "dexterity.yaml": dexterity_yaml(d),
+        "dexterity_board.yaml": dexterity_board_yaml(),
+    }
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true",
+                        help="compare with the committed files instead of writing them")
+    args = parser.parse_args()
+    stale = []
+    for rel, text in build().items():
+        path = os.path.join(HERE, rel)
+        if args.check:
+            try:
+                with open(path) as f:
+                    if f.read() != text:
+                        stale.append(rel)
+            except OSError:
+                stale.append(rel)
+        else:
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            with open(path, "w") as f:
+                f.write(text)
+            print("wrote scenes/%s" % rel)
+    if stale:
+        sys.exit("generate_scenes: out of date (re-run without --check): " + ", ".join(stale))
+
+
+if __name__ == "__main__":
+    main()
