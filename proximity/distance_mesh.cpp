@@ -1,0 +1,95 @@
+#include "proximity/distance_mesh.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+namespace attache::proximity {
+
+void bound_vertices(const TriangleMesh& mesh, const std::uint32_t* vertices, std::size_t count,
+                    Aabb& box, Vec3& center, double& radius) {
+  box = Aabb();
+  const std::vector<Vec3>& v = mesh.vertices();
+  for (std::size_t i = 0; i < count; ++i) box.extend(v[vertices[i]]);
+  center = box.empty() ? Vec3::Zero() : box.center();
+  double r2 = 0;
+  for (std::size_t i = 0; i < count; ++i) r2 = std::max(r2, (v[vertices[i]] - center).squaredNorm());
+  radius = std::sqrt(r2);
+}
+
+int longest_axis(const Aabb& box) {
+  const Vec3 e = box.extent();
+  if (e.x() >= e.y() && e.x() >= e.z()) return 0;
+  return e.y() >= e.z() ? 1 : 2;
+}
+
+void median_split(const TriangleMesh& mesh, std::uint32_t* triangles, std::size_t n, int axis) {
+  const auto& tris = mesh.triangles();
+  const auto& v = mesh.vertices();
+  auto key = [&](std::uint32_t t) {
+    const Triangle& tri = tris[t];
+    return v[tri[0]][axis] + v[tri[1]][axis] + v[tri[2]][axis];
+  };
+  // Ties broken by index so the split is deterministic across runs and threads.
+  std::nth_element(triangles, triangles + n / 2, triangles + n,
+                   [&](std::uint32_t x, std::uint32_t y) {
+                     const double kx = key(x), ky = key(y);
+                     return kx < ky || (kx == ky && x < y);
+                   });
+}
+
+namespace {
+
+std::unique_ptr<DecompositionNode> make_node(const TriangleMesh& mesh,
+                                             std::vector<std::uint32_t> triangles) {
+  auto node = std::make_unique<DecompositionNode>();
+  std::vector<std::uint32_t> verts;
+  verts.reserve(triangles.size() * 3);
+  for (std::uint32_t t : triangles)
+    for (std::uint32_t i : mesh.triangles()[t]) verts.push_back(i);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  node->triangles = std::move(triangles);
+  node->vertices = std::move(verts);
+  bound_vertices(mesh, node->vertices.data(), node->vertices.size(), node->box, node->center,
+                 node->radius);
+  return node;
+}
+
+}  // namespace
+
+const DecompositionNode* DecompositionNode::child(int i, const TriangleMesh& mesh) const {
+  assert(triangles.size() >= 2);
+  std::call_once(split_once_, [&] {
+    std::vector<std::uint32_t> order = triangles;
+    median_split(mesh, order.data(), order.size(), longest_axis(box));
+    const std::size_t half = order.size() / 2;
+    children_[0] = make_node(mesh, std::vector<std::uint32_t>(order.begin(), order.begin() + half));
+    children_[1] = make_node(mesh, std::vector<std::uint32_t>(order.begin() + half, order.end()));
+    split_done_.store(true, std::memory_order_release);
+  });
+  return children_[i].get();
+}
+
+std::size_t DecompositionNode::built_nodes() const {
+  if (!split_done_.load(std::memory_order_acquire)) return 1;
+  return 1 + children_[0]->built_nodes() + children_[1]->built_nodes();
+}
+
+DistanceMesh::DistanceMesh(std::shared_ptr<const TriangleMesh> mesh_M) : mesh_(std::move(mesh_M)) {
+  assert(mesh_);
+  root_.triangles.resize(mesh_->num_triangles());
+  std::iota(root_.triangles.begin(), root_.triangles.end(), 0u);
+  // Only vertices that some triangle uses: stray vertices must not widen the hull.
+  vertex_triangle_.assign(mesh_->num_vertices(), -1);
+  for (std::size_t t = 0; t < mesh_->num_triangles(); ++t)
+    for (std::uint32_t i : mesh_->triangles()[t])
+      if (vertex_triangle_[i] < 0) vertex_triangle_[i] = static_cast<int>(t);
+  for (std::uint32_t i = 0; i < vertex_triangle_.size(); ++i)
+    if (vertex_triangle_[i] >= 0) root_.vertices.push_back(i);
+  bound_vertices(*mesh_, root_.vertices.data(), root_.vertices.size(), root_.box, root_.center,
+                 root_.radius);
+}
+
+}  // namespace attache::proximity
