@@ -9,5 +9,7 @@ attache_library(attache_symbolic
           pddl_formula_parser.cpp
           pddl_parser.cpp
           pddl_problem_parser.cpp
+          module_loader.cpp
+          module_runtime.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS ${CMAKE_DL_LIBS})

@@ -16,6 +16,10 @@ bool is_delimiter(char c) {
 
 constexpr std::size_t kDescribeLimit = 60;
 
+/// Real PDDL nests a few dozen levels; the parser and ~SExpr recurse, so refuse absurd depths
+/// with an error instead of overflowing the stack.
+constexpr std::size_t kMaxNesting = 1000;
+
 void describe_into(const SExpr& e, std::string& out) {
   if (out.size() > kDescribeLimit) return;
   switch (e.kind) {
@@ -129,6 +133,10 @@ std::vector<SExpr> read_sexprs(const std::string& text, const std::string& file)
     switch (t.kind) {
       case Token::Kind::LParen:
       case Token::Kind::LBracket: {
+        if (open.size() >= kMaxNesting) {
+          throw ParseError(t.where,
+                           "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+        }
         SExpr e;
         e.kind = t.kind == Token::Kind::LParen ? SExpr::Kind::List : SExpr::Kind::Bracket;
         e.where = t.where;
