@@ -1,0 +1,98 @@
+#pragma once
+// The motion planner's only window on geometry: certified distance lower bounds for a fixed set
+// of body pairs at a robot configuration. The proximity engine (proximity/) implements it through
+// an adapter (planner/motion/proximity_clearance_world.h); tests and benchmarks may plug in others.
+//
+// Validity of a configuration and certification of straight edges need nothing but, per pair,
+// a number η with η <= true distance — so that is all this interface promises.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace attache::motion {
+
+/// Which body of the scene a pair side refers to.
+enum class BodyKind {
+  Link,      ///< robot link, index into RobotModel::links(); moves with q
+  Static,    ///< index into Scene::statics
+  Movable,   ///< index into Scene::movables, standing still at the pose in GeometryState
+  Attached,  ///< the held movable (GeometryState::attached), rigidly moving with its link
+};
+
+struct BodyId {
+  BodyKind kind = BodyKind::Static;
+  int index = -1;
+  bool operator==(const BodyId& o) const { return kind == o.kind && index == o.index; }
+  bool operator!=(const BodyId& o) const { return !(*this == o); }
+};
+
+struct BodyPair {
+  BodyId a, b;
+};
+
+/// A movable object held rigidly by a robot link.
+struct Attachment {
+  int movable = -1;  ///< index into Scene::movables (its mesh is used)
+  int link = -1;     ///< robot link it moves with (the tool link)
+  Isometry3 X_LO = Isometry3::Identity();  ///< object frame O in the link frame L
+};
+
+/// Poses of everything that is not the robot: the movables' current poses (index = movable index;
+/// the held one's entry is ignored) and the attachment, if any.
+struct GeometryState {
+  std::vector<Isometry3> X_WM;
+  std::optional<Attachment> attached;
+};
+
+/// Per-thread evaluator of one ClearanceModel. Not thread-safe: give each thread its own
+/// (ClearanceModel::new_query). Owns its scratch (kinematics, transforms); allocation-free after
+/// construction in the implementations we ship.
+class ClearanceQuery {
+ public:
+  virtual ~ClearanceQuery() = default;
+
+  /// Moves the robot (and the attached object) to q. Precondition: q.size() == robot dof.
+  virtual void set_configuration(const Eigen::VectorXd& q) = 0;
+
+  /// Certified lower bound η on the distance of pair `i` at the current configuration:
+  /// always η <= d (d = true distance, 0 if they intersect), and η >= min(d, want) - tolerance()
+  /// — the implementation may stop refining once it has proven d >= want.
+  /// Precondition: set_configuration() was called; i < model.num_pairs().
+  virtual double lower_bound(std::size_t i, double want) = 0;
+
+  /// True iff every pair is at least `d` apart (early exit on the first pair that is not, and on
+  /// pairs whose cheap bound already clears d). Same preconditions.
+  virtual bool all_at_least(double d) = 0;
+
+  /// Bound on how far below the true distance a lower_bound() answer may be (see above) [m].
+  virtual double tolerance() const = 0;
+};
+
+/// A fixed list of body pairs with the non-robot geometry frozen at creation. Immutable; all
+/// methods are thread-safe. Created by a ClearanceWorld.
+class ClearanceModel {
+ public:
+  virtual ~ClearanceModel() = default;
+  virtual std::size_t num_pairs() const = 0;
+  virtual const BodyPair& pair(std::size_t i) const = 0;
+  /// A fresh evaluator; the caller owns it and keeps it on one thread. The model must outlive it.
+  virtual std::unique_ptr<ClearanceQuery> new_query() const = 0;
+};
+
+/// Factory of ClearanceModels over one scene (robot, statics, movables). Immutable and
+/// thread-safe; the scene it was made for must outlive it and every model it makes.
+class ClearanceWorld {
+ public:
+  virtual ~ClearanceWorld() = default;
+  /// A model over exactly `pairs`, with movable poses and attachment taken from `state` (copied).
+  /// Preconditions: every BodyId is valid for the scene; Attached appears only if
+  /// state.attached is set; Movable indices have an entry in state.X_WM.
+  virtual std::unique_ptr<ClearanceModel> make_model(std::vector<BodyPair> pairs,
+                                                     const GeometryState& state) const = 0;
+};
+
+}  // namespace attache::motion

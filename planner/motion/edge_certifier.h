@@ -1,0 +1,84 @@
+#pragma once
+// Certified straight-line motion (Schwarzer, Saha & Latombe 2005, "adaptive dynamic collision
+// checking"). For every pair P of a ClearanceModel and a joint-space segment [q_a, q_b]:
+//
+//   λ_P = w_P · |q_b - q_a|  (motion bound, MotionBounds::pair_weights)
+//   P stays farther apart than s along the segment if  λ_P < (η_P(q_a) - s) + (η_P(q_b) - s),
+//
+// because at any point of the segment the distance is at least the mean of the two end bounds
+// minus the motion, (η_a + η_b - λ) / 2 > s. Pairs that fail the test are bisected (adaptively,
+// only where needed) until every sub-segment passes or a midpoint proves the pair closer than s.
+// There is no sampling resolution: "Free" is a proof (given certified lower bounds η).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "planner/motion/clearance_model.h"
+#include "planner/motion/motion_bounds.h"
+
+namespace attache::motion {
+
+enum class EdgeStatus : std::uint8_t {
+  Free,     ///< proven clear by more than the safety distance everywhere
+  Blocked,  ///< a point of the segment is proven within the safety distance
+  Unproven  ///< could not be certified within the resolution/evaluation limits (treat as blocked)
+};
+
+/// Counters a certifier adds to; plain values so callers can sum per-thread copies.
+struct CertifierStats {
+  std::uint64_t configurations = 0;  ///< set_configuration calls (node and midpoint evaluations)
+  std::uint64_t pair_queries = 0;    ///< lower_bound calls
+  std::uint64_t edges = 0;           ///< certify() calls
+  void add(const CertifierStats& o) {
+    configurations += o.configurations;
+    pair_queries += o.pair_queries;
+    edges += o.edges;
+  }
+};
+
+/// Certifies configurations and straight segments against one ClearanceModel. Immutable and
+/// thread-safe; the ClearanceQuery passed to each call carries the per-thread state and must come
+/// from the same model. The model and bounds must outlive the certifier.
+class EdgeCertifier {
+ public:
+  /// Below this motion bound [m] a pair that still fails the test is reported Unproven (its
+  /// distance sits at the safety distance within the engine's tolerance along a stretch).
+  static constexpr double kMinResolvableMotion = 1e-7;
+  /// Safety valve against pathological grazing: midpoint evaluations per edge.
+  static constexpr int kMaxEvaluationsPerEdge = 20000;
+
+  EdgeCertifier(const ClearanceModel& model, const MotionBounds& bounds, double safety_distance);
+
+  const ClearanceModel& model() const { return model_; }
+  std::size_t num_pairs() const { return weights_.size(); }
+  double safety_distance() const { return safety_; }
+
+  /// Lower bounds η of every pair at q into `eta` (resized). `margin`: how much clearance above
+  /// the safety distance is worth resolving (bounds above s + margin may be left loose).
+  /// Returns true iff q is certified valid (every η > s).
+  bool clearance(ClearanceQuery& query, const Eigen::VectorXd& q, double margin,
+                 std::vector<double>& eta, CertifierStats& stats) const;
+
+  /// Certifies [q_a, q_b] given clearance() results at both ends (same model). Endpoints whose
+  /// bounds are at or below s make the segment Blocked/Unproven unless the other end proves them.
+  EdgeStatus certify(ClearanceQuery& query, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
+                     const std::vector<double>& eta_a, const std::vector<double>& eta_b,
+                     CertifierStats& stats) const;
+
+  /// Convenience: clearance at both ends, then certify. Endpoint validity is required.
+  EdgeStatus certify(ClearanceQuery& query, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
+                     CertifierStats& stats) const;
+
+  /// λ_P for a joint-space displacement.
+  double motion_bound(std::size_t pair, const Eigen::VectorXd& abs_dq) const {
+    return weights_[pair].dot(abs_dq);
+  }
+
+ private:
+  const ClearanceModel& model_;
+  double safety_;
+  std::vector<Eigen::VectorXd> weights_;
+};
+
+}  // namespace attache::motion

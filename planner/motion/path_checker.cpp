@@ -1,0 +1,43 @@
+#include "planner/motion/path_checker.h"
+
+namespace attache::motion {
+
+bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out) {
+  out.eta.resize(factors_.size() + 1);
+  if (include_static_ && !roadmap_.static_clearance(q, out.eta[0])) return false;
+  for (std::size_t f = 0; f < factors_.size(); ++f) {
+    if (!factors_[f]->clearance(q, out.eta[f + 1])) return false;
+  }
+  return true;
+}
+
+bool PathChecker::certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a,
+                          const Eigen::VectorXd& q_b, const GroupClearance& c_b) {
+  ++segments_;
+  // Dynamic groups have few pairs and block more often near the objects being handled: check
+  // them before the (larger) static group.
+  for (std::size_t f = 0; f < factors_.size(); ++f) {
+    if (factors_[f]->certify(q_a, c_a.eta[f + 1], q_b, c_b.eta[f + 1]) != EdgeStatus::Free) {
+      return false;
+    }
+  }
+  if (include_static_ &&
+      roadmap_.certify_segment(q_a, c_a.eta[0], q_b, c_b.eta[0]) != EdgeStatus::Free) {
+    return false;
+  }
+  return true;
+}
+
+bool PathChecker::certify_path(const std::vector<Eigen::VectorXd>& path) {
+  if (path.empty()) return true;
+  GroupClearance prev, next;
+  if (!clearance(path[0], prev)) return false;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (!clearance(path[i], next)) return false;
+    if (!certify(path[i - 1], prev, path[i], next)) return false;
+    std::swap(prev, next);
+  }
+  return true;
+}
+
+}  // namespace attache::motion

@@ -1,0 +1,42 @@
+#pragma once
+// Certification of configurations and segments that are not roadmap elements (start/goal
+// connections, approach and lift motions, shortcuts) against every geometry group of a query:
+// the roadmap's static model plus the query's dynamic factors.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/motion/dynamic_factor.h"
+#include "planner/motion/roadmap.h"
+
+namespace attache::motion {
+
+/// Clearance bounds of one configuration, per group (static first, then factors in order).
+struct GroupClearance {
+  std::vector<std::vector<double>> eta;
+};
+
+/// Not thread-safe; borrows the roadmap and factors for one query.
+class PathChecker {
+ public:
+  PathChecker(Roadmap& roadmap, std::vector<DynamicFactor*> factors, bool include_static = true)
+      : roadmap_(roadmap), factors_(std::move(factors)), include_static_(include_static) {}
+
+  /// Certified valid in every group; fills `out` for later segment checks.
+  bool clearance(const Eigen::VectorXd& q, GroupClearance& out);
+  /// Certifies the straight segment in every group (clearances from clearance()).
+  bool certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a, const Eigen::VectorXd& q_b,
+               const GroupClearance& c_b);
+  /// Every vertex valid and every segment certified.
+  bool certify_path(const std::vector<Eigen::VectorXd>& path);
+
+  std::uint64_t segments_checked() const { return segments_; }
+
+ private:
+  Roadmap& roadmap_;
+  std::vector<DynamicFactor*> factors_;
+  bool include_static_;
+  std::uint64_t segments_ = 0;
+};
+
+}  // namespace attache::motion

@@ -1,0 +1,236 @@
+#include "planner/motion/roadmap.h"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+
+#include "planner/motion/parallel_for.h"
+#include "planner/motion/scene_bodies.h"
+
+namespace attache::motion {
+
+namespace ob = ompl::base;
+
+namespace {
+
+/// Smallest candidate batch: keeps the threads busy even when few nodes are requested.
+constexpr int kMinBatch = 16;
+
+std::uint32_t mix_seed(std::uint64_t x) {
+  // splitmix64 finaliser: spreads nearby user seeds over the 32-bit OMPL seed space.
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return static_cast<std::uint32_t>(x) | 1u;  // OMPL treats seed 0 as "unset"
+}
+
+/// OMPL's uniform real-vector sampler with its own seeded generator, so the roadmap does not
+/// depend on (or disturb) OMPL's process-wide seed.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// Node lookups need the query configuration, which is not a node: the distance function reads
+/// it through this per-thread pointer when it sees the sentinel index.
+thread_local const Eigen::VectorXd* tl_query_q = nullptr;
+constexpr int kQuerySentinel = -1;
+
+}  // namespace
+
+struct Roadmap::Impl {
+  std::shared_ptr<ob::RealVectorStateSpace> space;
+  std::unique_ptr<SeededSampler> sampler;
+  ompl::NearestNeighborsGNAT<int> nn;
+};
+
+Roadmap::Roadmap(const Scene& scene, const ClearanceWorld& world, RoadmapOptions options)
+    : scene_(scene),
+      options_(options),
+      dof_(scene.robot->dof()),
+      bounds_(*scene.robot),
+      impl_(std::make_unique<Impl>()) {
+  const std::vector<BodyPair> all = static_pairs(scene);
+  std::vector<BodyPair> moving = moving_pairs(all, bounds_);
+  constant_pairs_ = static_cast<int>(all.size() - moving.size());
+  model_ = world.make_model(std::move(moving), initial_geometry(scene));
+  certifier_ = std::make_unique<EdgeCertifier>(*model_, bounds_, scene.options.safety_distance);
+  const unsigned workers = worker_count(options_.threads);
+  for (unsigned w = 0; w < workers; ++w) queries_.push_back(model_->new_query());
+
+  impl_->space = std::make_shared<ob::RealVectorStateSpace>(dof_);
+  ob::RealVectorBounds limits(dof_);
+  for (int j = 0; j < dof_; ++j) {
+    limits.setLow(j, scene.robot->lower_limits()[j]);
+    limits.setHigh(j, scene.robot->upper_limits()[j]);
+  }
+  impl_->space->setBounds(limits);
+  impl_->sampler = std::make_unique<SeededSampler>(impl_->space.get(), mix_seed(options_.seed));
+  impl_->nn.setDistanceFunction([this](const int& a, const int& b) {
+    const Eigen::VectorXd& qa = a == kQuerySentinel ? *tl_query_q : nodes_[a].q;
+    const Eigen::VectorXd& qb = b == kQuerySentinel ? *tl_query_q : nodes_[b].q;
+    return (qa - qb).norm();
+  });
+}
+
+Roadmap::~Roadmap() = default;
+
+ClearanceQuery& Roadmap::query(unsigned worker) { return *queries_[worker]; }
+
+int Roadmap::grow(int count, const PlanControl& control) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const unsigned workers = static_cast<unsigned>(queries_.size());
+  ob::State* state = impl_->space->allocState();
+  int added = 0;
+  while (added < count && !control.should_stop()) {
+    const int batch = std::max(kMinBatch, (count - added) * std::max(1, options_.oversampling));
+    std::vector<Eigen::VectorXd> candidates(batch, Eigen::VectorXd(dof_));
+    for (auto& q : candidates) {
+      impl_->sampler->sampleUniform(state);
+      const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+      q = Eigen::Map<const Eigen::VectorXd>(v, dof_);
+    }
+    std::vector<char> valid(batch, 0), done(batch, 0);
+    std::vector<std::vector<double>> eta(batch);
+    std::vector<CertifierStats> worker_stats(workers);
+    parallel_for(
+        batch, workers,
+        [&](std::size_t i, unsigned w) {
+          valid[i] = certifier_->clearance(query(w), candidates[i], options_.clearance_margin,
+                                           eta[i], worker_stats[w]);
+          done[i] = 1;
+        },
+        [&control] { return control.should_stop(); });
+    for (const auto& s : worker_stats) stats_.certifier.add(s);
+    // Only the uninterrupted prefix counts, so a stopped batch never depends on scheduling.
+    for (int i = 0; i < batch && added < count && done[i]; ++i) {
+      ++stats_.samples;
+      if (!valid[i]) continue;
+      ++stats_.valid_samples;
+      const int n = insert_node(std::move(candidates[i]), std::move(eta[i]));
+      connect(n);
+      ++added;
+    }
+    control.report("roadmap", static_cast<double>(added) / count);
+  }
+  impl_->space->freeState(state);
+  stats_.build_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return added;
+}
+
+int Roadmap::insert_node(Eigen::VectorXd q, std::vector<double> eta) {
+  RoadmapNode node;
+  node.q = std::move(q);
+  node.eta = std::move(eta);
+  nodes_.push_back(std::move(node));
+  return static_cast<int>(nodes_.size()) - 1;
+}
+
+void Roadmap::connect(int n) {
+  std::vector<int> near;
+  if (impl_->nn.size() > 0) impl_->nn.nearestK(n, options_.neighbours, near);
+  for (int m : near) {
+    const bool linked = std::any_of(nodes_[n].adjacent.begin(), nodes_[n].adjacent.end(),
+                                    [m](const auto& a) { return a.first == m; });
+    if (linked || m == n) continue;
+    RoadmapEdge e;
+    e.a = m;
+    e.b = n;
+    e.length = (nodes_[n].q - nodes_[m].q).norm();
+    const int id = static_cast<int>(edges_.size());
+    edges_.push_back(e);
+    nodes_[m].adjacent.emplace_back(n, id);
+    nodes_[n].adjacent.emplace_back(m, id);
+  }
+  impl_->nn.add(n);
+}
+
+bool Roadmap::certify_all(const PlanControl& control) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<int> todo;
+  for (int e = 0; e < num_edges(); ++e) {
+    if (edges_[e].state == EdgeState::Unknown) todo.push_back(e);
+  }
+  const unsigned workers = static_cast<unsigned>(queries_.size());
+  std::vector<EdgeStatus> result(todo.size(), EdgeStatus::Unproven);
+  std::vector<char> done(todo.size(), 0);
+  std::vector<CertifierStats> worker_stats(workers);
+  std::atomic<std::size_t> finished{0};
+  parallel_for(
+      todo.size(), workers,
+      [&](std::size_t i, unsigned w) {
+        const RoadmapEdge& e = edges_[todo[i]];
+        result[i] = certifier_->certify(query(w), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
+                                        nodes_[e.b].eta, worker_stats[w]);
+        done[i] = 1;
+        const std::size_t f = finished.fetch_add(1) + 1;
+        // Progress only from the calling thread (the contract of PlanControl::progress).
+        if (w == 0 && f % 256 == 0) control.report("edges", static_cast<double>(f) / todo.size());
+      },
+      [&control] { return control.should_stop(); });
+  for (const auto& s : worker_stats) stats_.certifier.add(s);
+  bool complete = true;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    if (!done[i]) {
+      complete = false;
+      continue;
+    }
+    ++stats_.edges_certified;
+    const bool free = result[i] == EdgeStatus::Free;
+    if (!free) ++stats_.edges_blocked;
+    edges_[todo[i]].state = free ? EdgeState::Free : EdgeState::Blocked;
+  }
+  stats_.build_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return complete;
+}
+
+int Roadmap::add_configuration(const Eigen::VectorXd& q) {
+  if (impl_->nn.size() > 0) {
+    const int nearest_node = nearest(q, 1).front();
+    if ((nodes_[nearest_node].q - q).norm() == 0.0) return nearest_node;
+  }
+  std::vector<double> eta;
+  if (!static_clearance(q, eta)) return -1;
+  const int n = insert_node(q, std::move(eta));
+  connect(n);
+  return n;
+}
+
+EdgeState Roadmap::certify_edge(int id) {
+  RoadmapEdge& e = edges_[id];
+  if (e.state != EdgeState::Unknown) return e.state;
+  const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q,
+                                           nodes_[e.a].eta, nodes_[e.b].eta, stats_.certifier);
+  ++stats_.edges_certified;
+  e.state = s == EdgeStatus::Free ? EdgeState::Free : EdgeState::Blocked;
+  if (e.state == EdgeState::Blocked) ++stats_.edges_blocked;
+  return e.state;
+}
+
+bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {
+  return certifier_->clearance(query(0), q, options_.clearance_margin, eta, stats_.certifier);
+}
+
+EdgeStatus Roadmap::certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
+                                    const Eigen::VectorXd& q_b,
+                                    const std::vector<double>& eta_b) {
+  return certifier_->certify(query(0), q_a, q_b, eta_a, eta_b, stats_.certifier);
+}
+
+std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int k) const {
+  std::vector<int> result;
+  if (impl_->nn.size() == 0) return result;
+  tl_query_q = &q;
+  impl_->nn.nearestK(kQuerySentinel, k, result);
+  tl_query_q = nullptr;
+  return result;
+}
+
+}  // namespace attache::motion

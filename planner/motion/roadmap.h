@@ -1,0 +1,128 @@
+#pragma once
+// A probabilistic roadmap (Kavraki et al. 1996) of the arm's joint space against the scene's
+// static geometry (robot vs. statics, robot self-pairs). Built once per scene and reused by every
+// query; movables and held objects are checked lazily by the planner on top of it.
+//
+// Nodes are certified valid (every static pair farther than the safety distance) and keep their
+// clearance bounds η, so certifying an edge later costs only the midpoints its pairs need.
+// Edges are straight joint-space segments to the k nearest neighbours; their static status is
+// Unknown until certified — either eagerly on all cores (certify_all) or lazily when a search
+// wants them (certify_edge) — and then cached for the roadmap's lifetime.
+//
+// Determinism: samples come from one seeded OMPL sampler in sequence and are validated in
+// parallel into per-index slots; nodes and edges are added in sample order. The same seed and
+// the same call sequence give the same roadmap on any number of threads.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/scene.h"
+#include "planner/motion/clearance_model.h"
+#include "planner/motion/edge_certifier.h"
+#include "planner/motion/motion_bounds.h"
+#include "planner/motion/plan_control.h"
+
+namespace attache::motion {
+
+struct RoadmapOptions {
+  int neighbours = 10;          ///< k of the k-nearest connection strategy
+  unsigned threads = 0;         ///< 0 = all hardware threads
+  std::uint64_t seed = 1;       ///< sampler seed
+  /// Clearance above the safety distance worth resolving at nodes [m]: bounds beyond
+  /// s + margin may stay loose (edges needing more bisect a little more).
+  double clearance_margin = 0.25;
+  /// Candidate samples drawn per batch per requested node (valid fraction is unknown a priori).
+  int oversampling = 2;
+};
+
+enum class EdgeState : std::uint8_t { Unknown, Free, Blocked };
+
+struct RoadmapNode {
+  Eigen::VectorXd q;
+  std::vector<double> eta;  ///< static clearance lower bounds, one per static pair
+  /// (neighbour node, edge index)
+  std::vector<std::pair<int, int>> adjacent;
+};
+
+struct RoadmapEdge {
+  int a = -1, b = -1;
+  double length = 0;  ///< joint-space Euclidean length
+  EdgeState state = EdgeState::Unknown;
+};
+
+struct RoadmapStats {
+  CertifierStats certifier;
+  std::uint64_t samples = 0;        ///< candidates drawn
+  std::uint64_t valid_samples = 0;  ///< candidates kept as nodes
+  std::uint64_t edges_certified = 0;
+  std::uint64_t edges_blocked = 0;
+  double build_seconds = 0;
+};
+
+/// Not thread-safe for mutation (grow/add/certify); concurrent const reads are fine. Internally
+/// parallel. The scene and world must outlive the roadmap.
+class Roadmap {
+ public:
+  Roadmap(const Scene& scene, const ClearanceWorld& world, RoadmapOptions options);
+  ~Roadmap();
+  Roadmap(const Roadmap&) = delete;
+  Roadmap& operator=(const Roadmap&) = delete;
+
+  /// Adds up to `count` valid samples and links each to its k nearest. Returns the number added
+  /// (fewer if control stops it).
+  int grow(int count, const PlanControl& control);
+  /// Certifies every Unknown edge on all cores. Returns false if stopped by control.
+  bool certify_all(const PlanControl& control);
+
+  /// Adds a configuration (not necessarily sampled) as a node linked to its k nearest, if it is
+  /// statically valid; returns its index or -1. An existing node at exactly q is reused.
+  int add_configuration(const Eigen::VectorXd& q);
+  /// Certifies edge e against the static geometry if still Unknown; returns its state. Uses the
+  /// calling thread's query slot 0 (call from one thread at a time).
+  EdgeState certify_edge(int e);
+
+  /// Static clearance of q (valid iff the return is true); eta receives the bounds.
+  bool static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta);
+  /// Certifies a segment between arbitrary configurations against the static geometry.
+  EdgeStatus certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
+                             const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);
+
+  /// k nearest nodes to q, nearest first.
+  std::vector<int> nearest(const Eigen::VectorXd& q, int k) const;
+
+  int num_nodes() const { return static_cast<int>(nodes_.size()); }
+  int num_edges() const { return static_cast<int>(edges_.size()); }
+  const RoadmapNode& node(int i) const { return nodes_[i]; }
+  const RoadmapEdge& edge(int i) const { return edges_[i]; }
+  const RoadmapStats& stats() const { return stats_; }
+  const RoadmapOptions& options() const { return options_; }
+  const EdgeCertifier& certifier() const { return *certifier_; }
+  const MotionBounds& bounds() const { return bounds_; }
+  const ClearanceModel& model() const { return *model_; }
+  int dof() const { return dof_; }
+  /// Static pairs left out because no motion changes them (see moving_pairs()).
+  int constant_pairs() const { return constant_pairs_; }
+
+ private:
+  struct Impl;  // OMPL state space, sampler and nearest-neighbour structure
+  ClearanceQuery& query(unsigned worker);
+  int insert_node(Eigen::VectorXd q, std::vector<double> eta);
+  void connect(int node);
+
+  const Scene& scene_;
+  RoadmapOptions options_;
+  int dof_;
+  int constant_pairs_ = 0;
+  MotionBounds bounds_;
+  std::unique_ptr<ClearanceModel> model_;
+  std::unique_ptr<EdgeCertifier> certifier_;
+  std::vector<std::unique_ptr<ClearanceQuery>> queries_;
+  std::vector<RoadmapNode> nodes_;
+  std::vector<RoadmapEdge> edges_;
+  RoadmapStats stats_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace attache::motion

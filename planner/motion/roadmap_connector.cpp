@@ -1,0 +1,158 @@
+#include "planner/motion/roadmap_connector.h"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "planner/motion/path_checker.h"
+#include "planner/motion/roadmap_search.h"
+
+namespace attache::motion {
+
+namespace {
+
+int edge_between(const Roadmap& roadmap, int a, int b) {
+  for (const auto& [n, e] : roadmap.node(a).adjacent) {
+    if (n == b) return e;
+  }
+  return -1;
+}
+
+PlanStatus stop_status(const PlanControl& control) {
+  return control.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
+}
+
+/// Checks the candidate path's nodes and edges in every group, cheapest and most decisive first:
+/// nodes (cached per factor), then edges alternately from both ends (blocked edges cluster near
+/// the objects at the start and the goal). Returns false at the first failure, which is cached.
+bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
+              const std::vector<int>& nodes) {
+  for (int n : nodes) {
+    for (DynamicFactor* f : factors) {
+      if (!f->node_valid(roadmap, n)) return false;
+    }
+  }
+  std::vector<int> edges;
+  for (std::size_t i = 1; i < nodes.size(); ++i) edges.push_back(edge_between(roadmap, nodes[i - 1], nodes[i]));
+  std::vector<int> order;
+  for (std::size_t lo = 0, hi = edges.size(); lo < hi;) {
+    order.push_back(edges[lo++]);
+    if (lo < hi) order.push_back(edges[--hi]);
+  }
+  for (int e : order) {
+    if (roadmap.certify_edge(e) != EdgeState::Free) return false;
+  }
+  for (int e : order) {
+    for (DynamicFactor* f : factors) {
+      if (f->edge_state(roadmap, e) != EdgeState::Free) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
+                                      const Eigen::VectorXd& start,
+                                      const std::vector<Eigen::VectorXd>& goals,
+                                      const ConnectorOptions& options, const PlanControl& control,
+                                      MotionStats& stats) {
+  using Clock = std::chrono::steady_clock;
+  ConnectResult result;
+  PathChecker checker(roadmap, factors);
+  GroupClearance c_start;
+  if (!checker.clearance(start, c_start)) {
+    result.status = PlanStatus::StartInvalid;
+    result.message = "the start configuration is not clear by the safety distance";
+    return result;
+  }
+  std::vector<int> valid;
+  std::vector<GroupClearance> c_goal(goals.size());
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    if (checker.clearance(goals[g], c_goal[g])) valid.push_back(static_cast<int>(g));
+  }
+  if (valid.empty()) {
+    result.status = PlanStatus::GoalInCollision;
+    result.message = "no goal configuration is clear by the safety distance";
+    return result;
+  }
+  // Direct segment to the nearest goal: short moves need no roadmap at all.
+  std::stable_sort(valid.begin(), valid.end(), [&](int a, int b) {
+    return (goals[a] - start).squaredNorm() < (goals[b] - start).squaredNorm();
+  });
+  if (checker.certify(start, c_start, goals[valid.front()], c_goal[valid.front()])) {
+    result.status = PlanStatus::Success;
+    result.goal = valid.front();
+    result.path = {start, goals[valid.front()]};
+    return result;
+  }
+  if (control.should_stop()) {
+    result.status = stop_status(control);
+    return result;
+  }
+
+  const int start_node = roadmap.add_configuration(start);
+  std::vector<int> goal_nodes;
+  std::vector<int> goal_of_node;  // parallel to goal_nodes
+  for (int g : valid) {
+    const int n = roadmap.add_configuration(goals[g]);
+    if (n < 0) continue;
+    goal_nodes.push_back(n);
+    goal_of_node.push_back(g);
+  }
+  if (start_node < 0 || goal_nodes.empty()) {
+    // Cannot happen for configurations that passed the static group above; kept as a guard.
+    result.status = start_node < 0 ? PlanStatus::StartInvalid : PlanStatus::GoalInCollision;
+    result.message = "start or goal rejected by the roadmap";
+    return result;
+  }
+
+  SearchFilter filter;
+  filter.node_ok = [&factors](int n) {
+    return std::none_of(factors.begin(), factors.end(),
+                        [n](const DynamicFactor* f) { return f->node_known_invalid(n); });
+  };
+  filter.edge_ok = [&factors](int e) {
+    return std::none_of(factors.begin(), factors.end(),
+                        [e](const DynamicFactor* f) { return f->edge_known_blocked(e); });
+  };
+
+  int added = 0;
+  for (;;) {
+    if (control.should_stop()) {
+      result.status = stop_status(control);
+      result.message = "stopped during the roadmap search";
+      return result;
+    }
+    ++stats.searches;
+    const std::vector<int> nodes = shortest_path(roadmap, start_node, goal_nodes, filter);
+    if (nodes.empty()) {
+      if (added >= options.max_new_nodes) {
+        result.status = PlanStatus::NoPath;
+        result.message = "no path after growing the roadmap by " + std::to_string(added) +
+                         " nodes (to " + std::to_string(roadmap.num_nodes()) + ")";
+        return result;
+      }
+      const auto t0 = Clock::now();
+      const int batch = std::min(options.growth_batch, options.max_new_nodes - added);
+      const int grown = roadmap.grow(batch, control);
+      if (options.eager_edges) roadmap.certify_all(control);
+      stats.roadmap_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      added += std::max(grown, 1);  // a roadmap that cannot grow still exhausts the budget
+      stats.nodes_added += grown;
+      control.report("search", static_cast<double>(added) / options.max_new_nodes);
+      continue;
+    }
+    if (!validate(roadmap, factors, nodes)) continue;
+    const auto it = std::find(goal_nodes.begin(), goal_nodes.end(), nodes.back());
+    result.goal = goal_of_node[static_cast<std::size_t>(it - goal_nodes.begin())];
+    result.path.reserve(nodes.size());
+    result.path.push_back(start);
+    for (std::size_t i = 1; i + 1 < nodes.size(); ++i) result.path.push_back(roadmap.node(nodes[i]).q);
+    result.path.push_back(goals[result.goal]);
+    result.status = PlanStatus::Success;
+    return result;
+  }
+}
+
+}  // namespace attache::motion

@@ -1,0 +1,38 @@
+#pragma once
+// One query through the reusable roadmap: certify the start and the goals against every
+// geometry group, try the direct segment, then insert start and goals and run lazy A* — search
+// on what is known, check the dynamic groups (and still-unknown static edges) only on the edges
+// of the candidate path, drop what fails, search again; grow the roadmap when it connects no
+// goal, up to the query's node budget.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/motion/dynamic_factor.h"
+#include "planner/motion/motion_types.h"
+#include "planner/motion/roadmap.h"
+
+namespace attache::motion {
+
+struct ConnectorOptions {
+  int growth_batch = 200;    ///< nodes per growth step
+  bool eager_edges = true;   ///< certify new static edges right after growing (all cores)
+  int max_new_nodes = 3000;  ///< per query
+};
+
+struct ConnectResult {
+  PlanStatus status = PlanStatus::NoPath;
+  std::vector<Eigen::VectorXd> path;  ///< start .. goals[goal]
+  int goal = -1;                      ///< index into the goal list
+  std::string message;
+};
+
+/// Not thread-safe; borrows the roadmap and factors for the call. `factors` are the dynamic
+/// groups every configuration and edge of the path must satisfy.
+ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
+                                      const Eigen::VectorXd& start,
+                                      const std::vector<Eigen::VectorXd>& goals,
+                                      const ConnectorOptions& options, const PlanControl& control,
+                                      MotionStats& stats);
+
+}  // namespace attache::motion
