@@ -1,4 +1,4 @@
-foreach(part symbolic motion modules)
+foreach(part symbolic motion modules integrated)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()
