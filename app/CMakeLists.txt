@@ -2,8 +2,12 @@
 attache_library(attache_cli_lib
   SOURCES cli.cpp
           commands/scene_info_command.cpp
+          commands/problem_command.cpp
+          commands/render_command.cpp
   PUBLIC_DEPS attache_core
-  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json attache_ui)
+# Integrated planning (planner/integrated): problem, plan --scene, batch.
+target_link_libraries(attache_cli_lib PRIVATE attache_integrated)
 
 add_executable(attache-cli attache_cli_main.cpp)
 target_link_libraries(attache-cli PRIVATE attache_cli_lib)

@@ -15,6 +15,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.set_version_flag("--version", "attache 0.1.0");
   CommandContext ctx{out, err};
   add_scene_info_command(app, ctx);
+  add_problem_command(app, ctx);
+  add_render_command(app, ctx);
   try {
     try {
       app.parse(argc, argv);

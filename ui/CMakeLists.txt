@@ -27,6 +27,8 @@ attache_library(attache_ui
           camera.cpp
           distance_overlay.cpp
           gl_functions.cpp
+          goal.cpp
+          distance_backend.cpp
           image.cpp
           mesh_normals.cpp
           offscreen_context.cpp
@@ -36,6 +38,7 @@ attache_library(attache_ui
           scene_painter.cpp
           shader_program.cpp
           trajectory_overlay.cpp
+          view_content.cpp
           world_state.cpp
           "${ATTACHE_SHADER_CPP}"
   PUBLIC_DEPS attache_core

@@ -14,5 +14,7 @@ struct CommandContext {
 };
 
 void add_scene_info_command(CLI::App& app, CommandContext& ctx);
+void add_problem_command(CLI::App& app, CommandContext& ctx);
+void add_render_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace attache::cli

@@ -1,0 +1,29 @@
+#pragma once
+// Scene-level distance queries for the live distance lines, behind an interface so the
+// renderer and the widgets do not depend on the proximity engine's types.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "ui/distance_overlay.h"
+#include "ui/world_state.h"
+
+namespace attache::ui {
+
+class DistanceBackend {
+ public:
+  virtual ~DistanceBackend() = default;
+
+  virtual bool available() const = 0;
+  virtual std::string unavailable_reason() const = 0;
+  /// Closest points between the robot (with what it holds) and every other body, and between
+  /// non-adjacent robot links, in `state`. Thread-safe.
+  virtual std::vector<DistanceSegment> distances(const WorldState& state) const = 0;
+};
+
+/// The distance engine of this build for `scene`.
+std::unique_ptr<DistanceBackend> make_distance_backend(std::shared_ptr<const Scene> scene);
+
+}  // namespace attache::ui
