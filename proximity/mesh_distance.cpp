@@ -96,6 +96,7 @@ class Search {
         s_(s),
         stats_(stats) {
     eps_ = request.mode == QueryMode::LowerBound ? request.tolerance : 0.0;
+    cutoff_ = request.mode == QueryMode::Bounded ? kInf : request.cutoff;
     if (!options.use_cache) {
       prepare_side(0, A_);
       prepare_side(1, B_);
@@ -133,11 +134,14 @@ class Search {
     };
     switch (request_.mode) {
       case QueryMode::Exact:
-        r.distance = best_;
+        r.beyond_cutoff = !(best_ < cutoff_);
+        // Beyond the cutoff every part was pruned against it: the cutoff is a lower bound.
+        r.distance = r.beyond_cutoff ? cutoff_ : best_;
         take_best();
         r.at_least_threshold = r.distance >= request_.threshold;
         break;
       case QueryMode::LowerBound:
+        r.beyond_cutoff = !(best_ < cutoff_);
         r.distance = std::max(0.0, std::min(best_, pruned_));
         take_best();
         r.at_least_threshold = r.distance >= request_.threshold;
@@ -175,9 +179,9 @@ class Search {
   bool prune(double lb) {
     switch (request_.mode) {
       case QueryMode::Exact:
-        return lb >= best_;
+        return lb >= std::min(best_, cutoff_);
       case QueryMode::LowerBound:
-        if (lb >= best_ - eps_) {
+        if (lb >= std::min(best_, cutoff_) - eps_) {
           pruned_ = std::min(pruned_, lb);
           return true;
         }
@@ -196,9 +200,9 @@ class Search {
   double limit() const {
     switch (request_.mode) {
       case QueryMode::Exact:
-        return best_;
+        return std::min(best_, cutoff_);
       case QueryMode::LowerBound:
-        return best_ - eps_;
+        return std::min(best_, cutoff_) - eps_;
       case QueryMode::Bounded:
         return std::min(best_, request_.threshold);
     }
@@ -237,11 +241,13 @@ class Search {
     const Vec3 cb_A = X_AB_ * b.box.center();
     const Vec3 rb = abs_R_ * hb;
     for (int i = 0; i < 3; ++i)
-      lb = std::max(lb, std::max(a.box.min[i] - (cb_A[i] + rb[i]), (cb_A[i] - rb[i]) - a.box.max[i]));
+      lb = std::max(lb,
+                    std::max(a.box.min[i] - (cb_A[i] + rb[i]), (cb_A[i] - rb[i]) - a.box.max[i]));
     const Vec3 ca_B = X_BA_ * a.box.center();
     const Vec3 ra = abs_R_.transpose() * ha;
     for (int j = 0; j < 3; ++j)
-      lb = std::max(lb, std::max(b.box.min[j] - (ca_B[j] + ra[j]), (ca_B[j] - ra[j]) - b.box.max[j]));
+      lb = std::max(lb,
+                    std::max(b.box.min[j] - (ca_B[j] + ra[j]), (ca_B[j] - ra[j]) - b.box.max[j]));
     return std::max(lb, 0.0);
   }
 
@@ -252,9 +258,8 @@ class Search {
       GjkOptions go;
       go.stop_lower_bound = limit();
       if (request_.mode == QueryMode::Bounded) go.stop_upper_bound = request_.threshold;
-      go.initial_direction_A = root && initial_dir_.squaredNorm() > 0
-                                   ? initial_dir_
-                                   : Vec3(X_AB_ * b.center - a.center);
+      go.initial_direction_A =
+          root && initial_dir_.squaredNorm() > 0 ? initial_dir_ : Vec3(X_AB_ * b.center - a.center);
       const GjkResult g = gjk_distance({A_.vertices().data(), a.verts, a.nverts},
                                        {B_.vertices().data(), b.verts, b.nverts}, X_AB_, go);
       ++stats_.gjk_calls;
@@ -262,8 +267,7 @@ class Search {
       if (root && !g.overlap && g.lower_bound > 0) root_dir_ = g.direction_A;
       if (done_ || prune(g.lower_bound)) return;
       const bool disjoint = !g.overlap && g.lower_bound > 0;
-      if (disjoint &&
-          (!options_.use_cache || a.ntris + b.ntris <= options_.hash_max_triangles)) {
+      if (disjoint && (!options_.use_cache || a.ntris + b.ntris <= options_.hash_max_triangles)) {
         hash_stage(a, b, g.direction_A);
         return;
       }
@@ -388,8 +392,7 @@ class Search {
     }
     for (std::uint32_t j = 0; j < b.ntris; ++j) {
       const Triangle& t = B_.triangles()[b.tris[j]];
-      const double m =
-          std::min({n.dot(s_.xb[t[0]]), n.dot(s_.xb[t[1]]), n.dot(s_.xb[t[2]])});
+      const double m = std::min({n.dot(s_.xb[t[0]]), n.dot(s_.xb[t[1]]), n.dot(s_.xb[t[2]])});
       h_b = std::min(h_b, m);
       sb.push_back({b.tris[j], m, Aabb(), Rect()});
     }
@@ -450,8 +453,8 @@ class Search {
     for (Survivor& s : sb) project(s, corners_b(s.tri));
     mean_extent /= static_cast<double>(sa.size());
     const double L = limit();
-    const double reach = std::sqrt(std::max(0.0, L * L - gap * gap)) * (1 + kInflateRelative) +
-                         kInflateAbsolute;
+    const double reach =
+        std::sqrt(std::max(0.0, L * L - gap * gap)) * (1 + kInflateRelative) + kInflateAbsolute;
     const double cell = std::max({mean_extent, reach, kInflateAbsolute});
     s_.hash.reset(cell, sa.size() * 4);
     for (std::uint32_t i = 0; i < sa.size(); ++i) {
@@ -484,6 +487,7 @@ class Search {
   MeshDistanceScratch::Impl& s_;
   QueryStats& stats_;
   double eps_ = 0;
+  double cutoff_ = kInf;
   Vec3 initial_dir_ = Vec3::Zero();
   Vec3 root_dir_ = Vec3::Zero();
 

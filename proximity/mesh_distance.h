@@ -24,10 +24,21 @@ struct QueryRequest {
   QueryMode mode = QueryMode::Exact;
   double threshold = 0;  ///< Bounded: the d of "distance >= d?" [m]
   double tolerance = 0;  ///< LowerBound: epsilon >= 0 [m]
+  /// Exact/LowerBound: the caller only cares about distances below `cutoff` (e.g. the best
+  /// distance of other pairs so far). Parts of the meshes certified to be >= cutoff are pruned,
+  /// and when no real pair closer than `cutoff` exists the result says `beyond_cutoff`.
+  /// Ignored by Bounded (its threshold plays this role). Default: no cutoff.
+  double cutoff = std::numeric_limits<double>::infinity();
 
   static QueryRequest exact() { return {}; }
   static QueryRequest bounded(double d) { return {QueryMode::Bounded, d, 0}; }
   static QueryRequest lower_bound(double eps) { return {QueryMode::LowerBound, 0, eps}; }
+  /// The same request, only interested in distances below `c`.
+  QueryRequest with_cutoff(double c) const {
+    QueryRequest r = *this;
+    r.cutoff = c;
+    return r;
+  }
 };
 
 /// Outcome of one pair query. Points are in world.
@@ -40,6 +51,10 @@ struct DistanceResult {
   bool at_least_threshold = true;
   /// The meshes touch or interpenetrate (exact mode: distance == 0).
   bool intersecting = false;
+  /// Exact/LowerBound with a finite cutoff: no real pair closer than the cutoff exists, so the
+  /// distance is >= cutoff. Then Exact reports distance = cutoff (a certified lower bound) and
+  /// LowerBound a certified L >= cutoff - tolerance; points, if any, are a real pair >= cutoff.
+  bool beyond_cutoff = false;
   /// p_W on A, q_W on B: a real pair of surface points; |q_W - p_W| is the exact distance in
   /// exact mode, and an upper bound otherwise. Valid iff has_points.
   bool has_points = false;

@@ -1,14 +1,13 @@
 // Mesh distance (paper §IV) against brute force on >= 2000 random pairs per category, with and
 // without the lazily built decomposition cache, and the bounded / lower-bound contracts on the
 // same data.
-#include "proximity/mesh_distance.h"
-
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <random>
 
 #include "proximity/gjk.h"
+#include "proximity/mesh_distance.h"
 #include "proximity/triangle_distance.h"
 #include "test_shapes.h"
 
@@ -28,7 +27,8 @@ struct Poses {
 };
 using PoseGenerator = std::function<Poses(std::mt19937&, int)>;
 
-double point_to_mesh_triangle(const TriangleMesh& m, const Isometry3& X_WM, int t, const Vec3& p_W) {
+double point_to_mesh_triangle(const TriangleMesh& m, const Isometry3& X_WM, int t,
+                              const Vec3& p_W) {
   const Vec3 a = X_WM * m.corner(t, 0), b = X_WM * m.corner(t, 1), c = X_WM * m.corner(t, 2);
   return (closest_point_on_triangle(p_W, a, b, c) - p_W).norm();
 }
@@ -60,9 +60,10 @@ void sweep_into(SweepCounters& counters, const TriangleMesh& a, const TriangleMe
     const double truth = ref.distance;
     if (ref.intersecting) ++counters.intersecting;
     if (truth > 0) {
-      const GjkResult g = gjk_distance({a.vertices().data(), all_a.data(), (std::uint32_t)all_a.size()},
-                                       {b.vertices().data(), all_b.data(), (std::uint32_t)all_b.size()},
-                                       P.X_WA.inverse() * P.X_WB);
+      const GjkResult g =
+          gjk_distance({a.vertices().data(), all_a.data(), (std::uint32_t)all_a.size()},
+                       {b.vertices().data(), all_b.data(), (std::uint32_t)all_b.size()},
+                       P.X_WA.inverse() * P.X_WB);
       if (g.overlap || g.lower_bound == 0) ++counters.hulls_overlap_meshes_apart;
     }
     for (int variant = 0; variant < 3; ++variant) {
@@ -82,27 +83,45 @@ void sweep_into(SweepCounters& counters, const TriangleMesh& a, const TriangleMe
     // Bounded: thresholds just above and below the truth, both engines' settings.
     const double delta = std::max(10 * tol, 1e-3 * truth);
     for (const MeshDistanceOptions* opt : {&cached, &uncached}) {
-      const DistanceResult above = mesh_distance(da, P.X_WA, db, P.X_WB,
-                                                 QueryRequest::bounded(truth + delta), scratch,
-                                                 nullptr, *opt);
+      const DistanceResult above = mesh_distance(
+          da, P.X_WA, db, P.X_WB, QueryRequest::bounded(truth + delta), scratch, nullptr, *opt);
       ASSERT_FALSE(above.at_least_threshold) << "pair " << i;
       EXPECT_LT(above.distance, truth + delta);
       EXPECT_GE(above.distance, truth - tol);
       if (above.has_points) EXPECT_NEAR((above.q_W - above.p_W).norm(), above.distance, tol);
       if (truth - delta > 0) {
-        const DistanceResult below = mesh_distance(da, P.X_WA, db, P.X_WB,
-                                                   QueryRequest::bounded(truth - delta), scratch,
-                                                   nullptr, *opt);
+        const DistanceResult below = mesh_distance(
+            da, P.X_WA, db, P.X_WB, QueryRequest::bounded(truth - delta), scratch, nullptr, *opt);
         ASSERT_TRUE(below.at_least_threshold) << "pair " << i;
         EXPECT_GE(below.distance, truth - delta);
         EXPECT_LE(below.distance, truth + tol);
       }
     }
+    // Cutoff: below it the exact answer, at or above it a certified "beyond".
+    for (const MeshDistanceOptions* opt : {&cached, &uncached}) {
+      const DistanceResult near =
+          mesh_distance(da, P.X_WA, db, P.X_WB, QueryRequest::exact().with_cutoff(truth + delta),
+                        scratch, nullptr, *opt);
+      ASSERT_FALSE(near.beyond_cutoff) << "pair " << i;
+      ASSERT_NEAR(near.distance, truth, tol) << "pair " << i;
+      if (truth - delta > 0) {
+        const DistanceResult far =
+            mesh_distance(da, P.X_WA, db, P.X_WB, QueryRequest::exact().with_cutoff(truth - delta),
+                          scratch, nullptr, *opt);
+        ASSERT_TRUE(far.beyond_cutoff) << "pair " << i;
+        EXPECT_EQ(far.distance, truth - delta);
+        const DistanceResult lb = mesh_distance(
+            da, P.X_WA, db, P.X_WB, QueryRequest::lower_bound(1e-3).with_cutoff(truth - delta),
+            scratch, nullptr, *opt);
+        ASSERT_LE(lb.distance, truth + tol) << "pair " << i;
+        ASSERT_GE(lb.distance, truth - delta - 1e-3 - tol) << "pair " << i;
+      }
+    }
     // Lower bound within eps: L <= truth <= L + eps.
     for (double eps : {0.0, 1e-4, 1e-2}) {
-      const DistanceResult lb = mesh_distance(da, P.X_WA, db, P.X_WB,
-                                              QueryRequest::lower_bound(eps), scratch, &coherence,
-                                              i % 2 ? cached : uncached);
+      const DistanceResult lb =
+          mesh_distance(da, P.X_WA, db, P.X_WB, QueryRequest::lower_bound(eps), scratch, &coherence,
+                        i % 2 ? cached : uncached);
       ASSERT_LE(lb.distance, truth + tol) << "pair " << i << " eps " << eps;
       ASSERT_GE(lb.distance, truth - eps - tol) << "pair " << i << " eps " << eps;
     }
@@ -116,114 +135,146 @@ SweepCounters sweep(const TriangleMesh& a, const TriangleMesh& b, const PoseGene
   return counters;
 }
 
-TriangleMesh sphere(double r) { return make_sphere(r, 8, 5); }
+TriangleMesh sphere(double r) {
+  return make_sphere(r, 8, 5);
+}
 
 TEST(MeshDistance, ConvexConvex) {
   const TriangleMesh a = sphere(0.1), b = make_box(Vec3(0.2, 0.1, 0.05));
-  const auto c = sweep(a, b, [](std::mt19937& rng, int) {
-    return Poses{random_pose(rng, 0.1), random_pose(rng, 0.3)};
-  }, 1e-9);
+  const auto c = sweep(
+      a, b,
+      [](std::mt19937& rng, int) {
+        return Poses{random_pose(rng, 0.1), random_pose(rng, 0.3)};
+      },
+      1e-9);
   EXPECT_GT(c.intersecting, 0);  // the sweep covers interpenetration too
   const TriangleMesh cyl = make_cylinder(0.05, 0.3, 10);
-  sweep(cyl, make_box(Vec3(0.1, 0.1, 0.1)), [](std::mt19937& rng, int) {
-    return Poses{random_pose(rng, 0.1), random_pose(rng, 0.3)};
-  }, 1e-9, false, 500);
+  sweep(
+      cyl, make_box(Vec3(0.1, 0.1, 0.1)),
+      [](std::mt19937& rng, int) {
+        return Poses{random_pose(rng, 0.1), random_pose(rng, 0.3)};
+      },
+      1e-9, false, 500);
 }
 
 TEST(MeshDistance, NonConvexTorusLShapeAndHollowCube) {
   const TriangleMesh torus = make_torus(0.1, 0.03, 8, 4);
   const TriangleMesh ell = make_l_shape(0.2, 0.05, 0.05);
-  sweep(torus, ell, [](std::mt19937& rng, int) {
-    return Poses{random_pose(rng, 0.1), random_pose(rng, 0.25)};
-  }, 1e-9);
+  sweep(
+      torus, ell,
+      [](std::mt19937& rng, int) {
+        return Poses{random_pose(rng, 0.1), random_pose(rng, 0.25)};
+      },
+      1e-9);
   const TriangleMesh frame = make_cube_frame(0.3, 0.05);
-  sweep(frame, torus, [](std::mt19937& rng, int) {
-    return Poses{random_pose(rng, 0.05), random_pose(rng, 0.3)};
-  }, 1e-9, false, 1000);
+  sweep(
+      frame, torus,
+      [](std::mt19937& rng, int) {
+        return Poses{random_pose(rng, 0.05), random_pose(rng, 0.3)};
+      },
+      1e-9, false, 1000);
 }
 
 TEST(MeshDistance, InterlockingHullsOverlapMeshesApart) {
   // Two chain-linked tori, perturbed: the hulls always overlap, the meshes mostly do not.
   const TriangleMesh torus = make_torus(0.1, 0.02, 10, 4);
-  const auto c = sweep(torus, torus, [](std::mt19937& rng, int) {
-    std::uniform_real_distribution<double> u(-1, 1);
-    Isometry3 X_WB = Isometry3::Identity();
-    X_WB.linear() = (Eigen::AngleAxisd(M_PI / 2 + 0.2 * u(rng), Vec3::UnitX()) *
-                     Eigen::AngleAxisd(0.2 * u(rng), Vec3::UnitZ()))
-                        .toRotationMatrix();
-    X_WB.translation() = Vec3(0.1 + 0.03 * u(rng), 0.03 * u(rng), 0.03 * u(rng));
-    const Isometry3 X = random_pose(rng, 1);  // common motion
-    return Poses{X, X * X_WB};
-  }, 1e-9);
+  const auto c = sweep(
+      torus, torus,
+      [](std::mt19937& rng, int) {
+        std::uniform_real_distribution<double> u(-1, 1);
+        Isometry3 X_WB = Isometry3::Identity();
+        X_WB.linear() = (Eigen::AngleAxisd(M_PI / 2 + 0.2 * u(rng), Vec3::UnitX()) *
+                         Eigen::AngleAxisd(0.2 * u(rng), Vec3::UnitZ()))
+                            .toRotationMatrix();
+        X_WB.translation() = Vec3(0.1 + 0.03 * u(rng), 0.03 * u(rng), 0.03 * u(rng));
+        const Isometry3 X = random_pose(rng, 1);  // common motion
+        return Poses{X, X * X_WB};
+      },
+      1e-9);
   EXPECT_GT(c.hulls_overlap_meshes_apart, kPairsPerCategory / 2);
   // A rod through the hole of a hollow cube without touching it.
   const TriangleMesh frame = make_cube_frame(0.3, 0.05);
   const TriangleMesh rod = make_box(Vec3(0.04, 0.04, 0.6));
-  const auto c2 = sweep(frame, rod, [](std::mt19937& rng, int) {
-    std::uniform_real_distribution<double> u(-1, 1);
-    Isometry3 X_WB = Isometry3::Identity();
-    X_WB.linear() = (Eigen::AngleAxisd(0.15 * u(rng), Vec3::UnitX()) *
-                     Eigen::AngleAxisd(0.15 * u(rng), Vec3::UnitY()))
-                        .toRotationMatrix();
-    X_WB.translation() = Vec3(0.06 * u(rng), 0.06 * u(rng), 0.1 * u(rng));
-    return Poses{Isometry3::Identity(), X_WB};
-  }, 1e-9, false, 1000);
+  const auto c2 = sweep(
+      frame, rod,
+      [](std::mt19937& rng, int) {
+        std::uniform_real_distribution<double> u(-1, 1);
+        Isometry3 X_WB = Isometry3::Identity();
+        X_WB.linear() = (Eigen::AngleAxisd(0.15 * u(rng), Vec3::UnitX()) *
+                         Eigen::AngleAxisd(0.15 * u(rng), Vec3::UnitY()))
+                            .toRotationMatrix();
+        X_WB.translation() = Vec3(0.06 * u(rng), 0.06 * u(rng), 0.1 * u(rng));
+        return Poses{Isometry3::Identity(), X_WB};
+      },
+      1e-9, false, 1000);
   EXPECT_GT(c2.hulls_overlap_meshes_apart, 500);
 }
 
 TEST(MeshDistance, TouchingContacts) {
   // Move B along its closest-point vector until it touches A (distance ~ 1e-16).
   const TriangleMesh a = make_torus(0.1, 0.03, 8, 4), b = make_box(Vec3(0.05, 0.08, 0.03));
-  sweep(a, b, [&](std::mt19937& rng, int) {
-    Poses P{random_pose(rng, 0.05), random_pose(rng, 0.3)};
-    const DistanceResult r = mesh_distance_brute_force(a, P.X_WA, b, P.X_WB);
-    P.X_WB.pretranslate(r.p_W - r.q_W);
-    return P;
-  }, 1e-9);
+  sweep(
+      a, b,
+      [&](std::mt19937& rng, int) {
+        Poses P{random_pose(rng, 0.05), random_pose(rng, 0.3)};
+        const DistanceResult r = mesh_distance_brute_force(a, P.X_WA, b, P.X_WB);
+        P.X_WB.pretranslate(r.p_W - r.q_W);
+        return P;
+      },
+      1e-9);
 }
 
 TEST(MeshDistance, CoplanarFaces) {
   const TriangleMesh a = make_box(Vec3(0.2, 0.2, 0.1)), b = make_box(Vec3(0.1, 0.15, 0.1));
-  sweep(a, b, [](std::mt19937& rng, int i) {
-    std::uniform_real_distribution<double> u(-1, 1);
-    const double gaps[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.02};
-    const double gap = gaps[i % 6];
-    Isometry3 X_AB = Isometry3::Identity();
-    X_AB.linear() = Eigen::AngleAxisd(i % 4 == 0 ? 0.0 : M_PI * u(rng), Vec3::UnitZ())
-                        .toRotationMatrix();
-    if (i % 2)  // stacked: B's bottom face on A's top face
-      X_AB.translation() = Vec3(0.15 * u(rng), 0.15 * u(rng), 0.1 + gap);
-    else  // side by side: bottom and top faces coplanar
-      X_AB.translation() = Vec3(0.15 + 0.09 + gap, 0.1 * u(rng), 0.0);
-    const Isometry3 X = random_pose(rng, 1);
-    return Poses{X, X * X_AB};
-  }, 1e-9);
+  sweep(
+      a, b,
+      [](std::mt19937& rng, int i) {
+        std::uniform_real_distribution<double> u(-1, 1);
+        const double gaps[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.02};
+        const double gap = gaps[i % 6];
+        Isometry3 X_AB = Isometry3::Identity();
+        X_AB.linear() =
+            Eigen::AngleAxisd(i % 4 == 0 ? 0.0 : M_PI * u(rng), Vec3::UnitZ()).toRotationMatrix();
+        if (i % 2)  // stacked: B's bottom face on A's top face
+          X_AB.translation() = Vec3(0.15 * u(rng), 0.15 * u(rng), 0.1 + gap);
+        else  // side by side: bottom and top faces coplanar
+          X_AB.translation() = Vec3(0.15 + 0.09 + gap, 0.1 * u(rng), 0.0);
+        const Isometry3 X = random_pose(rng, 1);
+        return Poses{X, X * X_AB};
+      },
+      1e-9);
 }
 
 TEST(MeshDistance, ParallelEdges) {
   const TriangleMesh a = make_box(Vec3(0.2, 0.3, 0.1)), b = make_box(Vec3(0.1, 0.2, 0.1));
-  sweep(a, b, [](std::mt19937& rng, int i) {
-    std::uniform_real_distribution<double> u(-1, 1);
-    const double angle = i % 4 == 0 ? 0.0 : std::pow(10.0, -3 - 10 * std::abs(u(rng)));
-    Isometry3 X_AB = Isometry3::Identity();
-    X_AB.linear() = (Eigen::AngleAxisd(M_PI / 2 * (i % 4), Vec3::UnitY()) *
-                     Eigen::AngleAxisd(angle, Vec3(u(rng), u(rng), u(rng)).normalized()))
-                        .toRotationMatrix();
-    // Edge along y of A next to an edge along y of B, diagonal gap.
-    const double gx = 1e-3 * std::abs(u(rng)), gz = 1e-3 * std::abs(u(rng));
-    X_AB.translation() = Vec3(0.15 + gx, 0.1 * u(rng), 0.1 + gz);
-    const Isometry3 X = random_pose(rng, 1);
-    return Poses{X, X * X_AB};
-  }, 1e-9);
+  sweep(
+      a, b,
+      [](std::mt19937& rng, int i) {
+        std::uniform_real_distribution<double> u(-1, 1);
+        const double angle = i % 4 == 0 ? 0.0 : std::pow(10.0, -3 - 10 * std::abs(u(rng)));
+        Isometry3 X_AB = Isometry3::Identity();
+        X_AB.linear() = (Eigen::AngleAxisd(M_PI / 2 * (i % 4), Vec3::UnitY()) *
+                         Eigen::AngleAxisd(angle, Vec3(u(rng), u(rng), u(rng)).normalized()))
+                            .toRotationMatrix();
+        // Edge along y of A next to an edge along y of B, diagonal gap.
+        const double gx = 1e-3 * std::abs(u(rng)), gz = 1e-3 * std::abs(u(rng));
+        X_AB.translation() = Vec3(0.15 + gx, 0.1 * u(rng), 0.1 + gz);
+        const Isometry3 X = random_pose(rng, 1);
+        return Poses{X, X * X_AB};
+      },
+      1e-9);
 }
 
 TEST(MeshDistance, DegenerateAndSliverTriangles) {
   std::mt19937 rng(5);
   const TriangleMesh soup_a = testing::make_degenerate_soup(rng, 24, 0.1);
   const TriangleMesh soup_b = testing::make_degenerate_soup(rng, 24, 0.1);
-  sweep(soup_a, soup_b, [](std::mt19937& r, int) {
-    return Poses{random_pose(r, 0.05), random_pose(r, 0.2)};
-  }, 1e-9, /*cross_check=*/true);
+  sweep(
+      soup_a, soup_b,
+      [](std::mt19937& r, int) {
+        return Poses{random_pose(r, 0.05), random_pose(r, 0.2)};
+      },
+      1e-9, /*cross_check=*/true);
 }
 
 TEST(MeshDistance, LargeScaleDifferences) {
@@ -239,14 +290,19 @@ TEST(MeshDistance, LargeScaleDifferences) {
   for (double far : {0.0, 1000.0}) {
     const Vec3 origin(far, -far, 0.5 * far);
     const double tol = 1e-9 * std::max(1.0, far);
-    sweep(table, part, [&](std::mt19937& rng, int i) {
-      std::uniform_real_distribution<double> u(-1, 1);
-      Isometry3 X_WB = Isometry3::Identity();
-      X_WB.linear() = random_rotation(rng);
-      const double h = i % 2 ? std::pow(10.0, -1 - 5 * std::abs(u(rng))) : 0.3 * std::abs(u(rng));
-      X_WB.translation() = origin + Vec3(1.2 * u(rng), 0.7 * u(rng), 0.025 + 0.004 + h * u(rng));
-      return Poses{Isometry3(Eigen::Translation3d(origin)), X_WB};
-    }, tol, false, far == 0 ? kPairsPerCategory : 1000);
+    sweep(
+        table, part,
+        [&](std::mt19937& rng, int i) {
+          std::uniform_real_distribution<double> u(-1, 1);
+          Isometry3 X_WB = Isometry3::Identity();
+          X_WB.linear() = random_rotation(rng);
+          const double h =
+              i % 2 ? std::pow(10.0, -1 - 5 * std::abs(u(rng))) : 0.3 * std::abs(u(rng));
+          X_WB.translation() =
+              origin + Vec3(1.2 * u(rng), 0.7 * u(rng), 0.025 + 0.004 + h * u(rng));
+          return Poses{Isometry3(Eigen::Translation3d(origin)), X_WB};
+        },
+        tol, false, far == 0 ? kPairsPerCategory : 1000);
   }
 }
 
