@@ -11,5 +11,24 @@ attache_library(attache_symbolic
           pddl_problem_parser.cpp
           module_loader.cpp
           module_runtime.cpp
+          # search half: grounding, states, heuristics, search engines
+          task.cpp
+          grounding_context.cpp
+          reachability.cpp
+          instantiator.cpp
+          metric_analysis.cpp
+          grounder.cpp
+          grounder_assembly.cpp
+          numeric_eval.cpp
+          operator_applier.cpp
+          successor_generator.cpp
+          state_registry.cpp
+          packed_state_accessor.cpp
+          ff_heuristic.cpp
+          search_engine.cpp
+          lazy_search.cpp
+          eager_search.cpp
+          module_cache.cpp
+          planner.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS ${CMAKE_DL_LIBS})

@@ -1,0 +1,125 @@
+#include "planner/symbolic/eager_search.h"
+
+#include <cassert>
+
+namespace attache::symbolic {
+
+EagerSearch::EagerSearch(const GroundTask& task, const SuccessorGenerator& generator,
+                         ModuleOracle* modules, const SearchLimits& limits,
+                         EagerSearchOptions options)
+    : SearchEngine(task, generator, modules, limits),
+      options_(std::move(options)),
+      greedy_(options_.weight < 0) {
+  assert(!options_.heuristics.empty());
+  for (std::size_t i = 0; i < options_.heuristics.size(); ++i) {
+    regular_list_.push_back(open_.add_list(false));
+    preferred_list_.push_back(options_.preferred_operators ? open_.add_list(true) : -1);
+  }
+  best_.assign(options_.heuristics.size(), kInfinity);
+  preferred_mark_.assign(task.num_operators(), 0);
+}
+
+bool EagerSearch::evaluate(StateId id, const StateView& state, std::vector<OperatorId>* preferred) {
+  const std::size_t n = options_.heuristics.size();
+  if (h_.size() < (std::size_t(id) + 1) * n) h_.resize((std::size_t(id) + 1) * n);
+  ++stats_.evaluated;
+  for (std::size_t i = 0; i < n; ++i) {
+    ++stats_.heuristic_calls;
+    const double h = options_.heuristics[i]->evaluate(state, preferred);
+    h_[std::size_t(id) * n + i] = h;
+    if (!(h < kInfinity)) return false;
+  }
+  return true;
+}
+
+void EagerSearch::push(StateId id, bool preferred) {
+  const std::size_t n = options_.heuristics.size();
+  bool progress = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = h_[std::size_t(id) * n + i];
+    if (h < best_[i]) {
+      best_[i] = h;
+      progress = true;
+    }
+    const BucketOpenList<Entry>::Key key =
+        greedy_ ? BucketOpenList<Entry>::Key{h, 0.0}
+                : BucketOpenList<Entry>::Key{g_[id] + options_.weight * h, h};
+    open_.push(regular_list_[i], key, {id, g_[id]});
+    if (preferred && preferred_list_[i] >= 0) open_.push(preferred_list_[i], key, {id, g_[id]});
+  }
+  if (progress) {
+    note_h(best_[0]);
+    if (options_.boost > 0) open_.boost(options_.boost);
+  }
+}
+
+SearchStatus EagerSearch::search() {
+  StateBuffer init = make_initial_state(task_, &layout_);
+  const StateId root = register_state(init.data()).first;
+  if (!evaluate(root, registry_.view(root), nullptr)) {
+    ++stats_.dead_ends;
+    return SearchStatus::Unsolvable;
+  }
+  stats_.initial_h = h_[0];
+  status_[root] = NodeStatus::Open;
+  push(root, false);
+
+  SearchStatus why;
+  while (!open_.empty()) {
+    if (limit_reached(&why)) return why;
+    const Entry e = open_.pop();
+    if (e.g > g_[e.id] || status_[e.id] == NodeStatus::Closed) continue;  // stale or done
+    status_[e.id] = NodeStatus::Closed;
+    const StateView s = registry_.view(e.id);
+    if (is_goal(s)) {
+      set_solution(e.id);
+      return SearchStatus::Solved;
+    }
+    ++stats_.expanded;
+    ++mark_epoch_;
+    if (options_.preferred_operators) {
+      // Preferred operators come from re-running the heuristic on the expanded state (as Fast
+      // Downward does); storing them for every open state would cost far more memory.
+      preferred_.clear();
+      for (Heuristic* h : options_.heuristics) {
+        ++stats_.heuristic_calls;
+        h->evaluate(s, &preferred_);
+      }
+      for (OperatorId o : preferred_) preferred_mark_[o] = mark_epoch_;
+    }
+    applicable_operators(s, ops_);
+    for (OperatorId o : ops_) {
+      AppliedStep step;
+      if (!applier_.apply(task_.operators[o], s, scratch_, &step)) {
+        ++stats_.rejected_by_conditions;
+        continue;
+      }
+      ++stats_.generated;
+      const auto [sid, is_new] = register_state(scratch_.data());
+      const double g = g_[e.id] + step.cost;
+      const bool pref = preferred_mark_[o] == mark_epoch_;
+      if (is_new) {
+        parent_[sid] = e.id;
+        creating_op_[sid] = o;
+        g_[sid] = g;
+        if (!evaluate(sid, registry_.view(sid), nullptr)) {
+          status_[sid] = NodeStatus::DeadEnd;
+          ++stats_.dead_ends;
+          continue;
+        }
+        status_[sid] = NodeStatus::Open;
+        push(sid, pref);
+      } else if (!greedy_ && status_[sid] != NodeStatus::DeadEnd && g < g_[sid]) {
+        if (status_[sid] == NodeStatus::Closed) ++stats_.reopened;
+        parent_[sid] = e.id;
+        creating_op_[sid] = o;
+        g_[sid] = g;
+        status_[sid] = NodeStatus::Open;
+        push(sid, pref);
+      }
+    }
+  }
+  return SearchStatus::Unsolvable;
+}
+
+}  // namespace attache::symbolic

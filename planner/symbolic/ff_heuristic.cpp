@@ -1,0 +1,367 @@
+#include "planner/symbolic/ff_heuristic.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "planner/symbolic/numeric_eval.h"
+
+namespace attache::symbolic {
+
+namespace {
+
+// Dial's bucket queue is used while h_add values stay below this; beyond it (huge integral costs)
+// the evaluation switches to the binary heap, like Fast Downward's adaptive queue.
+constexpr std::size_t kMaxBuckets = std::size_t{1} << 16;
+
+bool is_integral(double c) {
+  return std::isfinite(c) && c >= 0 && std::floor(c) == c;
+}
+
+}  // namespace
+
+double GoalCountHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {
+  int count = 0;
+  for (AtomId a : task_.goal_pos) count += !state.atom(a);
+  for (AtomId a : task_.goal_neg) count += state.atom(a);
+  if (!task_.goal_check.empty() && count == 0 &&
+      !numeric_conditions_hold(task_.goal_check, state, 0.0, nullptr)) {
+    count = 1;
+  }
+  return count;
+}
+
+FFHeuristic::FFHeuristic(const GroundTask& task, HeuristicCost cost_type, ModuleOracle* modules)
+    : task_(task), cost_type_(cost_type), modules_(modules) {
+  build();
+}
+
+int FFHeuristic::complement(AtomId a) {
+  if (complement_of_[a] < 0) {
+    complement_of_[a] = num_props_++;
+    complemented_atoms_.push_back(a);
+  }
+  return complement_of_[a];
+}
+
+void FFHeuristic::build() {
+  const int num_atoms = task_.num_atoms();
+  num_props_ = num_atoms;
+  complement_of_.assign(num_atoms, -1);
+  // Complements exist only for atoms that some condition or the goal needs to be false.
+  auto note_negative = [this](const std::vector<AtomId>& atoms) {
+    for (AtomId a : atoms) complement(a);
+  };
+  for (const GroundOperator& op : task_.operators) {
+    note_negative(op.pre_neg);
+    note_negative(op.start.check.neg);
+    note_negative(op.end.check.neg);
+    for (const Phase* ph : {&op.start, &op.end}) {
+      for (const EffectGroup& g : ph->conditional) {
+        note_negative(g.condition.neg);
+        for (const RuntimeCondition& alt : g.alternatives) note_negative(alt.neg);
+      }
+    }
+  }
+  note_negative(task_.goal_neg);
+
+  // Costs after the transform.
+  const int num_ops = task_.num_operators();
+  static_cost_.assign(num_ops, 0.0);
+  relaxed_check_.assign(num_ops, 0);
+  for (OperatorId o = 0; o < num_ops; ++o) {
+    const GroundOperator& op = task_.operators[o];
+    double c = op.cost.is_constant() ? op.cost.constant_value() : std::nan("");
+    if (std::isnan(c)) dynamic_ops_.push_back(o);
+    switch (cost_type_) {
+      case HeuristicCost::Normal:
+        break;
+      case HeuristicCost::One:
+        c = 1.0;
+        break;
+      case HeuristicCost::PlusOne:
+        c = c + 1.0;
+        break;
+    }
+    if (op.artificial && cost_type_ != HeuristicCost::Normal) c = 0.0;
+    static_cost_[o] = c;
+    if (!std::isnan(c) && !is_integral(c)) integral_costs_ = false;
+    if (modules_ != nullptr) {
+      for (const RuntimeCondition* rc : {&op.start.check, &op.end.check}) {
+        for (ModuleCallId m : rc->modules) {
+          if (modules_->supports_relaxed(m)) relaxed_check_[o] = 1;
+        }
+      }
+    }
+  }
+  if (cost_type_ != HeuristicCost::One && !dynamic_ops_.empty()) integral_costs_ = false;
+
+  std::vector<std::int32_t> pre;
+  std::vector<std::int32_t> effects;
+  auto add_unary = [&](OperatorId o, const std::vector<std::int32_t>& base_pre,
+                       const std::vector<std::int32_t>& extra, std::int32_t effect) {
+    Unary u;
+    u.op = o;
+    u.effect = effect;
+    u.pre_begin = static_cast<std::int32_t>(pre_.size());
+    for (std::int32_t p : base_pre) pre_.push_back(p);
+    for (std::int32_t p : extra) {
+      if (std::find(base_pre.begin(), base_pre.end(), p) == base_pre.end()) pre_.push_back(p);
+    }
+    u.pre_end = static_cast<std::int32_t>(pre_.size());
+    // An operator re-adding one of its own preconditions contributes nothing in the relaxation.
+    for (std::int32_t i = u.pre_begin; i < u.pre_end; ++i) {
+      if (pre_[i] == effect) {
+        pre_.resize(u.pre_begin);
+        return;
+      }
+    }
+    unary_.push_back(u);
+  };
+
+  std::vector<std::int32_t> extra;
+  for (OperatorId o = 0; o < num_ops; ++o) {
+    const GroundOperator& op = task_.operators[o];
+    pre.clear();
+    for (AtomId a : op.pre_pos) pre.push_back(a);
+    for (AtomId a : op.pre_neg) pre.push_back(complement_of_[a]);
+    for (AtomId a : op.start.check.pos) pre.push_back(a);
+    for (AtomId a : op.start.check.neg) pre.push_back(complement_of_[a]);
+    const auto& sadd = op.start.unconditional.add;
+    const auto& sdel = op.start.unconditional.del;
+    for (AtomId a : op.end.check.pos) {
+      if (std::find(sadd.begin(), sadd.end(), a) == sadd.end()) pre.push_back(a);
+    }
+    for (AtomId a : op.end.check.neg) {
+      if (std::find(sdel.begin(), sdel.end(), a) == sdel.end()) pre.push_back(complement_of_[a]);
+    }
+    std::sort(pre.begin(), pre.end());
+    pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+
+    effects.clear();
+    for (const Phase* ph : {&op.start, &op.end}) {
+      for (AtomId a : ph->unconditional.add) effects.push_back(a);
+      for (AtomId a : ph->unconditional.del) {
+        if (complement_of_[a] >= 0) effects.push_back(complement_of_[a]);
+      }
+    }
+    std::sort(effects.begin(), effects.end());
+    effects.erase(std::unique(effects.begin(), effects.end()), effects.end());
+    extra.clear();
+    for (std::int32_t e : effects) add_unary(o, pre, extra, e);
+    for (const Phase* ph : {&op.start, &op.end}) {
+      for (const EffectGroup& g : ph->conditional) {
+        // One relaxed operator per way the condition can hold.
+        const std::size_t ways = std::max<std::size_t>(1, g.alternatives.size());
+        for (std::size_t w = 0; w < ways; ++w) {
+          extra.clear();
+          for (AtomId a : g.condition.pos) extra.push_back(a);
+          for (AtomId a : g.condition.neg) extra.push_back(complement_of_[a]);
+          if (!g.alternatives.empty()) {
+            for (AtomId a : g.alternatives[w].pos) extra.push_back(a);
+            for (AtomId a : g.alternatives[w].neg) extra.push_back(complement_of_[a]);
+          }
+          for (AtomId a : g.add) add_unary(o, pre, extra, a);
+          for (AtomId a : g.del) {
+            if (complement_of_[a] >= 0) add_unary(o, pre, extra, complement_of_[a]);
+          }
+        }
+      }
+    }
+  }
+
+  // Triggers (CSR).
+  trigger_begin_.assign(num_props_ + 1, 0);
+  for (const Unary& u : unary_) {
+    for (std::int32_t i = u.pre_begin; i < u.pre_end; ++i) ++trigger_begin_[pre_[i] + 1];
+  }
+  for (int p = 0; p < num_props_; ++p) trigger_begin_[p + 1] += trigger_begin_[p];
+  triggers_.assign(trigger_begin_.back(), 0);
+  std::vector<std::int32_t> fill(trigger_begin_.begin(), trigger_begin_.end() - 1);
+  for (std::int32_t k = 0; k < static_cast<std::int32_t>(unary_.size()); ++k) {
+    const Unary& u = unary_[k];
+    if (u.pre_begin == u.pre_end) no_pre_unary_.push_back(k);
+    for (std::int32_t i = u.pre_begin; i < u.pre_end; ++i) triggers_[fill[pre_[i]]++] = k;
+  }
+
+  is_goal_.assign(num_props_, 0);
+  for (AtomId a : task_.goal_pos) goals_.push_back(a);
+  for (AtomId a : task_.goal_neg) goals_.push_back(complement_of_[a]);
+  std::sort(goals_.begin(), goals_.end());
+  goals_.erase(std::unique(goals_.begin(), goals_.end()), goals_.end());
+  for (std::int32_t g : goals_) is_goal_[g] = 1;
+
+  op_cost_.assign(num_ops, 0.0);
+  prop_cost_.assign(num_props_, kInfinity);
+  reached_by_.assign(num_props_, -1);
+  unary_cost_.assign(unary_.size(), 0.0);
+  unsatisfied_.assign(unary_.size(), 0);
+  marked_.assign(num_props_, 0);
+  in_plan_.assign(num_ops, 0);
+  relaxed_ok_.assign(num_ops, 0);
+}
+
+double FFHeuristic::operator_cost(OperatorId o, const StateView& state) {
+  const GroundOperator& op = task_.operators[o];
+  double duration = 0.0;
+  if (op.durative) duration = symbolic::evaluate(op.duration, state, 0.0, modules_);
+  if (!(duration < kInfinity)) return kInfinity;
+  double c = symbolic::evaluate(op.cost, state, duration, modules_);
+  if (std::isnan(c) || c < 0) c = 0.0;
+  if (cost_type_ == HeuristicCost::PlusOne) c += 1.0;
+  return c;
+}
+
+void FFHeuristic::push(std::int32_t prop, double cost, std::int32_t unary) {
+  if (!(cost < prop_cost_[prop])) return;
+  prop_cost_[prop] = cost;
+  reached_by_[prop] = unary;
+  if (use_buckets_) {
+    const std::size_t b = static_cast<std::size_t>(cost);
+    if (b < kMaxBuckets) {
+      if (b >= buckets_.size()) buckets_.resize(b + 1);
+      buckets_[b].push_back(prop);
+      ++queued_;
+      return;
+    }
+    // Switch this evaluation to the heap, keeping the queued entries.
+    use_buckets_ = false;
+    for (std::size_t i = bucket_pos_; i < buckets_.size(); ++i) {
+      for (std::int32_t p : buckets_[i]) heap_.emplace_back(static_cast<double>(i), p);
+      buckets_[i].clear();
+    }
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
+    queued_ = 0;
+  }
+  heap_.emplace_back(cost, prop);
+  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+}
+
+void FFHeuristic::explore(const StateView& state) {
+  ++epoch_;
+  std::fill(prop_cost_.begin(), prop_cost_.end(), kInfinity);
+  use_buckets_ = integral_costs_;
+  bucket_pos_ = 0;
+  queued_ = 0;
+  heap_.clear();
+  for (OperatorId o : dynamic_ops_) op_cost_[o] = operator_cost(o, state);
+  const std::int32_t num_unary = static_cast<std::int32_t>(unary_.size());
+  for (std::int32_t k = 0; k < num_unary; ++k) {
+    unsatisfied_[k] = unary_[k].pre_end - unary_[k].pre_begin;
+    const OperatorId o = unary_[k].op;
+    unary_cost_[k] = std::isnan(static_cost_[o]) ? op_cost_[o] : static_cost_[o];
+  }
+  // Atoms true in the state, then complements of false atoms.
+  const int atom_words = state.layout().atom_words;
+  for (int w = 0; w < atom_words; ++w) {
+    Word bits = state.data()[w];
+    while (bits != 0) {
+      const int b = __builtin_ctzll(bits);
+      bits &= bits - 1;
+      push(w * kBitsPerWord + b, 0.0, -1);
+    }
+  }
+  for (AtomId a : complemented_atoms_) {
+    if (!state.atom(a)) push(complement_of_[a], 0.0, -1);
+  }
+  auto fire = [&](std::int32_t k) {
+    const OperatorId o = unary_[k].op;
+    if (relaxed_check_[o]) {
+      // Ask relaxed-capable modules once per operator and evaluation.
+      if ((relaxed_ok_[o] >> 1) != epoch_) {
+        bool ok = true;
+        const GroundOperator& op = task_.operators[o];
+        for (const RuntimeCondition* rc : {&op.start.check, &op.end.check}) {
+          for (ModuleCallId m : rc->modules) {
+            if (ok && modules_->supports_relaxed(m) &&
+                !(modules_->evaluate(m, state, 1) < kInfinity))
+              ok = false;
+          }
+        }
+        relaxed_ok_[o] = (epoch_ << 1) | (ok ? 1u : 0u);
+      }
+      if (!(relaxed_ok_[o] & 1u)) return;
+    }
+    if (unary_cost_[k] < kInfinity) push(unary_[k].effect, unary_cost_[k], k);
+  };
+  for (std::int32_t k : no_pre_unary_) fire(k);
+
+  std::size_t goals_left = goals_.size();
+  while (goals_left > 0) {
+    std::int32_t prop;
+    double cost;
+    if (use_buckets_) {
+      if (queued_ == 0) break;
+      while (buckets_[bucket_pos_].empty()) ++bucket_pos_;
+      prop = buckets_[bucket_pos_].back();
+      buckets_[bucket_pos_].pop_back();
+      --queued_;
+      cost = static_cast<double>(bucket_pos_);
+    } else {
+      if (heap_.empty()) break;
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      cost = heap_.back().first;
+      prop = heap_.back().second;
+      heap_.pop_back();
+    }
+    if (cost > prop_cost_[prop]) continue;  // stale entry
+    if (is_goal_[prop] && marked_[prop] != epoch_) {
+      // marked_ doubles as "goal settled" during exploration; reset before extraction.
+      marked_[prop] = epoch_;
+      --goals_left;
+      if (goals_left == 0) break;
+    }
+    for (std::int32_t t = trigger_begin_[prop]; t < trigger_begin_[prop + 1]; ++t) {
+      const std::int32_t k = triggers_[t];
+      unary_cost_[k] += cost;
+      if (--unsatisfied_[k] == 0) fire(k);
+    }
+  }
+  // Leftover bucket entries must not leak into the next evaluation.
+  if (use_buckets_) {
+    for (std::size_t i = bucket_pos_; i < buckets_.size(); ++i) buckets_[i].clear();
+  }
+}
+
+double FFHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {
+  explore(state);
+  double hadd = 0.0;
+  for (std::int32_t g : goals_) {
+    if (!(prop_cost_[g] < kInfinity)) {
+      last_hadd_ = kInfinity;
+      return kInfinity;
+    }
+    hadd += prop_cost_[g];
+  }
+  last_hadd_ = hadd;
+  // Relaxed plan extraction; a fresh epoch separates "marked" from the goal bookkeeping above.
+  ++epoch_;
+  double h = 0.0;
+  stack_.assign(goals_.begin(), goals_.end());
+  while (!stack_.empty()) {
+    const std::int32_t p = stack_.back();
+    stack_.pop_back();
+    if (marked_[p] == epoch_) continue;
+    marked_[p] = epoch_;
+    const std::int32_t k = reached_by_[p];
+    if (k < 0) continue;
+    const Unary& u = unary_[k];
+    for (std::int32_t i = u.pre_begin; i < u.pre_end; ++i) {
+      if (marked_[pre_[i]] != epoch_) stack_.push_back(pre_[i]);
+    }
+    if (in_plan_[u.op] == epoch_) continue;
+    in_plan_[u.op] = epoch_;
+    const OperatorId o = u.op;
+    h += std::isnan(static_cost_[o]) ? op_cost_[o] : static_cost_[o];
+    if (preferred != nullptr) {
+      const GroundOperator& op = task_.operators[o];
+      bool applicable = true;
+      for (AtomId a : op.pre_pos) applicable = applicable && state.atom(a);
+      for (AtomId a : op.pre_neg) applicable = applicable && !state.atom(a);
+      if (applicable) preferred->push_back(o);
+    }
+  }
+  return h;
+}
+
+}  // namespace attache::symbolic

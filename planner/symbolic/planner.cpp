@@ -1,0 +1,272 @@
+#include "planner/symbolic/planner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "core/error.h"
+#include "planner/symbolic/eager_search.h"
+#include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/grounder.h"
+#include "planner/symbolic/lazy_search.h"
+#include "planner/symbolic/module_cache.h"
+#include "planner/symbolic/module_runtime.h"
+#include "planner/symbolic/packed_state_accessor.h"
+#include "planner/symbolic/successor_generator.h"
+
+namespace attache::symbolic {
+
+namespace {
+
+constexpr std::size_t kBytesPerKilobyte = 1024;
+constexpr double kPlainActionDuration = 1.0;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Runs one search configuration; fills status, plan operators and statistics.
+struct SearchRun {
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::vector<OperatorId> plan;
+  SearchStatistics stats;
+  std::string name;
+};
+
+SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
+                     const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
+                     bool preferred, bool with_goalcount) {
+  FFHeuristic ff(task, HeuristicCost::PlusOne, oracle);
+  GoalCountHeuristic gc(task);
+  std::vector<Heuristic*> hs{&ff};
+  if (with_goalcount) hs.push_back(&gc);
+  std::unique_ptr<SearchEngine> engine;
+  SearchRun run;
+  if (algorithm == SearchAlgorithm::LazyGreedy) {
+    LazySearchOptions o;
+    o.heuristics = hs;
+    o.preferred_operators = preferred;
+    engine = std::make_unique<LazySearch>(task, gen, oracle, limits, o);
+    run.name = "lazy-gbfs";
+  } else {
+    EagerSearchOptions o;
+    o.heuristics = hs;
+    o.preferred_operators = preferred;
+    if (algorithm == SearchAlgorithm::WeightedAStar) {
+      o.weight = weight;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "wastar:%g", weight);
+      run.name = buf;
+    } else {
+      run.name = "gbfs";
+    }
+    engine = std::make_unique<EagerSearch>(task, gen, oracle, limits, o);
+  }
+  if (with_goalcount) run.name += "(ff,goalcount)";
+  run.status = engine->run();
+  run.plan = engine->plan();
+  run.stats = engine->statistics();
+  return run;
+}
+
+void add(SearchStatistics& a, const SearchStatistics& b) {
+  a.expanded += b.expanded;
+  a.generated += b.generated;
+  a.evaluated += b.evaluated;
+  a.heuristic_calls += b.heuristic_calls;
+  a.dead_ends += b.dead_ends;
+  a.reopened += b.reopened;
+  a.registered_states += b.registered_states;
+  a.rejected_by_conditions += b.rejected_by_conditions;
+  a.search_seconds += b.search_seconds;
+}
+
+/// Replays the plan to get durations and costs in the states the steps are applied in.
+void timeline(const GroundTask& task, ModuleOracle* oracle, const std::vector<OperatorId>& ops,
+              PlanResult& r) {
+  StateLayout layout(task);
+  StateBuffer state = make_initial_state(task, &layout);
+  StateBuffer next(&layout);
+  OperatorApplier applier(task, layout, oracle);
+  double t = 0.0;
+  r.cost = 0.0;
+  for (OperatorId o : ops) {
+    const GroundOperator& op = task.operators[o];
+    AppliedStep step;
+    // The search applied exactly these operators from the initial state, so this cannot fail
+    // unless a module is not deterministic; the step is still reported then.
+    if (applier.apply(op, state.view(), next, &step)) state.assign(next.data());
+    if (op.artificial) continue;
+    PlannedStep s;
+    s.op = o;
+    s.schema = op.schema;
+    s.args = op.args;
+    s.name = op.name;
+    s.durative = op.durative;
+    s.start = t;
+    s.duration = op.durative ? step.duration : kPlainActionDuration;
+    t += s.duration;
+    r.cost += step.cost;
+    r.steps.push_back(std::move(s));
+  }
+  r.makespan = t;
+}
+
+}  // namespace
+
+void parse_search_algorithm(const std::string& text, PlannerOptions& o) {
+  if (text == "lazy-gbfs") {
+    o.algorithm = SearchAlgorithm::LazyGreedy;
+  } else if (text == "gbfs") {
+    o.algorithm = SearchAlgorithm::EagerGreedy;
+  } else if (text.rfind("wastar:", 0) == 0) {
+    const std::string w = text.substr(7);
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(w, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != w.size() || !(v > 0.0) || !(v < kInfinity)) {
+      throw UsageError("--search wastar:W needs a positive weight W, got '" + w + "'");
+    }
+    o.algorithm = SearchAlgorithm::WeightedAStar;
+    o.weight = v;
+  } else {
+    throw UsageError("--search: unknown algorithm '" + text +
+                     "' (expected lazy-gbfs, gbfs or wastar:W)");
+  }
+}
+
+std::size_t peak_memory_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      std::size_t kb = 0;
+      in >> kb;
+      return kb * kBytesPerKilobyte;
+    }
+  }
+  return 0;
+}
+
+PlanResult plan_ground(const Domain& domain, const Problem& problem, const GroundTask& task,
+                       const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult r;
+  r.cost_kind = task.cost_kind;
+  std::unique_ptr<ModuleRuntime> runtime;
+  std::unique_ptr<MemoizingModuleOracle> oracle;
+  if (!domain.modules.empty() || !problem.module_options.empty() ||
+      !problem.module_exit_options.empty()) {
+    runtime = std::make_unique<ModuleRuntime>(domain, problem, options.module_path);
+    runtime->init();
+    oracle = std::make_unique<MemoizingModuleOracle>(task, *runtime, options.memoize_modules);
+  }
+  const SuccessorGenerator generator(task);
+
+  SearchLimits limits = options.limits;
+  auto remaining = [&](double spent) {
+    return options.limits.time_limit_seconds > 0
+               ? std::max(options.limits.time_limit_seconds - spent, 1e-3)
+               : 0.0;
+  };
+  limits.time_limit_seconds = remaining(seconds_since(t0));
+  const bool restart =
+      options.algorithm == SearchAlgorithm::LazyGreedy && options.restart_after_expansions > 0;
+  if (restart && (limits.node_limit <= 0 || limits.node_limit > options.restart_after_expansions)) {
+    limits.node_limit = options.restart_after_expansions;
+  }
+  SearchRun run = run_search(task, generator, oracle.get(), limits, options.algorithm,
+                             options.weight, options.preferred_operators, false);
+  r.search = run.stats;
+  if (restart && run.status == SearchStatus::NodeLimit &&
+      (options.limits.node_limit <= 0 || run.stats.expanded < options.limits.node_limit)) {
+    // The first configuration stalled: try a differently guided one with the rest of the budget.
+    SearchLimits second = options.limits;
+    second.time_limit_seconds = remaining(seconds_since(t0));
+    if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
+    const SearchRun again =
+        run_search(task, generator, oracle.get(), second, SearchAlgorithm::EagerGreedy,
+                   options.weight, options.preferred_operators, true);
+    add(r.search, again.stats);
+    r.search.restarts = 1;
+    run.status = again.status;
+    run.plan = again.plan;
+    run.name += " then " + again.name;
+  }
+  r.status = run.status;
+  r.algorithm = run.name;
+  if (r.status == SearchStatus::Solved) timeline(task, oracle.get(), run.plan, r);
+
+  if (runtime != nullptr) {
+    std::vector<ExitPlanStep> exit_plan;
+    for (const PlannedStep& s : r.steps)
+      exit_plan.push_back({s.schema, s.args, s.start, s.duration});
+    StateLayout layout(task);
+    StateBuffer init = make_initial_state(task, &layout);
+    TaskFactIndex index(task);
+    PackedStateAccessor accessor(task, index);
+    accessor.set_state(init.view());
+    for (std::string& m : runtime->exit(exit_plan, accessor)) r.warnings.push_back(std::move(m));
+    for (std::string& w : oracle->take_warnings()) r.warnings.push_back(std::move(w));
+    for (std::size_t m = 0; m < domain.modules.size(); ++m) {
+      const ModuleCallCounters& c = oracle->counters(static_cast<int>(m));
+      ModuleReport rep;
+      rep.name = domain.modules[m].name;
+      rep.library = runtime->library_path(static_cast<int>(m));
+      rep.lookups = c.lookups;
+      rep.calls = c.calls;
+      rep.cache_hits = c.cache_hits;
+      rep.failures = c.failures;
+      rep.seconds = c.seconds;
+      r.modules.push_back(std::move(rep));
+    }
+    r.module_seconds = oracle->module_seconds();
+  }
+  r.search_seconds = std::max(0.0, r.search.search_seconds - r.module_seconds);
+  r.total_seconds = seconds_since(t0);
+  r.peak_memory_bytes = peak_memory_bytes();
+  return r;
+}
+
+PlanResult plan(const Domain& domain, const Problem& problem, const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Warning> warnings;
+  GroundingStats gstats;
+  const GroundTask task = ground(domain, problem, warnings, &gstats);
+  const double grounding = seconds_since(t0);
+  PlannerOptions rest = options;
+  if (options.limits.time_limit_seconds > 0) {
+    rest.limits.time_limit_seconds = std::max(options.limits.time_limit_seconds - grounding, 1e-3);
+  }
+  PlanResult r = plan_ground(domain, problem, task, rest);
+  r.grounding = gstats;
+  r.grounding_seconds = grounding;
+  r.total_seconds += grounding;
+  std::vector<std::string> all;
+  for (const Warning& w : warnings) all.push_back(w.str());
+  for (std::string& w : r.warnings) all.push_back(std::move(w));
+  r.warnings = std::move(all);
+  return r;
+}
+
+std::string format_ipc_plan(const PlanResult& result) {
+  std::string out;
+  char buf[64];
+  for (const PlannedStep& s : result.steps) {
+    std::snprintf(buf, sizeof buf, "%.3f: ", s.start);
+    out += buf;
+    out += s.name;
+    std::snprintf(buf, sizeof buf, " [%.3f]\n", s.duration);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace attache::symbolic

@@ -1,0 +1,107 @@
+#pragma once
+// The symbolic planner's entry point: grounds a parsed PDDL/M task, loads its modules, runs one of
+// the search engines and returns the plan (with sequential start times and durations) together
+// with every statistic the CLI, the GUI and the benchmarks report.
+//
+//   std::vector<Warning> w;
+//   Domain d = parse_domain_file("domain.pddl", w);
+//   Problem p = parse_problem_file("problem.pddl", d, w);
+//   PlannerOptions o;                       // lazy GBFS, FF + preferred operators
+//   o.limits.time_limit_seconds = 60;
+//   PlanResult r = plan(d, p, o);
+//   if (r.status == SearchStatus::Solved) std::cout << format_ipc_plan(r);
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "planner/symbolic/module_loader.h"
+#include "planner/symbolic/pddl_ast.h"
+#include "planner/symbolic/search_common.h"
+#include "planner/symbolic/task.h"
+
+namespace attache::symbolic {
+
+enum class SearchAlgorithm {
+  LazyGreedy,     ///< "lazy-gbfs": deferred evaluation, FF + preferred operators (default)
+  EagerGreedy,    ///< "gbfs": eager greedy best-first, FF + preferred operators
+  WeightedAStar,  ///< "wastar:W": eager weighted A* with f = g + W·h_FF, reopening
+};
+
+struct PlannerOptions {
+  SearchAlgorithm algorithm = SearchAlgorithm::LazyGreedy;
+  double weight = 5.0;  ///< WeightedAStar only
+  bool preferred_operators = true;
+  /// Lazy GBFS only: when the first search fails by exhausting its state space budget
+  /// (`restart_after_expansions`), run a second configuration (eager GBFS alternating FF and the
+  /// goal count) with what is left of the limits. 0 disables.
+  std::int64_t restart_after_expansions = 0;
+  SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
+  ModuleSearchPath module_path;
+  bool memoize_modules = true;
+};
+
+/// Parses a --search value: "lazy-gbfs", "gbfs", "wastar:W" (W > 0). Throws UsageError otherwise.
+void parse_search_algorithm(const std::string& text, PlannerOptions& options);
+
+/// One plan step. Plain actions get start = index and duration 1 (sequential, IPC style).
+struct PlannedStep {
+  OperatorId op = -1;
+  int schema = -1;        ///< Domain::actions index
+  std::vector<int> args;  ///< Problem::objects indices
+  std::string name;       ///< "(pick-up box1 table1 g0)"
+  double start = 0.0;
+  double duration = 0.0;
+  bool durative = false;
+};
+
+/// Module statistics of one run, per declared module.
+struct ModuleReport {
+  std::string name;     ///< as declared in (:modules ...)
+  std::string library;  ///< file that was opened
+  long lookups = 0;
+  long calls = 0;
+  long cache_hits = 0;
+  long failures = 0;
+  double seconds = 0.0;
+};
+
+struct PlanResult {
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::vector<PlannedStep> steps;  ///< empty unless solved
+  double cost = 0.0;               ///< plan cost under the task's metric (see CostKind)
+  double makespan = 0.0;           ///< sequential: end of the last step
+  CostKind cost_kind = CostKind::Unit;
+  std::string algorithm;  ///< configuration that found the answer
+
+  SearchStatistics search;
+  GroundingStats grounding;
+  std::vector<ModuleReport> modules;
+  double grounding_seconds = 0.0;
+  double search_seconds = 0.0;  ///< search time without the time spent inside modules
+  double module_seconds = 0.0;
+  double total_seconds = 0.0;         ///< grounding + module set-up + search
+  std::size_t peak_memory_bytes = 0;  ///< process high-water mark (VmHWM)
+  /// Grounding warnings, failing modules, exit-function messages.
+  std::vector<std::string> warnings;
+};
+
+/// Grounds and solves. Throws ParseError for tasks that cannot be grounded and ModuleLoadError
+/// when a module library/symbol is missing or an init function throws; every planning outcome
+/// (solved, unsolvable, limits, cancellation) is a value in PlanResult::status. Calls the
+/// problem's module init functions before and exit functions after the search. Deterministic.
+/// Not thread-safe with respect to modules that keep global state.
+PlanResult plan(const Domain& domain, const Problem& problem, const PlannerOptions& options);
+
+/// Same, on an already grounded task (tests, benchmarks). `domain`/`problem` are still needed
+/// for the modules.
+PlanResult plan_ground(const Domain& domain, const Problem& problem, const GroundTask& task,
+                       const PlannerOptions& options);
+
+/// The plan in IPC format, one step a line: "0.000: (pick-up box1 table1 g0) [1.000]".
+std::string format_ipc_plan(const PlanResult& result);
+
+/// Peak resident memory of this process so far, in bytes (0 if unknown).
+std::size_t peak_memory_bytes();
+
+}  // namespace attache::symbolic

@@ -1,0 +1,67 @@
+#pragma once
+// Search limits, cancellation, progress reporting and statistics shared by every search engine.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace attache::symbolic {
+
+/// Cooperative cancellation: another thread calls cancel(); the search polls cancelled() between
+/// expansions and stops with SearchStatus::Cancelled. Thread-safe.
+class CancellationToken {
+ public:
+  void cancel() { flag_.store(true, std::memory_order_relaxed); }
+  bool cancelled() const { return flag_.load(std::memory_order_relaxed); }
+  void reset() { flag_.store(false, std::memory_order_relaxed); }
+
+ private:
+  std::atomic<bool> flag_{false};
+};
+
+/// A snapshot handed to the progress callback.
+struct SearchProgress {
+  std::int64_t expanded = 0;
+  std::int64_t generated = 0;
+  std::int64_t evaluated = 0;
+  double best_h = 0.0;  ///< lowest heuristic value seen so far
+  double elapsed_seconds = 0.0;
+};
+
+struct SearchLimits {
+  double time_limit_seconds = 0.0;  ///< <= 0: none
+  std::int64_t node_limit = 0;      ///< max expansions; <= 0: none
+  /// Polled between expansions; may be null. Not owned.
+  const CancellationToken* cancel = nullptr;
+  /// Called from the searching thread about every `progress_interval_seconds` and whenever the
+  /// best heuristic value improves. Must not throw.
+  std::function<void(const SearchProgress&)> progress;
+  double progress_interval_seconds = 1.0;
+};
+
+enum class SearchStatus {
+  Solved,
+  Unsolvable,  ///< the reachable state space was exhausted without a goal state
+  TimedOut,
+  NodeLimit,
+  Cancelled,
+};
+
+const char* to_string(SearchStatus s);
+
+struct SearchStatistics {
+  std::int64_t expanded = 0;
+  std::int64_t generated = 0;  ///< successors produced (lazy: inserted into the open list)
+  std::int64_t evaluated = 0;  ///< states evaluated by the heuristic(s)
+  std::int64_t heuristic_calls = 0;
+  std::int64_t dead_ends = 0;
+  std::int64_t reopened = 0;
+  std::int64_t registered_states = 0;
+  std::int64_t rejected_by_conditions = 0;  ///< runtime (numeric/module) conditions that failed
+  std::int64_t restarts = 0;
+  double initial_h = 0.0;
+  double search_seconds = 0.0;
+};
+
+}  // namespace attache::symbolic
