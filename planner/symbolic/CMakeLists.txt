@@ -11,6 +11,11 @@ attache_library(attache_symbolic
           pddl_problem_parser.cpp
           module_loader.cpp
           module_runtime.cpp
+          # front-end half: plans and the independent validator
+          plan_reader.cpp
+          lifted_state.cpp
+          lifted_evaluator.cpp
+          plan_validator.cpp
           # search half: grounding, states, heuristics, search engines
           task.cpp
           grounding_context.cpp
