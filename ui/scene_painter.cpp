@@ -175,4 +175,26 @@ Aabb ScenePainter::bounds(const WorldState& state) {
   return b;
 }
 
+Aabb ScenePainter::focus_bounds(const WorldState& state) {
+  const Scene& s = *scene_;
+  const Aabb all = bounds(state);
+  if (all.empty()) return all;
+  const double bottom_z = all.min.z();
+  Aabb b;
+  for (const auto& o : s.statics) {
+    const Aabb box = o.mesh_O.aabb().transformed(o.X_WO);
+    const bool ground = box.extent().z() < kGroundSlabMaxThickness &&
+                        box.max.z() < bottom_z + kGroundSlabMaxThickness;
+    if (!ground) b.extend(box);
+  }
+  const KinematicsData& kin = kinematics(state.q);
+  for (std::size_t i = 0; i < s.movables.size(); ++i)
+    b.extend(s.movables[i].mesh_O.aabb().transformed(object_pose(s, state, kin, int(i))));
+  const auto& links = s.robot->links();
+  for (std::size_t i = 0; i < links.size(); ++i)
+    if (!links[i].collision_L.empty())
+      b.extend(links[i].collision_L.aabb().transformed(kin.X_WL[i]));
+  return b.empty() ? all : b;
+}
+
 }  // namespace attache::ui

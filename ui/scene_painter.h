@@ -51,6 +51,12 @@ class ScenePainter {
   Isometry3 tool_pose(const Eigen::VectorXd& q);
   /// World box of statics, movables in `state` and the robot at state.q.
   Aabb bounds(const WorldState& state);
+  /// bounds() without ground slabs (thin statics at the bottom of the scene): what a camera
+  /// should frame, so a large floor does not shrink the robot and tables to a corner.
+  Aabb focus_bounds(const WorldState& state);
+
+  /// Statics thinner than this whose top lies this close to the scene's bottom are ground.
+  static constexpr double kGroundSlabMaxThickness = 0.05;  // [m]
 
  private:
   void paint_robot(const KinematicsData& kin, bool ghost, const Rgba& tint,

@@ -124,7 +124,8 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
       throw UsageError("--eye and --target must be at least 5 cm apart");
     camera = ui::Camera::look_at(eye, target, args.fov_deg);
   } else {
-    camera = ui::camera_preset(args.camera.empty() ? "default" : args.camera, *scene, bounds, aspect);
+    camera = ui::camera_preset(args.camera.empty() ? "default" : args.camera, *scene,
+                               painter.focus_bounds(view.state), aspect);
   }
 
   ui::FrameContent frame;
