@@ -37,11 +37,11 @@ constexpr int kDefaultCylinderSegments = 24;
 constexpr int kDefaultSphereSegments = 24;
 constexpr int kDefaultSphereRings = 12;
 constexpr int kDefaultCapsuleRings = 6;
-constexpr int kMaxTessellation = 1024;     ///< per primitive axis; beyond that it is a typo
-constexpr int kMaxExtendsDepth = 16;       ///< `extends:` chains longer than this are a cycle
+constexpr int kMaxTessellation = 1024;  ///< per primitive axis; beyond that it is a typo
+constexpr int kMaxExtendsDepth = 16;    ///< `extends:` chains longer than this are a cycle
 constexpr int kDefaultGeneratedGrasps = 4;
 constexpr int kMaxGeneratedGrasps = 360;
-constexpr double kDefaultTopGraspDepth = 0.03;      ///< [m] tool point below the top face
+constexpr double kDefaultTopGraspDepth = 0.03;  ///< [m] tool point below the top face
 constexpr double kDefaultSideGraspHeightFraction = 0.5;
 constexpr double kDefaultCameraFovDeg = 45;
 /// A place farther than this from its support's bounding box is almost surely a wrong frame.
@@ -82,7 +82,9 @@ SourceLocation where(const Located& n) {
   throw ParseError(where(n), message);
 }
 
-std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+std::string in_quotes(const std::string& s) {
+  return "'" + s + "'";
+}
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
@@ -97,11 +99,16 @@ std::string lower(std::string s) {
 
 const char* kind_of(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    default: return "an undefined node";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "an undefined node";
   }
 }
 
@@ -110,15 +117,14 @@ class MapReader {
  public:
   MapReader(const Located& map, std::string what, std::vector<std::string> allowed)
       : map_(map), what_(std::move(what)) {
-    if (!map.node.IsMap())
-      fail(map, "expected a map for " + what_ + ", got " + kind_of(map.node));
+    if (!map.node.IsMap()) fail(map, "expected a map for " + what_ + ", got " + kind_of(map.node));
     for (auto it = map.node.begin(); it != map.node.end(); ++it) {
       const Located key = map.child(it->first);
       if (!it->first.IsScalar()) fail(key, "keys of " + what_ + " must be plain names");
       const std::string name = it->first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-        fail(key, "unknown key " + in_quotes(name) + " in " + what_ + " (expected one of: " +
-                      join(allowed, ", ") + ")");
+        fail(key, "unknown key " + in_quotes(name) + " in " + what_ +
+                      " (expected one of: " + join(allowed, ", ") + ")");
       if (!entries_.emplace(name, std::make_pair(key, map.child(it->second))).second)
         fail(key, "duplicate key " + in_quotes(name) + " in " + what_);
     }
@@ -242,8 +248,10 @@ class SceneReader {
         if (params_doc_.count(name) && params_doc_.at(name) == d)
           fail(key, "duplicate parameter " + in_quotes(name));
         if (!it->second.IsScalar())
-          fail(params.child(it->second), "parameter " + in_quotes(name) + " must be a number or "
-                                         "an expression, got " + kind_of(it->second));
+          fail(params.child(it->second), "parameter " + in_quotes(name) +
+                                             " must be a number or "
+                                             "an expression, got " +
+                                             kind_of(it->second));
         params_doc_[name] = d;
         expressions_.define(name, it->second.Scalar(), where(params.child(it->second)));
       }
@@ -253,13 +261,15 @@ class SceneReader {
     if (top.has("grasp_sets")) {
       const Located sets = top.get("grasp_sets");
       if (!sets.node.IsMap())
-        fail(sets, std::string("expected a map of set name: list of grasps for 'grasp_sets', got ") +
-                       kind_of(sets.node));
+        fail(sets,
+             std::string("expected a map of set name: list of grasps for 'grasp_sets', got ") +
+                 kind_of(sets.node));
       std::set<std::string> here;
       for (auto it = sets.node.begin(); it != sets.node.end(); ++it) {
         const std::string name = it->first.IsScalar() ? it->first.Scalar() : "";
         if (!is_identifier(name))
-          fail(sets.child(it->first), "grasp set name " + in_quotes(name) + " is not an identifier");
+          fail(sets.child(it->first),
+               "grasp set name " + in_quotes(name) + " is not an identifier");
         if (!here.insert(name).second)
           fail(sets.child(it->first), "duplicate grasp set " + in_quotes(name));
         grasp_sets_[name] = sets.child(it->second);  // a derived file's set replaces its base's
@@ -335,14 +345,12 @@ class SceneReader {
   // ----- scalars -----
 
   static std::string string_value(const Located& n, const std::string& what) {
-    if (!n.node.IsScalar())
-      fail(n, "expected a string for " + what + ", got " + kind_of(n.node));
+    if (!n.node.IsScalar()) fail(n, "expected a string for " + what + ", got " + kind_of(n.node));
     return n.node.Scalar();
   }
 
   double number(const Located& n, const std::string& what) {
-    if (!n.node.IsScalar())
-      fail(n, "expected a number for " + what + ", got " + kind_of(n.node));
+    if (!n.node.IsScalar()) fail(n, "expected a number for " + what + ", got " + kind_of(n.node));
     try {
       return expressions_.evaluate(n.node.Scalar(), where(n));
     } catch (const ExpressionError& e) {
@@ -378,8 +386,7 @@ class SceneReader {
                                    ? std::to_string(min_size)
                                    : std::to_string(min_size) + " to " + std::to_string(max_size);
     if (!n.node.IsSequence())
-      fail(n, "expected a list of " + expect + " numbers for " + what + ", got " +
-                  kind_of(n.node));
+      fail(n, "expected a list of " + expect + " numbers for " + what + ", got " + kind_of(n.node));
     if (n.node.size() < min_size || n.node.size() > max_size)
       fail(n, "expected " + expect + " numbers for " + what + ", got " +
                   std::to_string(n.node.size()));
@@ -443,7 +450,8 @@ class SceneReader {
       if (c[i] < 0 || c[i] > 1)
         fail(n.child(n.node[i]), what + " components must lie in [0, 1], got " + format(c[i]));
     return Eigen::Vector4f(static_cast<float>(c[0]), static_cast<float>(c[1]),
-                           static_cast<float>(c[2]), c.size() == 4 ? static_cast<float>(c[3]) : 1.f);
+                           static_cast<float>(c[2]),
+                           c.size() == 4 ? static_cast<float>(c[3]) : 1.f);
   }
 
   // ----- names -----
@@ -564,8 +572,8 @@ class SceneReader {
       const MapReader p(parts.child(parts.node[i]), part_what, {"geometry", "pose", "origin"});
       const TriangleMesh mesh =
           seated(geometry(p.require("geometry"), part_what), p, default_base, part_what);
-      const Isometry3 X = p.has("pose") ? pose(p.get("pose"), "the pose of " + part_what)
-                                        : Isometry3::Identity();
+      const Isometry3 X =
+          p.has("pose") ? pose(p.get("pose"), "the pose of " + part_what) : Isometry3::Identity();
       out.append(mesh, X);
     }
     return out;
@@ -577,8 +585,8 @@ class SceneReader {
     if (m.has("origin")) {
       const std::string o = string_value(m.get("origin"), "'origin'");
       if (o != "base" && o != "center")
-        fail(m.get("origin"), "'origin' of " + what + " must be 'base' or 'center', got " +
-                                  in_quotes(o));
+        fail(m.get("origin"),
+             "'origin' of " + what + " must be 'base' or 'center', got " + in_quotes(o));
       base = o == "base";
     }
     if (!base || g.base_offset == 0) return std::move(g.mesh);
@@ -622,7 +630,8 @@ class SceneReader {
       for (int i = 0; i < robot.dof(); ++i) scene.q_initial[i] = v[i];
     } else {
       // Zero may lie outside the limits of an asymmetric joint; start at the nearest valid value.
-      scene.q_initial = scene.q_initial.cwiseMax(robot.lower_limits()).cwiseMin(robot.upper_limits());
+      scene.q_initial =
+          scene.q_initial.cwiseMax(robot.lower_limits()).cwiseMin(robot.upper_limits());
     }
     for (int i = 0; i < robot.dof(); ++i) {
       const double qi = scene.q_initial[i];
@@ -630,9 +639,10 @@ class SceneReader {
           qi > robot.upper_limits()[i] + kJointLimitTolerance) {
         const Located* q = get("initial_configuration");
         fail(q ? q->child(q->node[i]) : *anchor,
-             "initial configuration of joint " + in_quotes(robot.joints()[robot.joint_of_q(i)].name) +
-                 " is " + format(qi) + ", outside its limits [" + format(robot.lower_limits()[i]) +
-                 ", " + format(robot.upper_limits()[i]) + "]");
+             "initial configuration of joint " +
+                 in_quotes(robot.joints()[robot.joint_of_q(i)].name) + " is " + format(qi) +
+                 ", outside its limits [" + format(robot.lower_limits()[i]) + ", " +
+                 format(robot.upper_limits()[i]) + "]");
       }
     }
   }
@@ -640,7 +650,8 @@ class SceneReader {
   void read_statics(Scene& scene) {
     for (std::size_t i = 0; i < statics_.size(); ++i) {
       const std::string what = "statics[" + std::to_string(i) + "]";
-      const MapReader m(statics_[i], what, {"name", "geometry", "parts", "origin", "pose", "color"});
+      const MapReader m(statics_[i], what,
+                        {"name", "geometry", "parts", "origin", "pose", "color"});
       SceneObject o;
       o.name = claim_name(m.require("name"), "a static object");
       const std::string w = "static object " + in_quotes(o.name);
@@ -654,8 +665,8 @@ class SceneReader {
   void read_places(Scene& scene) {
     for (std::size_t i = 0; i < places_.size(); ++i) {
       const std::string what = "places[" + std::to_string(i) + "]";
-      const MapReader m(places_[i], what, {"name", "support", "frame", "xyz", "rpy", "rpy_deg",
-                                           "quat"});
+      const MapReader m(places_[i], what,
+                        {"name", "support", "frame", "xyz", "rpy", "rpy_deg", "quat"});
       Place p;
       p.name = claim_name(m.require("name"), "a place");
       const std::string w = "place " + in_quotes(p.name);
@@ -667,8 +678,8 @@ class SceneReader {
       std::string frame = "support";
       if (m.has("frame")) frame = string_value(m.get("frame"), "the frame of " + w);
       if (frame != "support" && frame != "world")
-        fail(m.get("frame"), "'frame' of " + w + " must be 'support' or 'world', got " +
-                                 in_quotes(frame));
+        fail(m.get("frame"),
+             "'frame' of " + w + " must be 'support' or 'world', got " + in_quotes(frame));
       const Isometry3 X = pose_from(m);
       p.X_WP = frame == "world" ? X : support->X_WO * X;
       const Aabb box = support->mesh_O.aabb().transformed(support->X_WO);
@@ -687,8 +698,9 @@ class SceneReader {
     std::map<std::string, std::string> occupied;  // place → movable
     for (std::size_t i = 0; i < movables_.size(); ++i) {
       const std::string what = "movables[" + std::to_string(i) + "]";
-      const MapReader m(movables_[i], what, {"name", "geometry", "parts", "origin", "pose",
-                                             "place", "color", "grasps"});
+      const MapReader m(
+          movables_[i], what,
+          {"name", "geometry", "parts", "origin", "pose", "place", "color", "grasps"});
       MovableObject o;
       o.name = claim_name(m.require("name"), "a movable object");
       const std::string w = "movable object " + in_quotes(o.name);
@@ -709,8 +721,9 @@ class SceneReader {
       }
       if (m.has("color")) o.rgba = color(m.get("color"), "the color of " + w);
       if (!m.has("grasps"))
-        fail(m.node(), "missing key 'grasps' in " + w + " (an object that cannot be grasped "
-                                                        "belongs in 'statics')");
+        fail(m.node(), "missing key 'grasps' in " + w +
+                           " (an object that cannot be grasped "
+                           "belongs in 'statics')");
       read_grasps(m.get("grasps"), o, w, 0);
       if (o.grasps.empty()) fail(m.get("grasps"), w + " ends up with no grasps");
       scene.movables.push_back(std::move(o));
@@ -750,9 +763,9 @@ class SceneReader {
         const MapReader u(e, "a grasp set reference", {"use"});
         use_grasp_set(u.get("use"), o, w, depth);
       } else {
-        const MapReader g(e, "a grasp of " + w,
-                          {"name", "xyz", "rpy", "rpy_deg", "quat", "approach",
-                           "approach_distance"});
+        const MapReader g(
+            e, "a grasp of " + w,
+            {"name", "xyz", "rpy", "rpy_deg", "quat", "approach", "approach_distance"});
         Grasp grasp;
         const Located name = g.require("name");
         grasp.name = string_value(name, "the grasp name");
@@ -805,8 +818,8 @@ class SceneReader {
     const std::string prefix = g.has("name") ? string_value(g.get("name"), "'name'") : type;
     const int count = g.has("count") ? integer(g.get("count"), "'count'", 1, kMaxGeneratedGrasps)
                                      : kDefaultGeneratedGrasps;
-    const double offset = g.has("angle_offset") ? number(g.get("angle_offset"), "'angle_offset'")
-                                                : 0.0;
+    const double offset =
+        g.has("angle_offset") ? number(g.get("angle_offset"), "'angle_offset'") : 0.0;
     const Aabb box = o.mesh_O.aabb();
     const double height = box.max.z() - box.min.z();
     std::optional<double> max_width;
@@ -827,8 +840,8 @@ class SceneReader {
       z = number(g.get("height"), "'height'");
       if (z < box.min.z() || z > box.max.z())
         fail(g.get("height"), "side grasp height " + format(z) + " m lies outside " + w +
-                                  " (z from " + format(box.min.z()) + " to " +
-                                  format(box.max.z()) + ")");
+                                  " (z from " + format(box.min.z()) + " to " + format(box.max.z()) +
+                                  ")");
     } else {
       const double f = g.has("height_fraction")
                            ? number(g.get("height_fraction"), "'height_fraction'")
@@ -883,7 +896,8 @@ class SceneReader {
       if (!seen.insert(c.name).second) fail(name, "duplicate camera " + in_quotes(c.name));
       c.eye_W = vec3(m.require("eye"), "'eye'");
       c.target_W = vec3(m.require("target"), "'target'");
-      if ((c.eye_W - c.target_W).norm() < 1e-9) fail(m.get("target"), "camera eye and target coincide");
+      if ((c.eye_W - c.target_W).norm() < 1e-9)
+        fail(m.get("target"), "camera eye and target coincide");
       if (m.has("up")) c.up_W = vec3(m.get("up"), "'up'");
       if (c.up_W.cross(c.target_W - c.eye_W).norm() < 1e-9)
         fail(m.has("up") ? m.get("up") : m.node(), "camera 'up' is parallel to its view direction");
@@ -930,9 +944,9 @@ class SceneReader {
                goal[j] != '(' && goal[j] != ')')
           ++j;
         const std::string atom = goal.substr(i, j - i);
-        const bool variable_or_number =
-            atom[0] == '?' || atom[0] == ':' || std::isdigit(static_cast<unsigned char>(atom[0])) ||
-            atom[0] == '-' || atom[0] == '.';
+        const bool variable_or_number = atom[0] == '?' || atom[0] == ':' ||
+                                        std::isdigit(static_cast<unsigned char>(atom[0])) ||
+                                        atom[0] == '-' || atom[0] == '.';
         if (!head && !variable_or_number && !names_.count(lower(atom)))
           fail(at, "'default_goal' mentions " + in_quotes(atom) +
                        ", which is no object or place of the scene");
@@ -956,8 +970,8 @@ class SceneReader {
     Scene scene;
     const Document& main = *documents_.front();
     scene.source_path = main.file;
-    scene.name = name_.defined() ? string_value(name_, "'name'")
-                                 : fs::path(main.file).stem().string();
+    scene.name =
+        name_.defined() ? string_value(name_, "'name'") : fs::path(main.file).stem().string();
     read_robot(scene);
     read_statics(scene);
     read_places(scene);
@@ -968,7 +982,8 @@ class SceneReader {
   }
 
   std::vector<std::unique_ptr<Document>> documents_;  // the file asked for first, then its bases
-  Located name_;
+  Located name_{YAML::Node(YAML::NodeType::Undefined),
+                nullptr};  // undefined unless a file names it
   ExpressionTable expressions_;
   std::map<std::string, const Document*> params_doc_;
   std::map<std::string, std::pair<Located, Located>> robot_keys_, option_keys_;
@@ -980,7 +995,9 @@ class SceneReader {
 
 }  // namespace
 
-Scene load_scene(const std::string& path) { return SceneReader().load_file(path); }
+Scene load_scene(const std::string& path) {
+  return SceneReader().load_file(path);
+}
 
 Scene load_scene_from_string(const std::string& yaml, const std::string& source,
                              const std::string& base_dir) {
