@@ -16,7 +16,10 @@ namespace attache::motion {
 
 struct ConnectorOptions {
   int growth_batch = 200;    ///< nodes per growth step
-  bool eager_edges = true;   ///< certify new static edges right after growing (all cores)
+  /// Certify every new static edge right after growing (all cores). Off (default): edges are
+  /// certified lazily, only when a search puts them on a candidate path — in cluttered scenes
+  /// most roadmap edges are never used, and certifying all of them costs ~20x the sampling.
+  bool eager_edges = false;
   int max_new_nodes = 3000;  ///< per query
 };
 
