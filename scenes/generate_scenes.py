@@ -518,7 +518,10 @@ def dexterity_board_yaml():
                    "board hangs from the\n# rear frame's top bars over the robot-facing side of "
                    "the upper rear compartment, leaving\n# `rear_board_gap` above the rear cube "
                    "to reach the two rear cubes through.") +
-            "name: dexterity_board\nextends: dexterity.yaml\n\nstatics:\n"
+            "name: dexterity_board\nextends: dexterity.yaml\n\n"
+            "robot:\n  # The base scene's arm, folded back over the base, would pass through "
+            "the board:\n  # fold it forward instead.\n"
+            "  initial_configuration: [0, 30*deg, 0, -90*deg, 0, 60*deg, 0]\n\nstatics:\n"
             "  - name: rear_board\n    pose: {xyz: [rear_x, 0, 0], rpy: [0, 0, pi]}\n"
             "    color: [0.78, 0.70, 0.56, 1]\n    parts:\n"
             "      - geometry: {box: [panel_thickness, 2 * frame_half + frame_bar, "
