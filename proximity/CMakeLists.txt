@@ -6,5 +6,9 @@ attache_library(attache_proximity
           spatial_hash.cpp
           distance_mesh.cpp
           mesh_distance.cpp
+          distance_engine.cpp
+          scene_pair_engine.cpp
+          our_distance_engine.cpp
+          fcl_distance_engine.cpp
   PUBLIC_DEPS attache_core
-  PRIVATE_DEPS)
+  PRIVATE_DEPS fcl)

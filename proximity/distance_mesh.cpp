@@ -14,7 +14,8 @@ void bound_vertices(const TriangleMesh& mesh, const std::uint32_t* vertices, std
   for (std::size_t i = 0; i < count; ++i) box.extend(v[vertices[i]]);
   center = box.empty() ? Vec3::Zero() : box.center();
   double r2 = 0;
-  for (std::size_t i = 0; i < count; ++i) r2 = std::max(r2, (v[vertices[i]] - center).squaredNorm());
+  for (std::size_t i = 0; i < count; ++i)
+    r2 = std::max(r2, (v[vertices[i]] - center).squaredNorm());
   radius = std::sqrt(r2);
 }
 

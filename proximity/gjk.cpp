@@ -185,8 +185,7 @@ GjkResult gjk_distance(const VertexSet& a, const VertexSet& b, const Isometry3& 
   };
 
   Vec3 dir = options.initial_direction_A;
-  if (!(dir.squaredNorm() > 0))
-    dir = X_AB * b.vertices[b.indices[0]] - a.vertices[a.indices[0]];
+  if (!(dir.squaredNorm() > 0)) dir = X_AB * b.vertices[b.indices[0]] - a.vertices[a.indices[0]];
   if (!(dir.squaredNorm() > 0)) dir = Vec3::UnitX();
 
   Simplex s;

@@ -14,9 +14,9 @@ constexpr std::uint64_t kPrimeZ = 83492791u;
 
 // Primes just above powers of two: table sizes from 2^4 to 2^27.
 constexpr std::uint64_t kTablePrimes[] = {
-    17,      37,      67,       131,      257,      521,       1031,      2053,
-    4099,    8209,    16411,    32771,    65537,    131101,    262147,    524309,
-    1048583, 2097169, 4194319,  8388617,  16777259, 33554467,  67108879,  134217757};
+    17,      37,      67,      131,     257,      521,      1031,     2053,
+    4099,    8209,    16411,   32771,   65537,    131101,   262147,   524309,
+    1048583, 2097169, 4194319, 8388617, 16777259, 33554467, 67108879, 134217757};
 
 }  // namespace
 
@@ -69,7 +69,8 @@ void SpatialHash2D::build() {
   // Stable fill: each bucket keeps insertion order (the caller adds items best-first).
   std::vector<std::uint32_t>& pos = fill_;
   pos.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-  for (std::size_t k = 0; k < entry_id_.size(); ++k) sorted_id_[pos[entry_bucket_[k]]++] = entry_id_[k];
+  for (std::size_t k = 0; k < entry_id_.size(); ++k)
+    sorted_id_[pos[entry_bucket_[k]]++] = entry_id_[k];
 }
 
 }  // namespace attache::proximity

@@ -21,9 +21,13 @@ constexpr double kDegenerateArea2 = 1e-24;
 /// routine is used instead.
 constexpr double kSliverSin2 = 1e-4;
 
-double clamp01(double x) { return x < 0 ? 0 : (x > 1 ? 1 : x); }
+double clamp01(double x) {
+  return x < 0 ? 0 : (x > 1 ? 1 : x);
+}
 
-ClosestPair make_pair(const Vec3& p, const Vec3& q) { return {(q - p).squaredNorm(), p, q}; }
+ClosestPair make_pair(const Vec3& p, const Vec3& q) {
+  return {(q - p).squaredNorm(), p, q};
+}
 
 void keep_min(ClosestPair& best, const ClosestPair& c) {
   if (c.distance_squared < best.distance_squared) best = c;
@@ -208,8 +212,7 @@ TriangleDistance triangle_distance(const TriangleCorners& a, const TriangleCorne
   // edge pair about as often as a vertex–face pair, and edge pairs are cheaper.
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      const ClosestPair c =
-          segment_segment(a.v[i], a.v[(i + 1) % 3], b.v[j], b.v[(j + 1) % 3]);
+      const ClosestPair c = segment_segment(a.v[i], a.v[(i + 1) % 3], b.v[j], b.v[(j + 1) % 3]);
       if (c.distance_squared == 0) return finish(c);
       if (separates(a, b, c.p, c.q)) return finish(c);
       keep_min(best, c);
@@ -234,8 +237,7 @@ TriangleDistance triangle_distance(const TriangleCorners& a, const TriangleCorne
   return finish(best);
 }
 
-TriangleDistance triangle_distance_brute_force(const TriangleCorners& a,
-                                               const TriangleCorners& b) {
+TriangleDistance triangle_distance_brute_force(const TriangleCorners& a, const TriangleCorners& b) {
   TriangleDistance out;
   Vec3 hit;
   if (any_edge_pierces(a, b, hit)) {
@@ -246,15 +248,14 @@ TriangleDistance triangle_distance_brute_force(const TriangleCorners& a,
   ClosestPair best;
   best.distance_squared = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
-    keep_min(best, make_pair(a.v[k], closest_point_on_triangle_reference(a.v[k], b.v[0], b.v[1],
-                                                                         b.v[2])));
+    keep_min(best, make_pair(a.v[k],
+                             closest_point_on_triangle_reference(a.v[k], b.v[0], b.v[1], b.v[2])));
     keep_min(best, make_pair(closest_point_on_triangle_reference(b.v[k], a.v[0], a.v[1], a.v[2]),
                              b.v[k]));
   }
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      keep_min(best, segment_segment_reference(a.v[i], a.v[(i + 1) % 3], b.v[j],
-                                               b.v[(j + 1) % 3]));
+      keep_min(best, segment_segment_reference(a.v[i], a.v[(i + 1) % 3], b.v[j], b.v[(j + 1) % 3]));
   out.distance = std::sqrt(best.distance_squared);
   out.p = best.p;
   out.q = best.q;
