@@ -33,6 +33,8 @@ std::string resolve_data_path(const std::string& path, const std::string& base_d
   throw FileNotFoundError(path, "no such file (tried " + tried + ")");
 }
 
-std::string default_domain_path() { return resolve_data_path(kDomainFile); }
+std::string default_domain_path() {
+  return resolve_data_path(kDomainFile);
+}
 
 }  // namespace attache::manipulation

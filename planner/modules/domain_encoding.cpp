@@ -88,7 +88,9 @@ DomainEncoding::DomainEncoding(const Scene& scene) {
   }
 }
 
-int DomainEncoding::find_movable(const std::string& name) const { return find_name(movables_, name); }
+int DomainEncoding::find_movable(const std::string& name) const {
+  return find_name(movables_, name);
+}
 
 int DomainEncoding::find_place(const std::string& name) const {
   const std::string key = lower(name);
@@ -97,7 +99,9 @@ int DomainEncoding::find_place(const std::string& name) const {
   return -1;
 }
 
-int DomainEncoding::find_grasp(const std::string& name) const { return find_name(grasps_, name); }
+int DomainEncoding::find_grasp(const std::string& name) const {
+  return find_name(grasps_, name);
+}
 
 int DomainEncoding::grasp_of(int m, int grasp_id) const {
   const std::vector<int>& ids = grasp_ids_[m];
@@ -111,7 +115,9 @@ std::vector<std::string> DomainEncoding::arm_fluents() const {
   return names;
 }
 
-std::string pose_fluent(int k) { return "p" + std::to_string(k); }
+std::string pose_fluent(int k) {
+  return "p" + std::to_string(k);
+}
 
 std::array<double, kPoseFluents> encode_pose(const Isometry3& X) {
   std::array<double, kPoseFluents> v{};

@@ -30,8 +30,8 @@ constexpr int kPoseFluents = 12;
 struct EncodedPlace {
   std::string name;  ///< PDDL object name (lower case)
   Isometry3 X_WP = Isometry3::Identity();
-  int support = -1;     ///< index into Scene::statics, -1 when it stands on nothing static
-  int scene_place = -1; ///< index into Scene::places, -1 for an implicit start place
+  int support = -1;      ///< index into Scene::statics, -1 when it stands on nothing static
+  int scene_place = -1;  ///< index into Scene::places, -1 for an implicit start place
 };
 
 /// Immutable after construction; thread-safe to read. Indices match the Scene it was made from

@@ -1,0 +1,32 @@
+#pragma once
+// Attaché extension of the manipulation module library, beyond the TFD/M module API: how the
+// integrated planner (planner/integrated) gets the geometry of a plan out of the library it
+// loaded. Plain C symbols, looked up with dlsym in the very library instance the symbolic
+// planner opened, so the checkers' trajectory cache is the one the plan is replayed from.
+//
+//   attacheManipulationSetBaseDir(dir)  before init: folder relative scene paths are tried
+//                                       against first (the problem file's folder).
+//   attacheManipulationReport()         after exitManipulation: a JSON document (below), valid
+//                                       until the next call into the library.
+//
+// Report (see docs/integration.md, "plan.json"):
+//   { "error": "..."?                      — only if the replay failed
+//     "initial": {"q": [...], "poses": {"<object>": [12 values]}},
+//     "steps": [ {"action", "args", "cached", "status", "message", "trajectory": {"duration",
+//                 "t": [...], "q": [[...], ...]}, "q_after", "held_after", "held_grasp_after",
+//                 "poses_after": {...}, "motion": {...}} ],
+//     "stats": {"transit_calls", "transfer_calls", "transit_failures", "transfer_failures",
+//               "apply_calls", "cache_hits", "cache_misses", "relaxed_calls", "quick_rejects",
+//               "motion_seconds", "prepare_seconds", "roadmap_nodes", "roadmap_edges",
+//               "cached_results"},
+//     "scene": "<resolved scene path>", "safety_distance": s }
+
+extern "C" {
+typedef void (*attacheManipulationSetBaseDirType)(const char* dir);
+typedef const char* (*attacheManipulationReportType)();
+}
+
+namespace attache::manipulation {
+inline constexpr const char* kSetBaseDirSymbol = "attacheManipulationSetBaseDir";
+inline constexpr const char* kReportSymbol = "attacheManipulationReport";
+}  // namespace attache::manipulation

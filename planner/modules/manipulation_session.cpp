@@ -1,0 +1,202 @@
+#include "planner/modules/manipulation_session.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "core/scene_loader.h"
+#include "planner/modules/data_paths.h"
+#include "planner/motion/motion_planner.h"
+#include "planner/motion/proximity_clearance_world.h"
+
+namespace attache::manipulation {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+ManipulationSession::ManipulationSession(const ModuleOptions& options) : options_(options) {
+  const char* trace = std::getenv(kTraceVariable);
+  trace_ = trace != nullptr && *trace != '\0' && std::string(trace) != "0";
+  const std::string path = resolve_data_path(options.scene, options.base_dir);
+  scene_ = std::make_shared<Scene>(load_scene(path));
+  if (options.safety_distance) scene_->options.safety_distance = *options.safety_distance;
+  encoding_ = std::make_unique<DomainEncoding>(*scene_);
+  motion::PlannerOptions po;
+  po.roadmap.seed = options.seed;
+  po.roadmap.threads = options.threads;
+  if (options.initial_nodes > 0) po.initial_nodes = options.initial_nodes;
+  std::shared_ptr<const Scene> scene = scene_;
+  planner_ = std::make_unique<motion::MotionPlanner>(
+      scene, motion::make_proximity_clearance_world(scene), po);
+}
+
+ManipulationSession::~ManipulationSession() = default;
+
+int ManipulationSession::roadmap_nodes() const {
+  return planner_->roadmap().num_nodes();
+}
+int ManipulationSession::roadmap_edges() const {
+  return planner_->roadmap().num_edges();
+}
+
+GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot& state, int target,
+                                          int place, int grasp, const std::string& key) {
+  GeometricResult r;
+  const int m = target;
+  const int k = encoding_->grasp_of(m, grasp);
+  if (k < 0) {
+    r.status = motion::PlanStatus::NoIkSolution;
+    r.message = "object '" + encoding_->movables()[m] + "' has no grasp '" +
+                encoding_->grasps()[grasp] + "'";
+    return r;
+  }
+  const std::string& grasp_name = scene_->movables[m].grasps[k].name;
+  if (!prepared_) {
+    const auto t0 = Clock::now();
+    planner_->prepare();
+    stats_.prepare_seconds += seconds_since(t0);
+    if (trace_)
+      std::fprintf(stderr, "[manipulation] roadmap: %d nodes, %d edges in %.3f s\n",
+                   planner_->roadmap().num_nodes(), planner_->roadmap().num_edges(),
+                   stats_.prepare_seconds);
+    prepared_ = true;
+  }
+  motion::QueryOptions q;
+  q.seed = call_seed(options_.seed, key);
+  q.time_budget =
+      options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget;
+  motion::WorldState world = state.world_state();
+  motion::MotionResult mr;
+  const auto t0 = Clock::now();
+  if (kind == CallKind::Transit) {
+    world.held = -1;
+    world.held_grasp.clear();
+    mr = planner_->plan_transit(world, scene_->movables[m].name, grasp_name, q);
+  } else {
+    const int scene_place = encoding_->places()[place].scene_place;
+    if (scene_place < 0) {
+      // Implicit start places exist only to pick objects up from where the scene put them.
+      ++stats_.quick_rejects;
+      r.status = motion::PlanStatus::GoalInCollision;
+      r.message = "'" + encoding_->places()[place].name + "' is a start pose, not a place";
+      return r;
+    }
+    world.held = m;
+    world.held_grasp = grasp_name;
+    mr = planner_->plan_transfer(world, scene_->places[scene_place].name, q);
+  }
+  const double took = seconds_since(t0);
+  stats_.motion_seconds += took;
+  if (trace_) {
+    std::fprintf(stderr, "[manipulation] %s %s %s %s: %s (%.3f s, roadmap %d nodes, +%d) %s\n",
+                 kind == CallKind::Transit ? "transit" : "transfer",
+                 encoding_->movables()[m].c_str(), encoding_->places()[place].name.c_str(),
+                 grasp_name.c_str(), motion::to_string(mr.status), took, mr.stats.roadmap_nodes,
+                 mr.stats.nodes_added, mr.message.c_str());
+  }
+  r.ok = mr.ok();
+  r.status = mr.status;
+  r.message = mr.message;
+  r.stats = mr.stats;
+  if (r.ok) {
+    r.trajectory = std::move(mr.trajectory);
+    r.q_after.assign(mr.q_final.data(), mr.q_final.data() + mr.q_final.size());
+    r.pose_after = encode_pose(mr.X_WO_final);
+  }
+  return r;
+}
+
+const GeometricResult& ManipulationSession::check(CallKind kind, const GeometricSnapshot& state,
+                                                  int target, int place, int grasp) {
+  const std::string key = state.key(static_cast<char>(kind), target, place, grasp);
+  (kind == CallKind::Transit ? stats_.transit_calls : stats_.transfer_calls)++;
+  auto it = cache_.find(key);
+  if (it == cache_.end()) {
+    it = cache_.emplace(key, plan(kind, state, target, place, grasp, key)).first;
+  }
+  if (!it->second.ok)
+    (kind == CallKind::Transit ? stats_.transit_failures : stats_.transfer_failures)++;
+  return it->second;
+}
+
+const GeometricResult& ManipulationSession::apply(CallKind kind, const GeometricSnapshot& state,
+                                                  int target, int place, int grasp) {
+  const std::string key = state.key(static_cast<char>(kind), target, place, grasp);
+  ++stats_.apply_calls;
+  auto it = cache_.find(key);
+  if (it != cache_.end()) {
+    ++stats_.cache_hits;
+    return it->second;
+  }
+  ++stats_.cache_misses;
+  return cache_.emplace(key, plan(kind, state, target, place, grasp, key)).first->second;
+}
+
+GeometricSnapshot ManipulationSession::successor(const GeometricSnapshot& state, CallKind kind,
+                                                 int target, int grasp,
+                                                 const GeometricResult& result) const {
+  GeometricSnapshot next = state;
+  next.q = result.q_after;
+  next.poses[target] = result.pose_after;
+  if (kind == CallKind::Transit) {
+    next.held = target;
+    const int k = encoding_->grasp_of(target, grasp);
+    next.held_grasp = k >= 0 ? scene_->movables[target].grasps[k].name : "";
+  } else {
+    next.held = -1;
+    next.held_grasp.clear();
+  }
+  return next;
+}
+
+std::vector<ReplayStep> ManipulationSession::replay(
+    const GeometricSnapshot& initial,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& plan) {
+  std::vector<ReplayStep> steps;
+  GeometricSnapshot state = initial;
+  for (const auto& [action, args] : plan) {
+    ReplayStep s;
+    s.action = action;
+    s.args = args;
+    CallKind kind;
+    if (action == "pick-up") {
+      kind = CallKind::Transit;
+    } else if (action == "put-down") {
+      kind = CallKind::Transfer;
+    } else {
+      throw std::invalid_argument("plan step '" + action +
+                                  "' is not an action of the manipulation domain");
+    }
+    if (args.size() != 3)
+      throw std::invalid_argument("plan step '" + action + "' needs 3 arguments");
+    s.target = encoding_->find_movable(args[0]);
+    s.place = encoding_->find_place(args[1]);
+    s.grasp = encoding_->find_grasp(args[2]);
+    if (s.target < 0 || s.place < 0 || s.grasp < 0)
+      throw std::invalid_argument("plan step (" + action + " " + args[0] + " " + args[1] + " " +
+                                  args[2] + ") names an object the scene does not have");
+    s.before = state;
+    const std::string key = state.key(static_cast<char>(kind), s.target, s.place, s.grasp);
+    s.cached = cache_.count(key) > 0;
+    s.result = apply(kind, state, s.target, s.place, s.grasp);
+    if (!s.result.ok) {
+      s.after = state;
+      steps.push_back(std::move(s));
+      break;  // the rest of the plan has no geometric meaning
+    }
+    state = successor(state, kind, s.target, s.grasp, s.result);
+    s.after = state;
+    steps.push_back(std::move(s));
+  }
+  return steps;
+}
+
+}  // namespace attache::manipulation

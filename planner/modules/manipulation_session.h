@@ -1,0 +1,117 @@
+#pragma once
+// The geometric side of the manipulation modules (paper §III): one scene, one motion planner with
+// a roadmap reused across calls, and the cache that hands a checker's trajectory to the matching
+// applicator. Knows nothing of the symbolic planner: the module entry points
+// (manipulation_module.cpp) translate callbacks into GeometricSnapshots and call this.
+//
+// Determinism: every call's seed is derived from the problem seed and the call itself (kind,
+// arguments, state values), and the roadmap grows the same way for the same call sequence, so a
+// run with the same seed and the same search order repeats exactly.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/scene.h"
+#include "planner/modules/domain_encoding.h"
+#include "planner/modules/geometric_snapshot.h"
+#include "planner/modules/module_options.h"
+#include "planner/motion/motion_types.h"
+
+namespace attache::motion {
+class MotionPlanner;
+}
+
+namespace attache::manipulation {
+
+/// Set (non-empty, not "0") to print every geometric call to stderr.
+inline constexpr const char* kTraceVariable = "ATTACHE_TRACE_MODULES";
+
+enum class CallKind : char { Transit = 't', Transfer = 'f' };
+
+/// A checker's outcome, kept for the applicator and the final plan.
+struct GeometricResult {
+  bool ok = false;
+  motion::PlanStatus status = motion::PlanStatus::NoPath;
+  std::string message;
+  motion::Trajectory trajectory;
+  std::vector<double> q_after;                  ///< arm fluents after the action
+  std::array<double, kPoseFluents> pose_after;  ///< target's pose fluents after the action
+  motion::MotionStats stats;
+};
+
+struct SessionStats {
+  long transit_calls = 0, transfer_calls = 0;  ///< checker calls (exact)
+  long transit_failures = 0, transfer_failures = 0;
+  long apply_calls = 0;
+  long cache_hits = 0;     ///< applicator / replay calls served from the checker's cache
+  long cache_misses = 0;   ///< ... that had to plan again
+  long relaxed_calls = 0;  ///< heuristic (relaxed) checker calls
+  long quick_rejects = 0;  ///< transfers refused without motion planning (place not in scene)
+  double motion_seconds = 0;
+  double prepare_seconds = 0;  ///< initial roadmap
+};
+
+/// One step of the plan as the exit replay reconstructs it.
+struct ReplayStep {
+  std::string action;             ///< "pick-up" / "put-down"
+  std::vector<std::string> args;  ///< PDDL objects
+  int target = -1, place = -1, grasp = -1;
+  bool cached = false;
+  GeometricResult result;
+  GeometricSnapshot before, after;
+};
+
+class ManipulationSession {
+ public:
+  /// Loads the scene (relative paths against options.base_dir, the working directory,
+  /// $ATTACHE_DATA_DIR, the source tree), applies the safety distance and builds the planner.
+  /// Throws attache::Error for a missing or bad scene.
+  explicit ManipulationSession(const ModuleOptions& options);
+  ~ManipulationSession();
+
+  const Scene& scene() const { return *scene_; }
+  const DomainEncoding& encoding() const { return *encoding_; }
+  const ModuleOptions& options() const { return options_; }
+
+  /// Condition checker: plans (or finds in the cache) the motion. `grasp` indexes grasps().
+  const GeometricResult& check(CallKind kind, const GeometricSnapshot& state, int target, int place,
+                               int grasp);
+  /// Effect applicator: the checker's result for the same call (planned again on a miss).
+  const GeometricResult& apply(CallKind kind, const GeometricSnapshot& state, int target, int place,
+                               int grasp);
+
+  /// Replays a plan from `initial`: every step's result from the cache (or planned again).
+  /// Steps are (action name, PDDL argument names). Unknown actions/objects throw
+  /// std::invalid_argument.
+  std::vector<ReplayStep> replay(
+      const GeometricSnapshot& initial,
+      const std::vector<std::pair<std::string, std::vector<std::string>>>& plan);
+
+  const SessionStats& stats() const { return stats_; }
+  int roadmap_nodes() const;
+  int roadmap_edges() const;
+  std::size_t cached_results() const { return cache_.size(); }
+
+  /// The snapshot after a successful result of `kind` on `target` with `grasp`.
+  GeometricSnapshot successor(const GeometricSnapshot& state, CallKind kind, int target, int grasp,
+                              const GeometricResult& result) const;
+
+ private:
+  GeometricResult plan(CallKind kind, const GeometricSnapshot& state, int target, int place,
+                       int grasp, const std::string& key);
+
+  ModuleOptions options_;
+  std::shared_ptr<Scene> scene_;
+  std::unique_ptr<DomainEncoding> encoding_;
+  std::unique_ptr<motion::MotionPlanner> planner_;
+  std::unordered_map<std::string, GeometricResult> cache_;
+  SessionStats stats_;
+  bool prepared_ = false;
+  bool trace_ = false;
+};
+
+}  // namespace attache::manipulation

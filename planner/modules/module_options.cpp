@@ -1,0 +1,64 @@
+#include "planner/modules/module_options.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace attache::manipulation {
+namespace {
+
+double parse_double(const std::string& key, const std::string& value) {
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || end == nullptr || *end != '\0' || !(v >= 0) || v == HUGE_VAL)
+    throw std::invalid_argument("module option " + key + "=" + value +
+                                ": expected a non-negative number");
+  return v;
+}
+
+std::uint64_t parse_unsigned(const std::string& key, const std::string& value) {
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
+  if (value.empty() || value[0] == '-' || end == nullptr || *end != '\0')
+    throw std::invalid_argument("module option " + key + "=" + value +
+                                ": expected a non-negative integer");
+  return v;
+}
+
+}  // namespace
+
+ModuleOptions parse_module_options(const std::vector<std::string>& args) {
+  ModuleOptions o;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("module option '" + a + "': expected key=value");
+    const std::string key = a.substr(0, eq);
+    const std::string value = a.substr(eq + 1);
+    if (key == "scene") {
+      if (value.empty()) throw std::invalid_argument("module option scene=: empty path");
+      o.scene = value;
+    } else if (key == "seed") {
+      o.seed = parse_unsigned(key, value);
+    } else if (key == "safety") {
+      o.safety_distance = parse_double(key, value);
+    } else if (key == "budget") {
+      o.call_budget_seconds = parse_double(key, value);
+    } else if (key == "threads") {
+      o.threads = static_cast<unsigned>(parse_unsigned(key, value));
+    } else if (key == "nodes") {
+      o.initial_nodes = static_cast<int>(parse_unsigned(key, value));
+    } else if (key == "dir") {
+      o.base_dir = value;
+    } else {
+      throw std::invalid_argument("module option '" + key +
+                                  "' is unknown (known: scene, seed, safety, budget, threads, "
+                                  "nodes, dir)");
+    }
+  }
+  if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");
+  return o;
+}
+
+}  // namespace attache::manipulation

@@ -1,0 +1,31 @@
+#pragma once
+// The manipulation module library's init options, as a problem's (:moduleoptions) writes them:
+//   (initManipulation@libattache_manipulation.so scene=scenes/tables.yaml seed=7 safety=0.01
+//                                                budget=2 threads=1 nodes=600)
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace attache::manipulation {
+
+struct ModuleOptions {
+  std::string scene;                      ///< scene file as written (required)
+  std::uint64_t seed = 1;                 ///< roadmap and per-call seeds derive from it
+  std::optional<double> safety_distance;  ///< [m]; unset: the scene's own
+  double call_budget_seconds = 0;         ///< per geometric call; <= 0: kDefaultCallBudget
+  unsigned threads = 0;                   ///< roadmap construction threads; 0 = all cores
+  int initial_nodes = 0;  ///< roadmap size before the first query; <= 0: planner default
+  std::string base_dir;   ///< folder relative scene paths are tried against first
+};
+
+/// Wall-clock budget of one geometric call when the problem sets none [s].
+inline constexpr double kDefaultCallBudget = 3.0;
+
+/// Parses `key=value` arguments (argv[0] is the function@library and is skipped). Unknown keys,
+/// malformed numbers and a missing scene throw std::invalid_argument naming the argument; the
+/// planner reports that as a module error of the problem's (:moduleoptions).
+ModuleOptions parse_module_options(const std::vector<std::string>& args);
+
+}  // namespace attache::manipulation

@@ -1,0 +1,10 @@
+# Integrated planning: the manipulation module library through its entry points, problem sets,
+# the integrated planner end-to-end on a few fast instances.
+attache_test(test_manipulation_module SOURCES test_manipulation_module.cpp
+             DEPS attache_manipulation_domain attache_core nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+             LABELS integrated TIMEOUT 300)
+target_include_directories(test_manipulation_module PRIVATE
+                           "${ATTACHE_SOURCE_ROOT}/planner/symbolic/module_api")
+target_compile_definitions(test_manipulation_module PRIVATE
+  ATTACHE_MANIPULATION_MODULE_DIR="${ATTACHE_MANIPULATION_MODULE_DIR}")
+add_dependencies(test_manipulation_module attache_manipulation)

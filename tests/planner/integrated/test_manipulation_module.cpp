@@ -1,0 +1,177 @@
+// The manipulation module library driven directly through its TFD/M entry points, as the planner
+// would: init from module options, checkers and applicators on a hand-made state, cache hand-over
+// from checker to applicator, and the exit replay report.
+
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/scene_loader.h"
+#include "planner/modules/domain_encoding.h"
+#include "planner/modules/manipulation_report.h"
+#include "tests/planner/integrated/fake_state.h"
+
+namespace attache {
+namespace {
+
+using testing::current_state;
+using testing::FakeState;
+
+struct Library {
+  void* handle = nullptr;
+  modules::moduleInitType init = nullptr;
+  modules::moduleExitType exit = nullptr;
+  modules::conditionCheckerType check_transit = nullptr, check_transfer = nullptr;
+  modules::applyEffectType apply_transit = nullptr, apply_transfer = nullptr;
+  attacheManipulationReportType report = nullptr;
+
+  Library() {
+    const std::string path =
+        std::string(ATTACHE_MANIPULATION_MODULE_DIR) + "/libattache_manipulation.so";
+    handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) return;
+    init = reinterpret_cast<modules::moduleInitType>(dlsym(handle, "initManipulation"));
+    exit = reinterpret_cast<modules::moduleExitType>(dlsym(handle, "exitManipulation"));
+    check_transit = reinterpret_cast<modules::conditionCheckerType>(dlsym(handle, "checkTransit"));
+    check_transfer =
+        reinterpret_cast<modules::conditionCheckerType>(dlsym(handle, "checkTransfer"));
+    apply_transit = reinterpret_cast<modules::applyEffectType>(dlsym(handle, "applyTransit"));
+    apply_transfer = reinterpret_cast<modules::applyEffectType>(dlsym(handle, "applyTransfer"));
+    report =
+        reinterpret_cast<attacheManipulationReportType>(dlsym(handle, manipulation::kReportSymbol));
+  }
+  ~Library() {
+    if (handle) dlclose(handle);
+  }
+};
+
+/// The tables scene's initial state, as the problem generator encodes it.
+FakeState initial_state(const Scene& scene, const manipulation::DomainEncoding& enc) {
+  FakeState s;
+  s.atoms["(handempty)"] = true;
+  for (std::size_t m = 0; m < enc.movables().size(); ++m) {
+    s.atoms["(on " + enc.movables()[m] + " " +
+            enc.places()[enc.initial_place(static_cast<int>(m))].name + ")"] = true;
+    const auto pose = manipulation::encode_pose(scene.movables[m].X_WO);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      s.fluents["(p" + std::to_string(k) + " " + enc.movables()[m] + ")"] = pose[k];
+  }
+  for (int j = 0; j < enc.dof(); ++j)
+    s.fluents["(q" + std::to_string(j) + ")"] = scene.q_initial[j];
+  return s;
+}
+
+modules::ParameterList call(const std::string& o, const std::string& p, const std::string& g) {
+  return {modules::Parameter("?target", "movable", o), modules::Parameter("?place", "place", p),
+          modules::Parameter("?grasp", "grasp", g)};
+}
+
+void write_back(FakeState& s, const std::string& object, const std::vector<double>& w) {
+  for (int j = 0; j < 7; ++j) s.fluents["(q" + std::to_string(j) + ")"] = w[j];
+  for (int k = 0; k < 12; ++k) s.fluents["(p" + std::to_string(k) + " " + object + ")"] = w[7 + k];
+}
+
+class ManipulationModule : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_NE(lib.handle, nullptr) << dlerror();
+    ASSERT_TRUE(lib.init && lib.exit && lib.check_transit && lib.check_transfer &&
+                lib.apply_transit && lib.apply_transfer && lib.report);
+  }
+  void init(const std::vector<std::string>& args) {
+    std::vector<std::string> a = {"initManipulation@libattache_manipulation.so"};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    lib.init(static_cast<int>(argv.size()), argv.data());
+  }
+  Library lib;
+};
+
+TEST_F(ManipulationModule, RejectsBadOptions) {
+  EXPECT_THROW(init({"seed=1"}), std::invalid_argument);  // no scene
+  EXPECT_THROW(init({"scene=scenes/tables.yaml", "speed=3"}), std::invalid_argument);
+  EXPECT_THROW(init({"scene=scenes/tables.yaml", "seed=x"}), std::invalid_argument);
+  EXPECT_THROW(init({"scene=scenes/no_such_scene.yaml"}), std::exception);
+}
+
+TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
+  init({"scene=scenes/tables.yaml", "seed=3", "budget=20", "nodes=200"});
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+
+  // Wrong place: the predicate (on red_box table2_p1) is false, so the checker refuses at once.
+  const int red = enc.find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string first_grasp = enc.grasps()[enc.grasp_ids(red).front()];
+  EXPECT_EQ(lib.check_transit(call("red_box", "table2_p1", first_grasp), fake_predicates,
+                              fake_fluents, 0),
+            modules::INFINITE_COST);
+
+  // Some grasp of red_box must be reachable from the start.
+  std::string grasp;
+  for (int g : enc.grasp_ids(red)) {
+    if (lib.check_transit(call("red_box", "table1_p1", enc.grasps()[g]), fake_predicates,
+                          fake_fluents, 0) == 0.0) {
+      grasp = enc.grasps()[g];
+      break;
+    }
+  }
+  ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
+  const auto pick = call("red_box", "table1_p1", grasp);
+  std::vector<double> written(19, 0.0);
+  ASSERT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, written), 1);
+  // The object does not move when grasped; the arm ends at a new configuration.
+  for (int k = 0; k < 12; ++k)
+    EXPECT_DOUBLE_EQ(written[7 + k], state.fluents["(p" + std::to_string(k) + " red_box)"]);
+  double moved = 0;
+  for (int j = 0; j < 7; ++j) moved += std::abs(written[j] - scene.q_initial[j]);
+  EXPECT_GT(moved, 1e-3);
+  write_back(state, "red_box", written);
+  state.atoms["(on red_box table1_p1)"] = false;
+  state.atoms["(handempty)"] = false;
+  state.atoms["(holding red_box " + grasp + ")"] = true;
+
+  // Occupied by blue_box: the geometric check must fail (class II is discovered this way).
+  EXPECT_EQ(
+      lib.check_transfer(call("red_box", "table2_p2", grasp), fake_predicates, fake_fluents, 0),
+      modules::INFINITE_COST);
+  const auto put = call("red_box", "table2_p1", grasp);
+  ASSERT_EQ(lib.check_transfer(put, fake_predicates, fake_fluents, 0), 0.0);
+  ASSERT_EQ(lib.apply_transfer(put, fake_predicates, fake_fluents, 0, written), 1);
+  const Place& p = *scene.find_place("table2_p1");
+  EXPECT_NEAR(written[7 + 3], p.X_WP.translation().x(), 1e-9);
+  EXPECT_NEAR(written[7 + 7], p.X_WP.translation().y(), 1e-9);
+  EXPECT_NEAR(written[7 + 11], p.X_WP.translation().z(), 1e-9);
+
+  // Exit replay from the initial state: both steps come from the cache.
+  FakeState initial = initial_state(scene, enc);
+  current_state() = &initial;
+  modules::RawPlan plan = {modules::RawAction("pick-up", pick, 0, 1),
+                           modules::RawAction("put-down", put, 1, 1)};
+  lib.exit(plan, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  ASSERT_FALSE(report.contains("error")) << report.dump(2);
+  ASSERT_EQ(report["steps"].size(), 2u);
+  for (const auto& step : report["steps"]) {
+    EXPECT_TRUE(step["cached"].get<bool>());
+    EXPECT_EQ(step["status"], "success");
+    EXPECT_GE(step["trajectory"]["q"].size(), 2u);
+  }
+  EXPECT_EQ(report["steps"][0]["held_after"], "red_box");
+  EXPECT_TRUE(report["steps"][1]["held_after"].is_null());
+  EXPECT_NEAR(report["steps"][1]["poses_after"]["red_box"][3].get<double>(),
+              p.X_WP.translation().x(), 1e-9);
+  EXPECT_GE(report["stats"]["cache_hits"].get<long>(), 4);  // two applies + two replayed steps
+  EXPECT_GT(report["stats"]["roadmap_nodes"].get<int>(), 0);
+  current_state() = nullptr;
+}
+
+}  // namespace
+}  // namespace attache
