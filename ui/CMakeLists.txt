@@ -34,6 +34,7 @@ attache_library(attache_ui
           offscreen_context.cpp
           offscreen_renderer.cpp
           plan_preview.cpp
+          planning_backend.cpp
           renderer.cpp
           scene_painter.cpp
           shader_program.cpp
