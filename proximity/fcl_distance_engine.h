@@ -14,6 +14,27 @@
 
 namespace attache::proximity {
 
+/// One mesh as an FCL OBBRSS hierarchy (built in the constructor), for pairwise reference
+/// queries outside a scene (benchmarks, tests). Immutable; const methods are thread-safe.
+class FclMeshModel {
+ public:
+  explicit FclMeshModel(const TriangleMesh& mesh_M);
+  ~FclMeshModel();
+  FclMeshModel(const FclMeshModel&) = delete;
+  FclMeshModel& operator=(const FclMeshModel&) = delete;
+
+  /// Distance to `b` with this mesh at X_WA and b at X_WB, following mesh_distance()'s contract
+  /// for `request` as far as FCL allows (see above); points in world.
+  DistanceResult distance(const Isometry3& X_WA, const FclMeshModel& b, const Isometry3& X_WB,
+                          const QueryRequest& request) const;
+  /// fcl::collide with one contact.
+  bool collide(const Isometry3& X_WA, const FclMeshModel& b, const Isometry3& X_WB) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Precondition: scene->robot non-null.
 std::unique_ptr<DistanceEngine> make_fcl_distance_engine(std::shared_ptr<const Scene> scene);
 
