@@ -426,6 +426,37 @@ TEST(PddlParser, DurativeTimedForallAndConditionalEffects) {
   EXPECT_EQ(dec.value.children[1].kind, NumericExpr::Kind::Duration);
 }
 
+TEST(PddlParser, EveryNumericEffectImplyAndMaximize) {
+  const std::string domain = R"((define (domain n)
+  (:requirements :adl :numeric-fluents)
+  (:predicates (on) (off))
+  (:functions (f) (g))
+  (:action a :parameters ()
+    :precondition (imply (on) (and (> (f) (- 1)) (<= (/ (f) 2) (* (g) 3 1))))
+    :effect (and (assign (f) 1) (increase (f) 2) (decrease (g) (f)) (scale-up (f) 3)
+                 (scale-down (g) 2)))))";
+  const Domain d = parse(domain);
+  const Condition& pre = d.actions[0].conditions[0].condition;
+  ASSERT_EQ(pre.kind, Condition::Kind::Imply);
+  ASSERT_EQ(pre.children.size(), 2u);
+  EXPECT_EQ(pre.children[1].children[0].op, CompareOp::Greater);
+  EXPECT_EQ(pre.children[1].children[0].exprs[1].kind, NumericExpr::Kind::Neg);
+  EXPECT_EQ(pre.children[1].children[1].exprs[1].children.size(), 3u);  // n-ary *
+  const Effect& e = d.actions[0].effects[0].effect;
+  ASSERT_EQ(e.children.size(), 5u);
+  const Effect::Kind kinds[] = {Effect::Kind::Assign, Effect::Kind::Increase,
+                                Effect::Kind::Decrease, Effect::Kind::ScaleUp,
+                                Effect::Kind::ScaleDown};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(e.children[i].kind, kinds[i]) << i;
+  std::vector<Warning> w;
+  const Problem p = parse_problem(
+      "(define (problem q) (:domain n) (:init (= (f) 0) (= (g) 1)) (:goal (on))\n"
+      " (:metric MAXIMIZE (- (g) (total-time))))",
+      "p.pddl", d, w);
+  EXPECT_EQ(p.metric.direction, Metric::Direction::Maximize);
+  EXPECT_EQ(p.metric.expr.children[1].kind, NumericExpr::Kind::TotalTime);
+}
+
 TEST(PddlParser, FileErrors) {
   std::vector<Warning> w;
   EXPECT_THROW(parse_domain_file("/nonexistent/domain.pddl", w), FileNotFoundError);
