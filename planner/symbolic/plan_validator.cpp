@@ -70,7 +70,7 @@ std::string PlanValidator::check_step_header(const PlanStep& step, const LiftedS
     }
   }
   if (!a.durative) {
-    times.duration = step.has_duration ? step.duration : 0.0;
+    times.duration = step.has_duration ? step.duration : kPlainActionDuration;
     return "";
   }
   // Durations from expressions (possibly cost modules) in the state the action starts in.

@@ -12,7 +12,8 @@
 //    over-all and at-end conditions hold in the resulting state; at-end effects. No two steps
 //    overlap: a step may not start before the previous one ended (within the tolerance);
 //  * steps without a start time start when the previous step ends; steps without [d] take the
-//    duration the domain gives them (0 for plain actions);
+//    duration the domain gives them (kPlainActionDuration for plain actions, as the planner
+//    prints them: `0.000: (a) [1.000]`, `1.000: (b) [1.000]`);
 //  * uninitialised fluents read 0 (TFD/M behaviour).
 
 #include <string>
@@ -28,6 +29,9 @@ namespace attache::symbolic {
 
 /// Absolute slack for start times and durations written with few decimals ("[1.000]").
 constexpr double kDefaultTimeTolerance = 1e-3;
+/// Duration of a plain (:action) step whose plan line gives none: IPC sequential plans count
+/// one time unit per step.
+constexpr double kPlainActionDuration = 1.0;
 
 struct ValidationOptions {
   double time_tolerance = kDefaultTimeTolerance;

@@ -81,6 +81,7 @@ TEST(PlanValidator, ClassicalAdlNumericPlanIsValid) {
   const ValidationResult r = t.validate("(drive t1 depot a)\n(drive t1 a b)\n(unload-all t1 b)\n");
   EXPECT_TRUE(r.valid) << r.reason;
   EXPECT_EQ(r.steps_applied, 3u);
+  EXPECT_DOUBLE_EQ(r.makespan, 3.0);  // plain actions without [d] take one time unit
   EXPECT_TRUE(r.has_metric);
   EXPECT_EQ(r.metric, 4.0);
   EXPECT_EQ(t.value(r, "fuel", {"t1"}), 0.0);
@@ -331,6 +332,29 @@ TEST(PlanValidatorBenchmarks, TfdModularPegSolitaireAndCosttest) {
   EXPECT_DOUBLE_EQ(via.makespan, 20.0);
   EXPECT_EQ(cost.validate("0: (drive l1 l1 car1) [1]\n").reason,
             "at-start condition: (= l1 l1) is true but must be false");
+}
+
+TEST(PlanValidatorBenchmarks, TfdModularCrewPlanningHandWrittenPlan) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  Task crew = Task::files(dir + "/tfd-modular/crewplanning-modules/domain-modules.pddl",
+                          dir + "/tfd-modular/crewplanning-modules/p01.pddl");
+  const std::string day =
+      "(post_sleep c1 d0 d1)\n(initialize_day d1 d2)\n(have_meal c1 d1)\n(exercise c1 d1 e1)\n"
+      "(change_filter spaceshipFilter c1 d1)\n(remove_sleep_station rpcm1 c1)\n"
+      "(first_reconfigurate_thermal_loops rpcm1 c1)\n(replace_rpcm rpcm1 c1)\n"
+      "(assemble_sleep_station rpcm1 c1)\n(second_reconfigurate_thermal_loops rpcm1 c1)\n"
+      "(finish_rpcm rpcm1 c1 d1)\n";
+  const ValidationResult r = crew.validate(day + "(sleep c1 d1)\n");
+  EXPECT_TRUE(r.valid) << r.reason;
+  EXPECT_DOUBLE_EQ(r.makespan, 195 + 1440 + 60 * 3 + 60 * 4 + 180 + 1 + 600);
+  EXPECT_DOUBLE_EQ(crew.value(r, "effectscalled", {}), 12.0);  // [effCalls] at every step's end
+  // Sleeping first leaves c1 unavailable: the module condition is the first to fail.
+  const ValidationResult early = crew.validate(
+      "(post_sleep c1 d0 d1)\n(have_meal c1 d1)\n(exercise c1 d1 e1)\n(sleep c1 d1)\n"
+      "(change_filter spaceshipFilter c1 d1)\n");
+  EXPECT_EQ(early.failed_step, 4);
+  EXPECT_EQ(early.reason.rfind("at-start condition: [availablemod c1] does not hold", 0), 0u)
+      << early.reason;
 }
 
 }  // namespace
