@@ -4,10 +4,13 @@ attache_library(attache_cli_lib
           commands/scene_info_command.cpp
           commands/problem_command.cpp
           commands/render_command.cpp
+          commands/validate_command.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json attache_ui)
 # Integrated planning (planner/integrated): problem, plan --scene, batch.
 target_link_libraries(attache_cli_lib PRIVATE attache_integrated)
+# validate: the symbolic planner's plan reader and validator.
+target_link_libraries(attache_cli_lib PRIVATE attache_symbolic)
 
 add_executable(attache-cli attache_cli_main.cpp)
 target_link_libraries(attache-cli PRIVATE attache_cli_lib)

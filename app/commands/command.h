@@ -16,5 +16,6 @@ struct CommandContext {
 void add_scene_info_command(CLI::App& app, CommandContext& ctx);
 void add_problem_command(CLI::App& app, CommandContext& ctx);
 void add_render_command(CLI::App& app, CommandContext& ctx);
+void add_validate_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace attache::cli
