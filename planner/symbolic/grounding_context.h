@@ -3,6 +3,7 @@
 // static/fluent classification of predicates and functions, and interned ground facts with their
 // status (static, initially true, relaxed-reachable).
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -62,8 +63,10 @@ class GroundingContext {
   TupleInterner functions_;
   std::vector<double> function_init_;
   std::vector<char> function_has_init_;
-  std::vector<std::vector<int>> domain_cache_objects_;
-  std::vector<std::vector<char>> domain_cache_mask_;
+  // deque: objects_of()/object_mask() hand out references that must survive later insertions
+  // (rules keep pointers to the domains of all their parameters).
+  std::deque<std::vector<int>> domain_cache_objects_;
+  std::deque<std::vector<char>> domain_cache_mask_;
   std::vector<std::vector<int>> domain_cache_keys_;
   std::vector<int> scratch_;
 
