@@ -22,6 +22,9 @@ attache_test_module(tfdm_test_module testModule test_module.cpp)
 attache_test_module(tfdm_transport_module transportModule transport_module.cpp)
 attache_test_module(tfdm_crew_planning_module crewPlanningModule crew_planning_module.cpp)
 attache_test_module(attache_faulty_module faultyModule faulty_module.cpp)
+# Memoization tests of the search (tests/planner/symbolic/test_module_cache.cpp).
+attache_test_module(attache_search_test_module searchTestModule search_test_module.cpp)
 
 add_custom_target(attache_test_modules DEPENDS tfdm_test_module tfdm_transport_module
-                  tfdm_crew_planning_module attache_faulty_module)
+                  tfdm_crew_planning_module attache_faulty_module
+                  attache_search_test_module)

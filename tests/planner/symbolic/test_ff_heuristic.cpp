@@ -1,0 +1,119 @@
+// FF heuristic values on tasks small enough to compute h_add and h_FF by hand.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "planner/symbolic/ff_heuristic.h"
+#include "tests/planner/symbolic/search_test_util.h"
+
+namespace attache::symbolic {
+namespace {
+
+using test::find_atom;
+using test::find_operators;
+using test::ground_text;
+
+const char* kChain = R"(
+(define (domain chain)
+  (:requirements :strips :typing)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place) (visited ?p - place))
+  (:action drive
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (visited ?b))))
+)";
+
+// a -> b -> c -> d, plus a shortcut a -> c.
+const char* kChainProblem = R"(
+(define (problem p) (:domain chain)
+  (:objects a b c d - place)
+  (:init (at a) (road a b) (road b c) (road c d) (road a c))
+  (:goal (and (visited b) (visited d))))
+)";
+
+double h_of_initial(const GroundTask& t, FFHeuristic& h, std::vector<OperatorId>* pref) {
+  StateLayout layout(t);
+  const StateBuffer s = make_initial_state(t, &layout);
+  return h.evaluate(s.view(), pref);
+}
+
+TEST(FFHeuristic, UnitCostValuesAndPreferredOperators) {
+  const auto g = ground_text(kChain, kChainProblem);
+  FFHeuristic h(g.task, HeuristicCost::One, nullptr);
+  std::vector<OperatorId> pref;
+  // h_add: visited b = 1, visited d = 2 (a->c->d). Relaxed plan {a->b, a->c, c->d}: 3.
+  EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, &pref), 3.0);
+  EXPECT_DOUBLE_EQ(h.last_hadd(), 3.0);
+  std::sort(pref.begin(), pref.end());
+  std::vector<OperatorId> expected = find_operators(g.task, "(drive a b)");
+  const auto ac = find_operators(g.task, "(drive a c)");
+  expected.insert(expected.end(), ac.begin(), ac.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(pref, expected);  // (drive c d) is in the relaxed plan but not applicable
+}
+
+TEST(FFHeuristic, PlusOneCostsAndGoalStateIsZero) {
+  const auto g = ground_text(kChain, kChainProblem);
+  FFHeuristic h(g.task, HeuristicCost::PlusOne, nullptr);
+  // Unit task costs 1, plus one: every operator costs 2.
+  EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 6.0);
+  StateLayout layout(g.task);
+  StateBuffer s = make_initial_state(g.task, &layout);
+  s.set_atom(find_atom(g.task, "(visited b)"));
+  s.set_atom(find_atom(g.task, "(visited d)"));
+  EXPECT_DOUBLE_EQ(h.evaluate(s.view(), nullptr), 0.0);
+}
+
+TEST(FFHeuristic, UnreachableGoalIsDeadEnd) {
+  const auto g = ground_text(kChain, R"(
+(define (problem p) (:domain chain)
+  (:objects a b c - place)
+  (:init (at b) (road a b) (road b c))
+  (:goal (visited a)))
+)");
+  FFHeuristic h(g.task, HeuristicCost::One, nullptr);
+  EXPECT_EQ(h_of_initial(g.task, h, nullptr), kInfinity);
+}
+
+TEST(FFHeuristic, NegativePreconditionsUseComplementPropositions) {
+  // (make-b) needs (not (a)); only (drop-a) makes it false again.
+  const auto g = ground_text(R"(
+(define (domain neg)
+  (:requirements :strips :negative-preconditions)
+  (:predicates (a) (b) (c))
+  (:action drop-a :parameters () :precondition (c) :effect (not (a)))
+  (:action make-c :parameters () :precondition () :effect (c))
+  (:action make-b :parameters () :precondition (not (a)) :effect (b)))
+)",
+                             R"(
+(define (problem p) (:domain neg)
+  (:init (a))
+  (:goal (b)))
+)");
+  FFHeuristic h(g.task, HeuristicCost::One, nullptr);
+  EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 3.0);  // make-c, drop-a, make-b
+}
+
+TEST(FFHeuristic, MetricCostsEnterNormalCostType) {
+  const auto g = ground_text(R"(
+(define (domain costs)
+  (:requirements :strips :action-costs)
+  (:predicates (a) (b))
+  (:functions (total-cost))
+  (:action cheap :parameters () :precondition () :effect (and (a) (increase (total-cost) 2)))
+  (:action dear :parameters () :precondition () :effect (and (b) (increase (total-cost) 5)))
+  (:action via-a :parameters () :precondition (a) :effect (and (b) (increase (total-cost) 1))))
+)",
+                             R"(
+(define (problem p) (:domain costs)
+  (:init (= (total-cost) 0))
+  (:goal (b))
+  (:metric minimize (total-cost)))
+)");
+  FFHeuristic h(g.task, HeuristicCost::Normal, nullptr);
+  EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 3.0);  // cheap (2) + via-a (1) < dear (5)
+}
+
+}  // namespace
+}  // namespace attache::symbolic

@@ -1,0 +1,209 @@
+// Search engines on small domains: plans are valid when replayed, runs are deterministic, limits,
+// cancellation and progress behave, unsolvable tasks are proven unsolvable, and the facade prints
+// IPC plans with sequential times for durative actions.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "planner/symbolic/eager_search.h"
+#include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/lazy_search.h"
+#include "planner/symbolic/planner.h"
+#include "planner/symbolic/successor_generator.h"
+#include "tests/planner/symbolic/search_test_util.h"
+
+namespace attache::symbolic {
+namespace {
+
+using test::ground_text;
+using test::replay_reaches_goal;
+
+const char* kGripper = R"(
+(define (domain gripper)
+  (:requirements :strips :typing)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
+               (carry ?b - ball ?g - gripper))
+  (:action move :parameters (?from ?to - room)
+    :precondition (at-robby ?from)
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
+    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
+  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (carry ?b ?g) (at-robby ?r))
+    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
+)";
+
+std::string gripper_problem(int balls) {
+  std::string objs, init, goal;
+  for (int i = 1; i <= balls; ++i) {
+    const std::string b = "b" + std::to_string(i);
+    objs += " " + b;
+    init += " (at " + b + " rooma)";
+    goal += " (at " + b + " roomb)";
+  }
+  return "(define (problem g) (:domain gripper) (:objects rooma roomb - room" + objs +
+         " - ball left right - gripper) (:init (at-robby rooma) (free left) (free right)" + init +
+         ") (:goal (and" + goal + ")))";
+}
+
+struct Config {
+  const char* name;
+  SearchAlgorithm algorithm;
+  double weight;
+};
+
+std::vector<OperatorId> solve(const GroundTask& t, const Config& c, const SearchLimits& limits,
+                              SearchStatus* status, SearchStatistics* stats = nullptr) {
+  const SuccessorGenerator gen(t);
+  FFHeuristic ff(t, HeuristicCost::PlusOne, nullptr);
+  std::unique_ptr<SearchEngine> e;
+  if (c.algorithm == SearchAlgorithm::LazyGreedy) {
+    LazySearchOptions o;
+    o.heuristics = {&ff};
+    e = std::make_unique<LazySearch>(t, gen, nullptr, limits, o);
+  } else {
+    EagerSearchOptions o;
+    o.heuristics = {&ff};
+    if (c.algorithm == SearchAlgorithm::WeightedAStar) o.weight = c.weight;
+    e = std::make_unique<EagerSearch>(t, gen, nullptr, limits, o);
+  }
+  *status = e->run();
+  if (stats) *stats = e->statistics();
+  return e->plan();
+}
+
+class EveryEngine : public ::testing::TestWithParam<Config> {};
+
+TEST_P(EveryEngine, SolvesGripperWithValidDeterministicPlan) {
+  const auto g = ground_text(kGripper, gripper_problem(4));
+  SearchStatus s1, s2;
+  const auto p1 = solve(g.task, GetParam(), {}, &s1);
+  const auto p2 = solve(g.task, GetParam(), {}, &s2);
+  ASSERT_EQ(s1, SearchStatus::Solved);
+  EXPECT_TRUE(replay_reaches_goal(g.task, p1));
+  EXPECT_EQ(p1, p2);
+  EXPECT_GE(p1.size(), 11u);  // optimal: 4 picks, 4 drops, 3 moves
+}
+
+TEST_P(EveryEngine, ProvesUnsolvable) {
+  // The only gripper is never free, so nothing can be picked up.
+  const auto g = ground_text(kGripper, R"(
+(define (problem g) (:domain gripper)
+  (:objects rooma roomb - room b1 b2 - ball left - gripper)
+  (:init (at-robby rooma) (at b1 rooma) (at b2 rooma))
+  (:goal (and (at b1 roomb))))
+)");
+  SearchStatus s;
+  SearchStatistics st;
+  solve(g.task, GetParam(), {}, &s, &st);
+  EXPECT_EQ(s, SearchStatus::Unsolvable);
+}
+
+INSTANTIATE_TEST_SUITE_P(Search, EveryEngine,
+                         ::testing::Values(Config{"lazy", SearchAlgorithm::LazyGreedy, 0},
+                                           Config{"gbfs", SearchAlgorithm::EagerGreedy, 0},
+                                           Config{"wastar1", SearchAlgorithm::WeightedAStar, 1},
+                                           Config{"wastar5", SearchAlgorithm::WeightedAStar, 5}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Search, WeightedAStarWithWeightOneIsOptimalOnGripper) {
+  const auto g = ground_text(kGripper, gripper_problem(2));
+  SearchStatus s;
+  const auto plan = solve(g.task, {"astar", SearchAlgorithm::WeightedAStar, 1.0}, {}, &s);
+  ASSERT_EQ(s, SearchStatus::Solved);
+  EXPECT_EQ(plan.size(), 5u);  // pick, pick, move, drop, drop
+}
+
+TEST(Search, NodeLimitCancellationAndProgress) {
+  const auto g = ground_text(kGripper, gripper_problem(12));
+  SearchLimits limits;
+  limits.node_limit = 5;
+  SearchStatus s;
+  SearchStatistics st;
+  solve(g.task, {"lazy", SearchAlgorithm::LazyGreedy, 0}, limits, &s, &st);
+  EXPECT_EQ(s, SearchStatus::NodeLimit);
+  EXPECT_EQ(st.expanded, 5);
+
+  CancellationToken token;
+  token.cancel();
+  SearchLimits cancelled;
+  cancelled.cancel = &token;
+  solve(g.task, {"gbfs", SearchAlgorithm::EagerGreedy, 0}, cancelled, &s);
+  EXPECT_EQ(s, SearchStatus::Cancelled);
+
+  int reports = 0;
+  double last_best = kInfinity;
+  bool monotone = true;
+  SearchLimits progress;
+  progress.progress = [&](const SearchProgress& p) {
+    ++reports;
+    monotone = monotone && p.best_h <= last_best;
+    last_best = p.best_h;
+  };
+  solve(g.task, {"lazy", SearchAlgorithm::LazyGreedy, 0}, progress, &s);
+  EXPECT_EQ(s, SearchStatus::Solved);
+  EXPECT_GT(reports, 1);  // every improvement of the best h is reported
+  EXPECT_TRUE(monotone);
+}
+
+TEST(Search, TimeLimitStopsALargeUnsolvableSearch) {
+  // One ball in both grippers at once: relaxed-reachable (FF never sees the dead end) but
+  // impossible, so the search would have to exhaust ~4^12 states.
+  std::string p = gripper_problem(12);
+  const std::size_t goal = p.find("(:goal");
+  p = p.substr(0, goal) + "(:goal (and (carry b1 left) (carry b1 right))))";
+  const auto g = ground_text(kGripper, p);
+  SearchLimits limits;
+  limits.time_limit_seconds = 0.2;
+  SearchStatus s;
+  SearchStatistics st;
+  solve(g.task, {"gbfs", SearchAlgorithm::EagerGreedy, 0}, limits, &s, &st);
+  EXPECT_EQ(s, SearchStatus::TimedOut);
+  EXPECT_LT(st.search_seconds, 1.0);
+}
+
+TEST(Planner, DurativePlanHasSequentialTimesAndIpcFormat) {
+  const auto g = ground_text(R"(
+(define (domain dur)
+  (:requirements :durative-actions :typing :fluents)
+  (:types loc)
+  (:predicates (at ?l - loc) (road ?a ?b - loc))
+  (:functions (dist ?a ?b - loc))
+  (:durative-action drive
+    :parameters (?a ?b - loc)
+    :duration (= ?duration (dist ?a ?b))
+    :condition (and (at start (at ?a)) (at start (road ?a ?b)))
+    :effect (and (at start (not (at ?a))) (at end (at ?b)))))
+)",
+                             R"(
+(define (problem p) (:domain dur)
+  (:objects x y z - loc)
+  (:init (at x) (road x y) (road y z) (= (dist x y) 2.5) (= (dist y z) 4))
+  (:goal (at z))
+  (:metric minimize (total-time)))
+)");
+  PlannerOptions o;
+  const PlanResult r = plan(g.domain, g.problem, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(format_ipc_plan(r), "0.000: (drive x y) [2.500]\n2.500: (drive y z) [4.000]\n");
+  EXPECT_DOUBLE_EQ(r.makespan, 6.5);
+  EXPECT_DOUBLE_EQ(r.cost, 6.5);
+  EXPECT_GT(r.peak_memory_bytes, 0u);
+}
+
+TEST(Planner, ParsesSearchFlags) {
+  PlannerOptions o;
+  parse_search_algorithm("wastar:3", o);
+  EXPECT_EQ(o.algorithm, SearchAlgorithm::WeightedAStar);
+  EXPECT_DOUBLE_EQ(o.weight, 3.0);
+  parse_search_algorithm("gbfs", o);
+  EXPECT_EQ(o.algorithm, SearchAlgorithm::EagerGreedy);
+  EXPECT_THROW(parse_search_algorithm("wastar:0", o), UsageError);
+  EXPECT_THROW(parse_search_algorithm("wastar:x", o), UsageError);
+  EXPECT_THROW(parse_search_algorithm("astar", o), UsageError);
+}
+
+}  // namespace
+}  // namespace attache::symbolic
