@@ -6,6 +6,7 @@ attache_library(attache_cli_lib
           commands/render_command.cpp
           commands/validate_command.cpp
           commands/plan_command.cpp
+          commands/default_command.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json attache_ui)
 # Integrated planning (planner/integrated): problem, plan --scene, batch.

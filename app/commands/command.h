@@ -18,5 +18,6 @@ void add_problem_command(CLI::App& app, CommandContext& ctx);
 void add_render_command(CLI::App& app, CommandContext& ctx);
 void add_validate_command(CLI::App& app, CommandContext& ctx);
 void add_plan_command(CLI::App& app, CommandContext& ctx);
+void add_default_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace attache::cli
