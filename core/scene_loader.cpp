@@ -188,6 +188,9 @@ class SceneReader {
   // ----- documents and merging -----
 
   void read_document_chain(const std::string& path, const Located* from, int depth) {
+    // A directory opens as an empty stream on Linux; say what it is instead of "empty file".
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw FileNotFoundError(path, "is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) {
       if (from) fail(*from, "scene file " + in_quotes(path) + " not found or unreadable");

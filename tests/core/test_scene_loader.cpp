@@ -282,6 +282,13 @@ TEST(MalformedScene, MissingFileIsNoInput) {
               std::string::npos)
         << e.what();
   }
+  try {
+    load_scene(kScenes);
+    ADD_FAILURE();
+  } catch (const FileNotFoundError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read file: is a directory"), std::string::npos)
+        << e.what();
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
