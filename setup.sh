@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Attaché set-up: installs the Debian packages that are missing, configures, builds, and then
 #   bash setup.sh run    runs the main job on the bundled default scene (GUI when a display is
-#                        present, otherwise plans the default problem headlessly and prints it);
+#                        present, otherwise `attache-cli default`, the headless main job; see
+#                        README.md);
 #   bash setup.sh test   runs the whole test suite with ctest.
 # Environment: BUILD_DIR (default build), JOBS (default nproc), BUILD_TYPE (default Release),
 #              ATTACHE_CMAKE_ARGS (extra cmake arguments).
