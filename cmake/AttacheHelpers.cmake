@@ -5,6 +5,20 @@ if(ATTACHE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Fuzzing: every library gets libFuzzer's coverage instrumentation plus ASan/UBSan; only the
+# targets in tests/fuzz link the libFuzzer driver (ATTACHE_FUZZ_LINK_FLAGS). clang only.
+if(ATTACHE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ATTACHE_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  if(NOT ATTACHE_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(ATTACHE_FUZZ_LINK_FLAGS -fsanitize=fuzzer)
+endif()
+
 find_program(ATTACHE_CCACHE ccache)
 if(ATTACHE_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${ATTACHE_CCACHE}")

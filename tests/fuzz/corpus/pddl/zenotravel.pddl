@@ -1,0 +1,90 @@
+(define (domain zeno-travel)
+(:predicates
+	 (at ?x ?c) (in ?p ?a) (fuel-level ?a ?l) (next ?l1 ?l2)(aircraft ?p) (person ?x) (city ?x) (flevel ?x) )
+(:action board
+ :parameters ( ?p ?a ?c)
+ :precondition
+	(and (person ?p) (aircraft ?a) (city ?c)  (at ?p ?c) (at ?a ?c))
+ :effect
+	(and (in ?p ?a) (not (at ?p ?c))))
+
+(:action debark
+ :parameters ( ?p ?a ?c)
+ :precondition
+	(and (person ?p) (aircraft ?a) (city ?c)  (in ?p ?a) (at ?a ?c))
+ :effect
+	(and (at ?p ?c) (not (in ?p ?a))))
+
+(:action fly
+ :parameters ( ?a ?c1 ?c2 ?l1 ?l2)
+ :precondition
+	(and (aircraft ?a) (city ?c1) (city ?c2) (flevel ?l1) (flevel ?l2)  (at ?a ?c1) (fuel-level ?a ?l1) (next ?l2 ?l1))
+ :effect
+	(and (at ?a ?c2) (fuel-level ?a ?l2) (not (at ?a ?c1)) (not (fuel-level ?a ?l1))))
+
+(:action zoom
+ :parameters ( ?a ?c1 ?c2 ?l1 ?l2 ?l3)
+ :precondition
+	(and (aircraft ?a) (city ?c1) (city ?c2) (flevel ?l1) (flevel ?l2) (flevel ?l3)  (at ?a ?c1) (fuel-level ?a ?l1) (next ?l2 ?l1) (next ?l3 ?l2))
+ :effect
+	(and (at ?a ?c2) (fuel-level ?a ?l3) (not (at ?a ?c1)) (not (fuel-level ?a ?l1))))
+
+(:action refuel
+ :parameters ( ?a ?c ?l ?l1)
+ :precondition
+	(and (aircraft?a) (city ?c) (flevel ?l) (flevel ?l1)  (fuel-level ?a ?l) (next ?l ?l1) (at ?a ?c))
+ :effect
+	(and (fuel-level ?a ?l1) (not (fuel-level ?a ?l))))
+
+)
+
+;;@@PROBLEM@@
+(define (problem ZTRAVEL-1-2)
+(:domain zeno-travel)
+(:objects
+	plane1
+	person1
+	person2
+	city0
+	city1
+	city2
+	fl0
+	fl1
+	fl2
+	fl3
+	fl4
+	fl5
+	fl6
+	)
+(:init
+	(at plane1 city0)
+	(aircraft plane1)
+	(fuel-level plane1 fl1)
+	(at person1 city0)
+	(person person1)
+	(at person2 city2)
+	(person person2)
+	(city city0)
+	(city city1)
+	(city city2)
+	(next fl0 fl1)
+	(next fl1 fl2)
+	(next fl2 fl3)
+	(next fl3 fl4)
+	(next fl4 fl5)
+	(next fl5 fl6)
+	(flevel fl0)
+	(flevel fl1)
+	(flevel fl2)
+	(flevel fl3)
+	(flevel fl4)
+	(flevel fl5)
+	(flevel fl6)
+)
+(:goal (and
+	(at plane1 city1)
+	(at person1 city0)
+	(at person2 city2)
+	))
+
+)
