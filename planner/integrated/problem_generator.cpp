@@ -89,8 +89,8 @@ std::string generate_problem(const Scene& scene, const manipulation::DomainEncod
   s << "  " << kGoalMarker << "\n" << std::string(kGoalColumn - 1, ' ') << options.goal << ")\n";
   s << "  (:metric minimize (total-time))\n";
 
-  s << "  (:moduleoptions\n    (initManipulation@" << kModuleLibrary << " scene=" << options.scene_reference
-    << " seed=" << options.seed;
+  s << "  (:moduleoptions\n    (initManipulation@" << kModuleLibrary
+    << " scene=" << options.scene_reference << " seed=" << options.seed;
   if (options.safety_distance) s << " safety=" << number(*options.safety_distance);
   if (options.call_budget_seconds > 0) s << " budget=" << number(options.call_budget_seconds);
   s << "))\n";

@@ -11,6 +11,8 @@
 #include <tfdm_interface.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -28,11 +30,14 @@ using attache::manipulation::ManipulationSession;
 using nlohmann::json;
 
 constexpr std::size_t kArgs = 3;  // ?target ?place ?grasp
+/// Waypoints this close (max joint difference) are the planner's goal configuration [rad].
+constexpr double kSameConfiguration = 1e-9;
 
 struct LibraryState {
   std::unique_ptr<ManipulationSession> session;
   std::string base_dir;
   std::string report = "{}";
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 LibraryState& library() {
@@ -155,6 +160,18 @@ json step_json(const ManipulationSession& s, const attache::manipulation::Replay
   t["t"] = std::move(ts);
   t["q"] = std::move(qs);
   j["trajectory"] = std::move(t);
+  int release = -1;
+  const auto& wps = st.result.trajectory.waypoints();
+  for (std::size_t i = 0; i < wps.size() && !st.result.q_goal.empty(); ++i) {
+    double d = 0;
+    for (std::size_t k = 0; k < st.result.q_goal.size(); ++k)
+      d = std::max(d, std::abs(wps[i].q[static_cast<long>(k)] - st.result.q_goal[k]));
+    if (d < kSameConfiguration) {
+      release = static_cast<int>(i);
+      if (st.action == "put-down") break;  // placing comes before the retreat
+    }
+  }
+  j["release_index"] = release;
   j["q_after"] = st.after.q;
   j["held_after"] = st.after.held >= 0 ? json(s.encoding().movables()[st.after.held]) : json();
   j["held_grasp_after"] = st.after.held_grasp;
@@ -191,6 +208,7 @@ ATTACHE_EXPORT void initManipulation(int argc, char** argv) {
   library().session.reset();
   library().report = "{}";
   library().session = std::make_unique<ManipulationSession>(o);
+  library().session->set_cancel_flag(library().cancel);
 }
 
 ATTACHE_EXPORT void exitManipulation(const modules::RawPlan& plan, int, char**,
@@ -257,6 +275,15 @@ ATTACHE_EXPORT void attacheManipulationSetBaseDir(const char* dir) {
 
 ATTACHE_EXPORT const char* attacheManipulationReport() {
   return library().report.c_str();
+}
+
+ATTACHE_EXPORT long attacheManipulationCalls() {
+  return library().session ? library().session->calls() : 0;
+}
+
+ATTACHE_EXPORT void attacheManipulationSetCancelFlag(const void* flag) {
+  library().cancel = static_cast<const std::atomic<bool>*>(flag);
+  if (library().session) library().session->set_cancel_flag(library().cancel);
 }
 
 }  // extern "C"

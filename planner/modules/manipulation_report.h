@@ -13,8 +13,8 @@
 //   { "error": "..."?                      — only if the replay failed
 //     "initial": {"q": [...], "poses": {"<object>": [12 values]}},
 //     "steps": [ {"action", "args", "cached", "status", "message", "trajectory": {"duration",
-//                 "t": [...], "q": [[...], ...]}, "q_after", "held_after", "held_grasp_after",
-//                 "poses_after": {...}, "motion": {...}} ],
+//                 "t": [...], "q": [[...], ...]}, "release_index", "q_after", "held_after",
+//                 "held_grasp_after", "poses_after": {...}, "motion": {...}} ],
 //     "stats": {"transit_calls", "transfer_calls", "transit_failures", "transfer_failures",
 //               "apply_calls", "cache_hits", "cache_misses", "relaxed_calls", "quick_rejects",
 //               "motion_seconds", "prepare_seconds", "roadmap_nodes", "roadmap_edges",
@@ -24,9 +24,16 @@
 extern "C" {
 typedef void (*attacheManipulationSetBaseDirType)(const char* dir);
 typedef const char* (*attacheManipulationReportType)();
+/// Checker + applicator calls so far (for progress reports during the search).
+typedef long (*attacheManipulationCallsType)();
+/// `flag` points to a std::atomic<bool> polled by every motion query (null: none); it must
+/// outlive the planning run. Set before init or at any time between calls.
+typedef void (*attacheManipulationSetCancelFlagType)(const void* flag);
 }
 
 namespace attache::manipulation {
 inline constexpr const char* kSetBaseDirSymbol = "attacheManipulationSetBaseDir";
 inline constexpr const char* kReportSymbol = "attacheManipulationReport";
+inline constexpr const char* kCallsSymbol = "attacheManipulationCalls";
+inline constexpr const char* kSetCancelFlagSymbol = "attacheManipulationSetCancelFlag";
 }  // namespace attache::manipulation

@@ -73,6 +73,7 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   q.seed = call_seed(options_.seed, key);
   q.time_budget =
       options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget;
+  q.control.cancel = cancel_;
   motion::WorldState world = state.world_state();
   motion::MotionResult mr;
   const auto t0 = Clock::now();
@@ -109,6 +110,7 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   if (r.ok) {
     r.trajectory = std::move(mr.trajectory);
     r.q_after.assign(mr.q_final.data(), mr.q_final.data() + mr.q_final.size());
+    r.q_goal.assign(mr.q_goal.data(), mr.q_goal.data() + mr.q_goal.size());
     r.pose_after = encode_pose(mr.X_WO_final);
   }
   return r;

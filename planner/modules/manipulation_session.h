@@ -8,6 +8,7 @@
 // arguments, state values), and the roadmap grows the same way for the same call sequence, so a
 // run with the same seed and the same search order repeats exactly.
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -38,7 +39,9 @@ struct GeometricResult {
   motion::PlanStatus status = motion::PlanStatus::NoPath;
   std::string message;
   motion::Trajectory trajectory;
-  std::vector<double> q_after;                  ///< arm fluents after the action
+  std::vector<double> q_after;  ///< arm fluents after the action
+  std::vector<double>
+      q_goal;  ///< grasp (transit) / placing (transfer, before the retreat) configuration
   std::array<double, kPoseFluents> pose_after;  ///< target's pose fluents after the action
   motion::MotionStats stats;
 };
@@ -92,6 +95,10 @@ class ManipulationSession {
       const std::vector<std::pair<std::string, std::vector<std::string>>>& plan);
 
   const SessionStats& stats() const { return stats_; }
+  /// Checker and applicator calls so far (progress reports).
+  long calls() const { return stats_.transit_calls + stats_.transfer_calls + stats_.apply_calls; }
+  /// Flag polled by every motion query; set from any thread to cancel. Not owned; may be null.
+  void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
   int roadmap_nodes() const;
   int roadmap_edges() const;
   std::size_t cached_results() const { return cache_.size(); }
@@ -112,6 +119,7 @@ class ManipulationSession {
   SessionStats stats_;
   bool prepared_ = false;
   bool trace_ = false;
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 }  // namespace attache::manipulation

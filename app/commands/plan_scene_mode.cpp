@@ -1,0 +1,123 @@
+#include "app/commands/plan_scene_mode.h"
+
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+
+#include "core/error.h"
+#include "planner/integrated/integrated_planner.h"
+
+namespace attache::cli {
+namespace {
+
+constexpr double kBytesPerMegabyte = 1024.0 * 1024.0;
+
+std::string fixed(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+ExitCode exit_code_for(const integrated::IntegratedResult& r) {
+  switch (r.status) {
+    case symbolic::SearchStatus::Solved:
+      return r.valid || r.invalid_reason.empty() ? ExitCode::Success : ExitCode::Invalid;
+    case symbolic::SearchStatus::Unsolvable:
+      return ExitCode::NoSolution;
+    case symbolic::SearchStatus::TimedOut:
+      return ExitCode::TimedOut;
+    case symbolic::SearchStatus::NodeLimit:
+      return ExitCode::ResourceLimit;
+    case symbolic::SearchStatus::Cancelled:
+      return ExitCode::Cancelled;
+  }
+  return ExitCode::Internal;
+}
+
+void print_summary(const integrated::IntegratedResult& r, bool validated, std::ostream& err) {
+  const integrated::IntegratedStats& s = r.stats;
+  err << "status: " << symbolic::to_string(r.status) << " (" << r.algorithm << "), "
+      << r.plan.size() << " steps\n";
+  if (r.solved && validated) {
+    err << "valid: " << (r.valid ? "yes" : "NO") << " (symbolic "
+        << (r.symbolic_valid ? "ok" : "failed") << ", geometric "
+        << (r.geometric_valid ? "ok" : "failed") << ": " << r.geometric.samples << " FCL samples";
+    if (r.geometric.samples > 0)
+      err << ", min clearance " << fixed(r.geometric.min_clearance * 1000, 1) << " mm";
+    err << ")\n";
+    if (!r.valid) err << "invalid: " << r.invalid_reason << "\n";
+  }
+  err << "time: total " << fixed(s.total_seconds) << " s = search " << fixed(s.search_seconds)
+      << " + geometry " << fixed(s.geometry_seconds) << " (roadmap " << fixed(s.roadmap_seconds)
+      << ") + grounding " << fixed(s.grounding_seconds) << " + validation "
+      << fixed(s.validation_seconds) << "\n";
+  err << "modules: " << s.module_calls << " calls (" << s.planner_cache_hits
+      << " answered from the planner's memo), " << s.geometric_checks << " geometric checks, "
+      << s.failed_checks << " failed, trajectory cache " << s.trajectory_cache_hits << " hits / "
+      << s.trajectory_cache_misses << " misses\n";
+  err << "search: " << s.expanded << " expanded, " << s.generated << " generated; roadmap "
+      << s.roadmap_nodes << " nodes, " << s.roadmap_edges << " edges; peak memory "
+      << fixed(double(s.peak_memory_bytes) / kBytesPerMegabyte, 1) << " MB\n";
+}
+
+}  // namespace
+
+void add_scene_plan_options(CLI::App& plan, ScenePlanOptions& o) {
+  plan.add_option("--scene", o.scene, "Integrated mode: plan in this scene (YAML)");
+  plan.add_option("--goal", o.goal,
+                  "Goal for --scene, e.g. \"(and (on red_box table2_p1))\" (default: the scene's)");
+  plan.add_option("--problem", o.problem,
+                  "Integrated mode: a manipulation problem file (its scene, or --scene's)");
+  plan.add_option("--out", o.out, "Write plan.json (trajectories, poses, statistics) to FILE");
+  plan.add_option("--seed", o.seed, "Seed of the geometric planner (default: the problem's)")
+      ->check(CLI::NonNegativeNumber);
+  plan.add_option("--budget", o.budget, "Seconds per geometric call (default: the problem's)")
+      ->check(CLI::NonNegativeNumber);
+  plan.add_option("--threads", o.threads, "Roadmap threads (0: all cores; default: the problem's)")
+      ->check(CLI::NonNegativeNumber);
+  plan.add_flag("--no-validate", o.no_validate, "Skip the symbolic and geometric plan validation");
+}
+
+bool scene_plan_requested(const ScenePlanOptions& o) {
+  return !o.scene.empty() || !o.problem.empty();
+}
+
+int run_scene_plan(const ScenePlanOptions& o, const std::string& search, double time_limit,
+                   std::int64_t node_limit, const std::vector<std::string>& module_path, bool json,
+                   std::ostream& out, std::ostream& err) {
+  if (!o.goal.empty() && !o.problem.empty())
+    throw UsageError("plan: --goal and --problem exclude each other (the problem has its goal)");
+  if (!o.goal.empty() && o.scene.empty()) throw UsageError("plan: --goal needs --scene");
+  integrated::IntegratedOptions io;
+  io.search = search;
+  io.time_limit_seconds = time_limit;
+  io.node_limit = node_limit;
+  io.module_path = module_path;
+  io.validate = !o.no_validate;
+  if (o.seed >= 0) io.seed = static_cast<std::uint64_t>(o.seed);
+  if (o.budget > 0) io.call_budget_seconds = o.budget;
+  if (o.threads >= 0) io.threads = static_cast<unsigned>(o.threads);
+  integrated::IntegratedResult r;
+  if (!o.problem.empty()) {
+    io.scene_override = o.scene;
+    r = integrated::plan_problem_file(o.problem, io);
+  } else {
+    r = integrated::plan_scene_goal(o.scene, o.goal, io);
+  }
+  if (!o.out.empty()) {
+    std::ofstream file(o.out, std::ios::binary);
+    if (!file) throw OutputError(o.out, "cannot open for writing");
+    file << integrated::plan_json(r) << "\n";
+    if (!file.flush()) throw OutputError(o.out, "write failed");
+  }
+  if (json) {
+    out << integrated::plan_json(r, 2, false) << "\n";
+  } else {
+    for (const std::string& w : r.warnings) err << "warning: " << w << "\n";
+    out << integrated::ipc_plan_text(r);
+    print_summary(r, !o.no_validate, err);
+  }
+  return static_cast<int>(exit_code_for(r));
+}
+
+}  // namespace attache::cli

@@ -1,0 +1,369 @@
+#include "planner/integrated/integrated_planner.h"
+
+#include <dlfcn.h>
+
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/scene_loader.h"
+#include "planner/integrated/problem_generator.h"
+#include "planner/modules/data_paths.h"
+#include "planner/modules/domain_encoding.h"
+#include "planner/modules/manipulation_report.h"
+#include "planner/symbolic/module_loader.h"
+#include "planner/symbolic/module_runtime.h"
+#include "planner/symbolic/pddl_parser.h"
+#include "planner/symbolic/plan_validator.h"
+#include "planner/symbolic/planner.h"
+
+namespace attache::integrated {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+constexpr const char* kInitFunction = "initManipulation";
+
+std::mutex& run_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+/// The manipulation library, opened by us too: keeps the very instance the planner loads alive
+/// (with its trajectory cache) until the plan is validated, and gives the extension symbols.
+class LibraryHandle {
+ public:
+  explicit LibraryHandle(const std::string& path) : path_(path) {
+    handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle_ == nullptr) {
+      const char* e = dlerror();
+      throw ModuleLoadError(
+          path + ": cannot load the manipulation module library: " + (e ? e : "unknown error"));
+    }
+    report_ = reinterpret_cast<attacheManipulationReportType>(
+        dlsym(handle_, manipulation::kReportSymbol));
+    calls_ =
+        reinterpret_cast<attacheManipulationCallsType>(dlsym(handle_, manipulation::kCallsSymbol));
+    cancel_ = reinterpret_cast<attacheManipulationSetCancelFlagType>(
+        dlsym(handle_, manipulation::kSetCancelFlagSymbol));
+    if (!report_ || !calls_ || !cancel_) {
+      dlclose(handle_);
+      throw ModuleLoadError(path + ": not Attaché's manipulation module library (no " +
+                            manipulation::kReportSymbol + ")");
+    }
+  }
+  ~LibraryHandle() {
+    cancel_(nullptr);
+    dlclose(handle_);
+  }
+  LibraryHandle(const LibraryHandle&) = delete;
+  LibraryHandle& operator=(const LibraryHandle&) = delete;
+
+  std::string report() const { return report_(); }
+  long calls() const { return calls_(); }
+  void set_cancel(const std::atomic<bool>* flag) const { cancel_(flag); }
+
+ private:
+  std::string path_;
+  void* handle_ = nullptr;
+  attacheManipulationReportType report_ = nullptr;
+  attacheManipulationCallsType calls_ = nullptr;
+  attacheManipulationSetCancelFlagType cancel_ = nullptr;
+};
+
+symbolic::ModuleSearchPath search_path(const IntegratedOptions& o) {
+  symbolic::ModuleSearchPath p;
+  p.dirs = o.module_path;
+  p.dirs.push_back(ATTACHE_MANIPULATION_MODULE_DIR);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    p.dirs.push_back((exe.parent_path() / "modules").string());
+    p.dirs.push_back((exe.parent_path() / ".." / "lib").string());
+  }
+  return p;
+}
+
+/// The file the symbolic planner's loader will open for the manipulation init function.
+std::string library_path(const symbolic::Domain& domain, const symbolic::ModuleOption& init,
+                         const symbolic::ModuleSearchPath& path) {
+  symbolic::ModuleLoader loader(path);
+  std::error_code ec;
+  std::string tried;
+  for (const std::string& c : loader.candidates(init.library, domain.file)) {
+    if (fs::is_regular_file(c, ec)) return fs::absolute(c).string();
+    tried += (tried.empty() ? "" : ", ") + c;
+  }
+  throw ModuleLoadError(init.where.str() + ": error: module library '" + init.library +
+                        "' not found (tried " + tried + ")");
+}
+
+/// Points the module options at an absolute scene file (the problem's folder first) and applies
+/// the overrides. Returns the init entry.
+symbolic::ModuleOption& prepare_module_options(symbolic::Problem& problem,
+                                               const IntegratedOptions& o,
+                                               std::uint64_t& seed_out) {
+  symbolic::ModuleOption* init = nullptr;
+  for (symbolic::ModuleOption& m : problem.module_options)
+    if (m.function == kInitFunction) init = &m;
+  if (init == nullptr)
+    throw Error(ExitCode::DataError,
+                (problem.file.empty() ? problem.name : problem.file) +
+                    ": error: not a manipulation problem: no (:moduleoptions (" + kInitFunction +
+                    "@... scene=FILE ...))");
+  const std::string base =
+      problem.file.empty() ? std::string() : fs::path(problem.file).parent_path().string();
+  std::vector<std::string> args;
+  bool have_scene = false;
+  for (const std::string& a : init->args) {
+    const std::string key = a.substr(0, a.find('='));
+    const std::string value = a.find('=') == std::string::npos ? "" : a.substr(a.find('=') + 1);
+    if (key == "scene") {
+      have_scene = true;
+      const std::string file = o.scene_override.empty()
+                                   ? manipulation::resolve_data_path(value, base)
+                                   : manipulation::resolve_data_path(o.scene_override);
+      args.push_back("scene=" + fs::absolute(file).string());
+    } else if ((key == "seed" && o.seed) || (key == "budget" && o.call_budget_seconds) ||
+               (key == "threads" && o.threads)) {
+      continue;  // replaced below
+    } else {
+      if (key == "seed") seed_out = std::strtoull(value.c_str(), nullptr, 10);
+      args.push_back(a);
+    }
+  }
+  if (!have_scene && !o.scene_override.empty())
+    args.push_back("scene=" +
+                   fs::absolute(manipulation::resolve_data_path(o.scene_override)).string());
+  if (o.seed) {
+    args.push_back("seed=" + std::to_string(*o.seed));
+    seed_out = *o.seed;
+  }
+  if (o.call_budget_seconds) args.push_back("budget=" + number(*o.call_budget_seconds));
+  if (o.threads) args.push_back("threads=" + std::to_string(*o.threads));
+  init->args = std::move(args);
+  return *init;
+}
+
+Isometry3 pose_of(const json& v) {
+  std::vector<double> p = v.get<std::vector<double>>();
+  if (p.size() != manipulation::kPoseFluents) throw std::runtime_error("bad pose in module report");
+  return manipulation::decode_pose(p.data());
+}
+
+Eigen::VectorXd vector_of(const json& v) {
+  const std::vector<double> q = v.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+}
+
+PlanGeometry geometry_from_report(const json& report, const Scene& scene) {
+  const manipulation::DomainEncoding enc(scene);
+  PlanGeometry g;
+  g.movables = enc.movables();
+  const auto poses = [&](const json& map) {
+    std::vector<Isometry3> out;
+    for (const std::string& name : enc.movables()) out.push_back(pose_of(map.at(name)));
+    return out;
+  };
+  g.q_initial = vector_of(report.at("initial").at("q"));
+  g.X_WM_initial = poses(report.at("initial").at("poses"));
+  for (const json& s : report.at("steps")) {
+    StepGeometry st;
+    st.action = s.at("action");
+    st.args = s.at("args").get<std::vector<std::string>>();
+    st.status = s.at("status");
+    st.message = s.at("message");
+    st.cached = s.at("cached");
+    st.t = s.at("trajectory").at("t").get<std::vector<double>>();
+    for (const json& q : s.at("trajectory").at("q")) st.q.push_back(vector_of(q));
+    st.release_index = s.value("release_index", -1);
+    st.X_WM_after = poses(s.at("poses_after"));
+    st.held_after =
+        s.at("held_after").is_null() ? -1 : enc.find_movable(s.at("held_after").get<std::string>());
+    st.held_grasp_after = s.at("held_grasp_after");
+    st.motion_seconds = s.at("motion").value("seconds", 0.0);
+    st.nodes_added = s.at("motion").value("nodes_added", 0);
+    g.steps.push_back(std::move(st));
+  }
+  return g;
+}
+
+IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
+                     const IntegratedOptions& o) {
+  std::lock_guard<std::mutex> lock(run_mutex());
+  const auto t0 = Clock::now();
+  IntegratedResult out;
+  out.problem_name = problem.name;
+  out.problem_file = problem.file;
+  std::uint64_t seed = 1;
+  const symbolic::ModuleOption& init = prepare_module_options(problem, o, seed);
+  out.seed = seed;
+  for (const std::string& a : init.args)
+    if (a.rfind("scene=", 0) == 0) out.scene_file = a.substr(6);
+
+  symbolic::PlannerOptions po;
+  symbolic::parse_search_algorithm(o.search, po);
+  po.limits.time_limit_seconds = o.time_limit_seconds;
+  po.limits.node_limit = o.node_limit;
+  po.module_path = search_path(o);
+  LibraryHandle library(library_path(domain, init, po.module_path));
+  library.set_cancel(o.cancel);
+  symbolic::CancellationToken token;
+  po.limits.cancel = &token;
+  constexpr double kProgressInterval = 0.25;
+  po.limits.progress_interval_seconds = kProgressInterval;
+  po.limits.progress = [&](const symbolic::SearchProgress& p) {
+    if (o.cancel != nullptr && o.cancel->load()) token.cancel();
+    if (o.progress) o.progress({p.expanded, library.calls(), seconds_since(t0)});
+  };
+  if (o.cancel != nullptr && o.cancel->load()) token.cancel();
+
+  const symbolic::PlanResult r = symbolic::plan(domain, problem, po);
+  out.status = r.status;
+  out.solved = r.status == symbolic::SearchStatus::Solved;
+  out.algorithm = r.algorithm;
+  out.warnings = r.warnings;
+  for (const symbolic::PlannedStep& s : r.steps) {
+    out.plan.push_back(s.name);
+    out.starts.push_back(s.start);
+    out.durations.push_back(s.duration);
+  }
+  IntegratedStats& st = out.stats;
+  st.planning_seconds = r.total_seconds;
+  st.grounding_seconds = r.grounding_seconds;
+  st.search_seconds = r.search_seconds;
+  st.geometry_seconds = r.module_seconds;
+  st.expanded = r.search.expanded;
+  st.generated = r.search.generated;
+  st.evaluated = r.search.evaluated;
+  for (const symbolic::ModuleReport& m : r.modules) {
+    st.module_calls += m.calls;
+    st.planner_cache_hits += m.cache_hits;
+  }
+
+  const json report = json::parse(library.report());
+  if (report.contains("stats")) {
+    const json& ms = report["stats"];
+    st.geometric_checks = ms.value("transit_calls", 0L) + ms.value("transfer_calls", 0L);
+    st.failed_checks = ms.value("transit_failures", 0L) + ms.value("transfer_failures", 0L);
+    st.trajectory_cache_hits = ms.value("cache_hits", 0L);
+    st.trajectory_cache_misses = ms.value("cache_misses", 0L);
+    st.roadmap_nodes = ms.value("roadmap_nodes", 0);
+    st.roadmap_edges = ms.value("roadmap_edges", 0);
+    st.roadmap_seconds = ms.value("prepare_seconds", 0.0);
+  }
+
+  if (out.solved) {
+    if (report.contains("error"))
+      throw Error(ExitCode::Internal,
+                  "manipulation module report: " + report["error"].get<std::string>());
+    Scene scene = load_scene(report.at("scene").get<std::string>());
+    scene.options.safety_distance = report.at("safety_distance").get<double>();
+    auto shared = std::make_shared<const Scene>(std::move(scene));
+    out.geometry = geometry_from_report(report, *shared);
+    if (o.validate) {
+      const auto tv = Clock::now();
+      // Symbolic: the independent lifted validator re-checks every condition, module conditions
+      // included. Its runtime is not initialised again on purpose: the session of the search
+      // (same library instance, kept loaded by `library`) answers from its cache for the states
+      // the plan passes through; a state the search never showed would be planned afresh.
+      symbolic::ModuleRuntime runtime(domain, problem, po.module_path);
+      symbolic::PlanValidator validator(domain, problem, &runtime);
+      symbolic::Plan plan;
+      plan.file = "<plan>";
+      for (const symbolic::PlannedStep& s : r.steps) {
+        symbolic::PlanStep p;
+        p.action = s.schema;
+        p.args = s.args;
+        p.has_start = p.has_duration = true;
+        p.start = s.start;
+        p.duration = s.duration;
+        plan.steps.push_back(std::move(p));
+      }
+      const symbolic::ValidationResult v = validator.validate(plan);
+      out.symbolic_valid = v.valid;
+      if (!v.valid)
+        out.invalid_reason =
+            "symbolic: " +
+            (v.failed_step >= 0 ? "step " + std::to_string(v.failed_step + 1) + ": "
+                                : std::string()) +
+            v.reason;
+      out.geometric = GeometricValidator(shared).validate(out.geometry);
+      out.geometric_valid = out.geometric.valid;
+      if (!out.geometric.valid && out.invalid_reason.empty())
+        out.invalid_reason = "geometric: " + out.geometric.reason;
+      out.valid = out.symbolic_valid && out.geometric_valid;
+      st.validation_seconds = seconds_since(tv);
+    }
+  }
+  st.total_seconds = seconds_since(t0);
+  st.peak_memory_bytes = symbolic::peak_memory_bytes();
+  return out;
+}
+
+symbolic::Domain load_domain(const IntegratedOptions& o, std::vector<symbolic::Warning>& w) {
+  return symbolic::parse_domain_file(
+      o.domain.empty() ? manipulation::default_domain_path() : o.domain, w);
+}
+
+}  // namespace
+
+IntegratedResult plan_problem_file(const std::string& problem_path, const IntegratedOptions& o) {
+  std::vector<symbolic::Warning> warnings;
+  const symbolic::Domain domain = load_domain(o, warnings);
+  symbolic::Problem problem = symbolic::parse_problem_file(problem_path, domain, warnings);
+  IntegratedResult r = run(domain, std::move(problem), o);
+  for (const auto& w : warnings) r.warnings.push_back(w.str());
+  return r;
+}
+
+IntegratedResult plan_scene_goal(const std::string& scene_path, const std::string& goal,
+                                 const IntegratedOptions& o) {
+  const std::string file = manipulation::resolve_data_path(scene_path);
+  const Scene scene = load_scene(file);
+  const manipulation::DomainEncoding encoding(scene);
+  ProblemOptions p;
+  p.name = scene.name + "-goal";
+  p.goal = goal.empty() ? scene.options.default_goal : goal;
+  if (p.goal.empty()) throw UsageError(scene_path + " has no default_goal; give a goal");
+  p.scene_reference = fs::absolute(file).string();
+  p.seed = o.seed.value_or(1);
+  const std::string text = generate_problem(scene, encoding, p);
+  std::vector<symbolic::Warning> warnings;
+  const symbolic::Domain domain = load_domain(o, warnings);
+  symbolic::Problem problem = parse_generated_problem(
+      text, "<problem generated from " + scene_path + ">", domain, warnings);
+  IntegratedOptions options = o;
+  options.scene_override.clear();
+  IntegratedResult r = run(domain, std::move(problem), options);
+  for (const auto& w : warnings) r.warnings.push_back(w.str());
+  return r;
+}
+
+std::string ipc_plan_text(const IntegratedResult& r) {
+  std::string out;
+  char buf[64];
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.3f: ", r.starts[i]);
+    out += buf + r.plan[i];
+    std::snprintf(buf, sizeof buf, " [%.3f]\n", r.durations[i]);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace attache::integrated
