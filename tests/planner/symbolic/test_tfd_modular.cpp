@@ -1,0 +1,158 @@
+// TFD/M's own PDDL/M benchmarks (../shared/benchmarks/tfd-modular): solve instances with the
+// planner and the test modules (tests/planner/modules, behaviour from that folder's README), then
+// check every plan with the independent validator after a round trip through the IPC format —
+// exactly what `attache-cli plan D P | attache-cli validate D P -` does.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "planner/symbolic/module_runtime.h"
+#include "planner/symbolic/pddl_parser.h"
+#include "planner/symbolic/plan_reader.h"
+#include "planner/symbolic/plan_validator.h"
+#include "planner/symbolic/planner.h"
+#include "tests/planner/symbolic/pddl_test_util.h"
+
+namespace attache::symbolic {
+namespace {
+
+/// Per instance; these solve in well under a second on the 2-core CI machine.
+constexpr double kTimeLimitSeconds = 30.0;
+
+struct Instance {
+  const char* folder;
+  const char* domain;
+  const char* problem;
+};
+
+struct Solved {
+  PlanResult result;
+  ValidationResult validation;
+  std::string plan_text;
+};
+
+Solved solve_and_validate(const std::string& dir, const Instance& in) {
+  const std::string base = dir + "/tfd-modular/" + in.folder + "/";
+  std::vector<Warning> w;
+  const Domain domain = parse_domain_file(base + in.domain, w);
+  const Problem problem = parse_problem_file(base + in.problem, domain, w);
+  PlannerOptions options;
+  options.limits.time_limit_seconds = kTimeLimitSeconds;
+  options.module_path = ModuleSearchPath{{ATTACHE_TEST_MODULE_DIR}, false};
+  Solved s;
+  s.result = plan(domain, problem, options);
+  if (s.result.status != SearchStatus::Solved) return s;
+  s.plan_text = format_ipc_plan(s.result);
+  const Plan plan = read_plan(s.plan_text, "plan.txt", domain, problem);
+  // A runtime of its own: the validator must not lean on the planner's module cache.
+  ModuleRuntime modules(domain, problem, options.module_path);
+  modules.init();
+  s.validation = PlanValidator(domain, problem, &modules).validate(plan);
+  return s;
+}
+
+class TfdModular : public ::testing::TestWithParam<Instance> {};
+
+TEST_P(TfdModular, SolvedAndValid) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  const Instance& in = GetParam();
+  const Solved s = solve_and_validate(dir, in);
+  ASSERT_EQ(s.result.status, SearchStatus::Solved)
+      << in.folder << "/" << in.problem << ": " << to_string(s.result.status);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason << "\n" << s.plan_text;
+  EXPECT_EQ(s.validation.steps_applied, s.result.steps.size());
+  EXPECT_NEAR(s.validation.makespan, s.result.makespan,
+              kDefaultTimeTolerance * s.result.steps.size());
+  EXPECT_TRUE(s.validation.warnings.empty());
+}
+
+const Instance kInstances[] = {
+    {"modules-test", "domain-modules.pddl", "p00.pddl"},
+    {"modules-test", "domain-modules.pddl", "p01.pddl"},
+    {"modules-test", "domain-modules.pddl", "p05.pddl"},
+    {"costtest", "domain_cost.pddl", "p01.pddl"},
+    {"transport-modules", "domain.pddl", "p01.pddl"},
+    {"transport-modules", "domain.pddl", "p02.pddl"},
+    {"transport-modules", "domain.pddl", "p03.pddl"},
+    {"crewplanning-modules", "domain-modules.pddl", "p01.pddl"},
+    {"crewplanning-modules", "domain-modules.pddl", "p02.pddl"},
+    {"crewplanning-modules", "domain-modules.pddl", "p03.pddl"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Benchmarks, TfdModular, ::testing::ValuesIn(kInstances),
+                         [](const auto& info) {
+                           std::string n =
+                               std::string(info.param.folder) + "_" + info.param.problem;
+                           for (char& c : n) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return n;
+                         });
+
+/// Every instance of every folder: what `plan | validate` gives a user. Prints one line per
+/// instance (the figures in docs/benchmarks.md come from this test's output).
+/// Takes ~15 min on the 2-core machine (30 s limit per instance, ~24 time-outs), so it runs only
+/// with ATTACHE_TFDM_ALL=1:
+///   ATTACHE_TFDM_ALL=1 <build>/tests/planner/symbolic/test_symbolic_tfd_modular \
+///     --gtest_filter='TfdModularAll*'
+TEST(TfdModularAll, EveryPlanFoundIsValid) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  if (!std::getenv("ATTACHE_TFDM_ALL")) {
+    GTEST_SKIP() << "the full tfd-modular table takes ~15 min; set ATTACHE_TFDM_ALL=1 to run it";
+  }
+  const std::pair<const char*, const char*> sets[] = {
+      {"modules-test", "domain-modules.pddl"},
+      {"costtest", "domain_cost.pddl"},
+      {"transport-modules", "domain.pddl"},
+      {"crewplanning-modules", "domain-modules.pddl"}};
+  int solved = 0;
+  int total = 0;
+  for (const auto& [folder, domain] : sets) {
+    std::vector<std::string> problems;
+    for (const auto& e : std::filesystem::directory_iterator(dir + "/tfd-modular/" + folder)) {
+      const std::string name = e.path().filename().string();
+      if (name != domain && e.path().extension() == ".pddl") problems.push_back(name);
+    }
+    std::sort(problems.begin(), problems.end());
+    for (const std::string& p : problems) {
+      const Solved s = solve_and_validate(dir, {folder, domain, p.c_str()});
+      ++total;
+      std::printf("%-22s %s  %-10s steps %3zu  makespan %9.3f  expanded %7lld  %.3f s\n", folder,
+                  p.c_str(), to_string(s.result.status), s.result.steps.size(), s.result.makespan,
+                  static_cast<long long>(s.result.search.expanded), s.result.total_seconds);
+      if (s.result.status != SearchStatus::Solved) continue;
+      ++solved;
+      EXPECT_TRUE(s.validation.valid) << folder << "/" << p << ": " << s.validation.reason;
+    }
+  }
+  std::printf("solved %d of %d\n", solved, total);
+  EXPECT_GT(solved, 0);
+}
+
+TEST(TfdModularModules, EffectModulesCountWhatTheyDid) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // Peg solitaire: countIt adds 1 to (stepped-on ?to) for every jump onto ?to, so the counts
+  // in the final state sum to the number of jumps.
+  const Solved peg = solve_and_validate(dir, {"modules-test", "domain-modules.pddl", "p01.pddl"});
+  ASSERT_TRUE(peg.validation.valid) << peg.validation.reason;
+  double stepped = 0.0;
+  for (const auto& [key, v] : peg.validation.final_state.fluents()) stepped += v;
+  EXPECT_DOUBLE_EQ(stepped, static_cast<double>(peg.result.steps.size()));
+  // Crew planning: effectCall increments the 0-ary (effectsCalled) once per call.
+  const Solved crew =
+      solve_and_validate(dir, {"crewplanning-modules", "domain-modules.pddl", "p01.pddl"});
+  ASSERT_TRUE(crew.validation.valid) << crew.validation.reason;
+  double calls = -1.0;
+  for (const auto& [key, v] : crew.validation.final_state.fluents()) {
+    if (key.second.empty()) calls = v;
+  }
+  // Every crew-planning action calls [effCalls] at its end; (effectsCalled) starts at 0.
+  EXPECT_DOUBLE_EQ(calls, static_cast<double>(crew.result.steps.size()));
+}
+
+}  // namespace
+}  // namespace attache::symbolic
