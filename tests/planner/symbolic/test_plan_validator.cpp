@@ -3,12 +3,17 @@
 // reason, and IPC/TFD-M benchmark instances from ../shared (skipped when absent).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <set>
+#include <sstream>
 
 #include "planner/symbolic/module_runtime.h"
 #include "planner/symbolic/pddl_parser.h"
 #include "planner/symbolic/plan_reader.h"
 #include "planner/symbolic/plan_validator.h"
+#include "planner/symbolic/planner.h"
 #include "tests/planner/symbolic/pddl_test_util.h"
 
 namespace attache::symbolic {
@@ -355,6 +360,46 @@ TEST(PlanValidatorBenchmarks, TfdModularCrewPlanningHandWrittenPlan) {
   EXPECT_EQ(early.failed_step, 4);
   EXPECT_EQ(early.reason.rfind("at-start condition: [availablemod c1] does not hold", 0), 0u)
       << early.reason;
+}
+
+/// The planner's plans for the first small instance of every IPC domain (by REFERENCE.md
+/// order), checked by this validator rather than the search's own replay.
+TEST(PlanValidatorBenchmarks, PlannerPlansForIpcDomainsAreValid) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  constexpr long kMaxReferenceExpansions = 500;
+  std::ifstream in(dir + "/ipc/REFERENCE.md");
+  std::set<std::string> done;
+  std::string line;
+  int validated = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, '|')) {
+      const auto b = cell.find_first_not_of(' ');
+      const auto e = cell.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    // "| domain | problem | length | expanded | ..." splits into "", domain, problem, ...
+    if (cells.size() < 5 || cells[2].find(".pddl") == std::string::npos) continue;
+    char* end = nullptr;
+    const long expanded = std::strtol(cells[4].c_str(), &end, 10);
+    if (end == cells[4].c_str() || expanded > kMaxReferenceExpansions) continue;
+    if (!done.insert(cells[1]).second) continue;
+    const std::string folder = dir + "/ipc/" + cells[1] + "/";
+    const std::string domain_file = folder + "domain.pddl";
+    SCOPED_TRACE(cells[1] + "/" + cells[2]);
+    Task t = Task::files(domain_file, folder + cells[2]);
+    PlannerOptions options;
+    options.limits.time_limit_seconds = 20;
+    const PlanResult result = plan(t.domain, t.problem, options);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    const ValidationResult r = t.validate(format_ipc_plan(result));
+    EXPECT_TRUE(r.valid) << r.reason;
+    EXPECT_EQ(r.steps_applied, result.steps.size());
+    ++validated;
+  }
+  EXPECT_GE(validated, 10);
 }
 
 }  // namespace
