@@ -4,6 +4,7 @@ attache_library(attache_cli_lib
           commands/scene_info_command.cpp
           commands/problem_command.cpp
           commands/render_command.cpp
+          commands/distance_command.cpp
           commands/validate_command.cpp
           commands/plan_command.cpp
           commands/default_command.cpp
@@ -13,6 +14,8 @@ attache_library(attache_cli_lib
 target_link_libraries(attache_cli_lib PRIVATE attache_integrated)
 # validate: the symbolic planner's plan reader and validator.
 target_link_libraries(attache_cli_lib PRIVATE attache_symbolic)
+# distance: the proximity engines (ours and FCL).
+target_link_libraries(attache_cli_lib PRIVATE attache_proximity)
 
 add_executable(attache-cli attache_cli_main.cpp)
 target_link_libraries(attache-cli PRIVATE attache_cli_lib)

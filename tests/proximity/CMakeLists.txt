@@ -4,3 +4,6 @@ foreach(name triangle_distance gjk spatial_hash mesh_distance distance_engine sc
     attache_test(test_proximity_${name} SOURCES test_${name}.cpp DEPS attache_proximity LABELS proximity)
   endif()
 endforeach()
+# `attache-cli distance` (lives here rather than tests/app: it is the proximity engine's CLI).
+attache_test(test_proximity_distance_command SOURCES test_distance_command.cpp
+  DEPS attache_cli_lib attache_proximity nlohmann_json::nlohmann_json LABELS "proximity;app")
