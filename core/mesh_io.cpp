@@ -63,6 +63,24 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
     collect(scene, *node.mChildren[c], world, vertices, triangles);
 }
 
+/// Importers (OFF, PLY, ...) fed malformed files may leave aiMesh::mPrimitiveTypes claiming
+/// primitives the mesh does not have; assimp's triangulation then fails an ai_assert, which the
+/// Debian build turns into abort(). Recompute the flags from the faces before post-processing.
+void recompute_primitive_types(aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    aiMesh& mesh = *scene.mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned n = mesh.mFaces[f].mNumIndices;
+      types |= n == 1   ? aiPrimitiveType_POINT
+               : n == 2 ? aiPrimitiveType_LINE
+               : n == 3 ? aiPrimitiveType_TRIANGLE
+                        : aiPrimitiveType_POLYGON;
+    }
+    mesh.mPrimitiveTypes = types;
+  }
+}
+
 const char* export_format(const std::string& ext) {
   if (ext == ".stl") return "stlb";
   if (ext == ".obj") return "obj";
@@ -85,16 +103,27 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    const std::string why = importer.GetErrorString();
-    throw ParseError(SourceLocation{path},
-                     "cannot read mesh" + (why.empty() ? std::string() : ": " + why));
-  }
+  auto fail_unless_read = [&](const aiScene* scene) {
+    if (scene == nullptr || scene->mRootNode == nullptr) {
+      const std::string why = importer.GetErrorString();
+      throw ParseError(SourceLocation{path},
+                       "cannot read mesh" + (why.empty() ? std::string() : ": " + why));
+    }
+  };
+  // Validation first (face indices in range, mesh references resolve), so neither assimp's
+  // post-processing nor collect() below ever sees an inconsistent scene.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  fail_unless_read(scene);
+  // The scene belongs to the importer, which post-processes it in place.
+  recompute_primitive_types(const_cast<aiScene&>(*scene));
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                       aiProcess_SortByPType);
+  fail_unless_read(scene);
   std::vector<Vec3> vertices;
   std::vector<Triangle> triangles;
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), vertices, triangles);
+  if (!std::all_of(vertices.begin(), vertices.end(), [](const Vec3& v) { return v.allFinite(); }))
+    throw ParseError(SourceLocation{path}, "mesh has a non-finite vertex coordinate (nan or inf)");
   TriangleMesh mesh(std::move(vertices), std::move(triangles));
   mesh.scale(scale);
   // Mirroring scales (a negative component) flip every triangle's winding.

@@ -24,6 +24,7 @@ dict=()
 [[ -f "$here/dict/$target.dict" ]] && dict=("-dict=$here/dict/$target.dict")
 # A hang is any input that takes more than 1 s; 2 GiB RSS is far above what any seed needs.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/lsan.supp:print_suppressions=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 exec "$exe" "$work" "$here/corpus/$target" \
   -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -max_len=65536 \
