@@ -1,0 +1,1 @@
+../corpus/scene/small_table.yaml
