@@ -43,7 +43,7 @@ attache_library(attache_ui
           world_state.cpp
           "${ATTACHE_SHADER_CPP}"
   PUBLIC_DEPS attache_core
-  PRIVATE_DEPS PkgConfig::OSMESA PNG::PNG)
+  PRIVATE_DEPS attache_proximity PkgConfig::OSMESA PNG::PNG)
 
 if(ATTACHE_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/qt/CMakeLists.txt")
   add_subdirectory(qt)

@@ -18,8 +18,10 @@ class DistanceBackend {
 
   virtual bool available() const = 0;
   virtual std::string unavailable_reason() const = 0;
-  /// Closest points between the robot (with what it holds) and every other body, and between
-  /// non-adjacent robot links, in `state`. Thread-safe.
+  /// Closest-point segments in `state`: one per robot-side body (link or held object) to its
+  /// nearest environment body within line range, plus the overall closest pair (self pairs of
+  /// non-adjacent links included) when it is not among them. So min_distance() of the result
+  /// is the robot's true clearance. Thread-safe; never throws for valid states.
   virtual std::vector<DistanceSegment> distances(const WorldState& state) const = 0;
 };
 
