@@ -28,6 +28,8 @@ constexpr float kOccludedLineAlpha = 0.28f;
 constexpr int kLabelPadding = 3;
 // Labels sit this far above their anchor point, in screen pixels.
 constexpr int kLabelLift = 6;
+// Stacking attempts per label before it is drawn where it is, overlapping.
+constexpr int kMaxLabelShifts = 6;
 // The floor extends this many times the scene's horizontal size (plus a margin) around it.
 constexpr double kFloorScale = 1.6;
 constexpr double kFloorMargin = 1.5;  // [m]
@@ -554,11 +556,33 @@ void Renderer::Impl::draw_labels(const FrameContent& frame, const Eigen::Matrix4
     }
   };
   const int s = std::max(scale, 1);
+  // Labels are stacked upwards when they would cover one placed before (close distance lines
+  // otherwise print on top of each other). Boxes in window pixels, y up.
+  std::vector<Eigen::Vector4f> placed;
   for (const auto& label : frame.labels) {
     const int w = BitmapFont::text_width(label.text) * s;
     const int h = BitmapFont::kGlyphHeight * s;
     const float x0 = std::floor(label.offset_px.x() - 0.5f * w);
-    const float y0 = std::floor(label.offset_px.y() + kLabelLift);
+    float y0 = std::floor(label.offset_px.y() + kLabelLift);
+    const Eigen::Vector4f clip =
+        VP * Eigen::Vector4f(float(label.anchor_W.x()), float(label.anchor_W.y()),
+                             float(label.anchor_W.z()), 1.0f);
+    if (clip.w() > 0) {
+      const float sx = (clip.x() / clip.w() * 0.5f + 0.5f) * float(target.width);
+      const float sy = (clip.y() / clip.w() * 0.5f + 0.5f) * float(target.height);
+      auto box = [&] {
+        return Eigen::Vector4f(sx + x0 - kLabelPadding, sy + y0 - kLabelPadding,
+                               sx + x0 + w + kLabelPadding, sy + y0 + h + kLabelPadding);
+      };
+      auto overlaps = [&](const Eigen::Vector4f& b) {
+        for (const auto& p : placed)
+          if (b[0] < p[2] && p[0] < b[2] && b[1] < p[3] && p[1] < b[3]) return true;
+        return false;
+      };
+      for (int shift = 0; shift < kMaxLabelShifts && overlaps(box()); ++shift)
+        y0 += float(h + 2 * kLabelPadding + 1);
+      placed.push_back(box());
+    }
     if (label.background_rgba.w() > 0) {
       quad(label.anchor_W, x0 - kLabelPadding, y0 - kLabelPadding, x0 + w + kLabelPadding,
            y0 + h + kLabelPadding, -1, -1, -1, -1, label.background_rgba);

@@ -13,6 +13,8 @@ constexpr double kMarkerInnerRatio = 0.78;
 constexpr double kMarkerHeight = 0.002;  // [m]
 // Lifts markers off the support surface so they never z-fight with it.
 constexpr double kMarkerLift = 0.001;  // [m]
+// Joint offset used to find the links that move with q.
+constexpr double kMoveProbe = 0.05;  // [rad or m]
 
 const Rgba kPlaceColor(0.25f, 0.45f, 0.75f, 0.55f);
 const Rgba kHighlightPlaceColor(0.10f, 0.85f, 0.95f, 0.95f);
@@ -73,6 +75,16 @@ ScenePainter::ScenePainter(std::shared_ptr<const Scene> scene, Renderer& rendere
   place_marker_ = renderer_.upload_mesh(make_ring(place_marker_radius_,
                                                   kMarkerInnerRatio * place_marker_radius_,
                                                   kMarkerHeight, kMarkerSegments));
+  // A link moves with q iff its pose changes when every joint moves a little (no joint chain
+  // walk needed; a fixed link stays bit-identical).
+  const RobotModel& robot = *scene_->robot;
+  const Eigen::VectorXd q0 = scene_->q_initial;
+  const Eigen::VectorXd q1 = q0 + Eigen::VectorXd::Constant(q0.size(), kMoveProbe);
+  KinematicsData k1(robot);
+  forward_kinematics(robot, scene_->X_WR, q1, k1);
+  const KinematicsData& k0 = kinematics(q0);
+  for (std::size_t i = 0; i < robot.links().size(); ++i)
+    link_moves_.push_back(!k0.X_WL[i].isApprox(k1.X_WL[i], 1e-12));
 }
 
 const KinematicsData& ScenePainter::kinematics(const Eigen::VectorXd& q) {
@@ -89,6 +101,8 @@ void ScenePainter::paint_robot(const KinematicsData& kin, bool ghost, const Rgba
   const auto& links = scene_->robot->links();
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (!link_meshes_[i].valid()) continue;
+    // Ghosts of links that never move would tint the real ones (the base) on every pose.
+    if (ghost && !link_moves_[i]) continue;
     MeshInstance m;
     m.mesh = link_meshes_[i];
     m.X_WM = kin.X_WL[i];

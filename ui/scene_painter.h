@@ -42,7 +42,8 @@ class ScenePainter {
 
   /// Everything of the scene in `state`.
   void paint(const WorldState& state, const SceneStyle& style, FrameContent& out);
-  /// Only the robot (and what it holds) at `state`, as a translucent ghost tinted `tint`.
+  /// Only the moving part of the robot (and what it holds) at `state`, as a translucent ghost
+  /// tinted `tint`; links fixed to the base are left out.
   void paint_ghost(const WorldState& state, const Rgba& tint, FrameContent& out);
 
   /// Forward kinematics of q (valid until the next call on this painter).
@@ -66,6 +67,7 @@ class ScenePainter {
   Renderer& renderer_;
   KinematicsData kin_;
   std::vector<MeshHandle> link_meshes_;     // per robot link (invalid for empty links)
+  std::vector<bool> link_moves_;            // per robot link: does q move it
   std::vector<MeshHandle> static_meshes_;   // per static object
   std::vector<MeshHandle> movable_meshes_;  // per movable object
   MeshHandle place_marker_;
