@@ -38,9 +38,10 @@ void on_png_warning(png_structp, png_const_charp) {}
 
 }  // namespace
 
-void write_png(const Image& image, const std::string& path) {
-  if (image.empty()) throw OutputError(path, "empty image");
-  File file(std::fopen(path.c_str(), "wb"));
+namespace {
+
+void write_png_file(const Image& image, const std::string& path, const std::string& file_path) {
+  File file(std::fopen(file_path.c_str(), "wb"));
   if (!file) throw OutputError(path, std::strerror(errno));
   PngErrorState state;
   png_structp png =
@@ -65,6 +66,27 @@ void write_png(const Image& image, const std::string& path) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fflush(file.get()) != 0) throw OutputError(path, std::strerror(errno));
+  if (std::fclose(file.release()) != 0) throw OutputError(path, std::strerror(errno));
+}
+
+}  // namespace
+
+void write_png(const Image& image, const std::string& path) {
+  if (image.empty()) throw OutputError(path, "empty image");
+  // Written beside the target and renamed into place, so a failure never leaves a truncated
+  // image under the requested name.
+  const std::string partial = path + ".partial";
+  try {
+    write_png_file(image, path, partial);
+  } catch (...) {
+    std::remove(partial.c_str());
+    throw;
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(partial.c_str());
+    throw OutputError(path, why);
+  }
 }
 
 Image read_png(const std::string& path) {

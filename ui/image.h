@@ -22,7 +22,8 @@ struct Image {
   }
 };
 
-/// Writes an 8-bit RGBA PNG. Throws OutputError when the file cannot be written.
+/// Writes an 8-bit RGBA PNG atomically (a temporary file renamed into place). Throws
+/// OutputError when the file cannot be written; then no file (and no partial one) is left.
 void write_png(const Image& image, const std::string& path);
 /// Reads any PNG libpng understands, converted to RGBA8. Throws FileNotFoundError for a
 /// missing file and ParseError for one that is not a readable PNG.

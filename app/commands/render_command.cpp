@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/scene_loader.h"
 #include "ui/camera.h"
+#include "ui/distance_backend.h"
 #include "ui/offscreen_renderer.h"
 #include "ui/view_content.h"
 
@@ -70,15 +71,9 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
   parse_size(args.size, width, height);
   if (!args.camera.empty() && (!args.eye.empty() || !args.target.empty()))
     throw UsageError("--camera and --eye/--target exclude each other");
-  if (args.eye.empty() != args.target.empty())
-    throw UsageError("--eye and --target go together");
+  if (args.eye.empty() != args.target.empty()) throw UsageError("--eye and --target go together");
   if (!(args.fov_deg > 1.0 && args.fov_deg < 170.0))
     throw UsageError("--fov: expected degrees in (1, 170)");
-  if (args.distances) {
-    throw UsageError(
-        "--distances: distance lines need the proximity engine's scene-level queries, which "
-        "this build does not have yet");
-  }
   if (!args.plan.empty() || args.time) {
     throw UsageError(
         "--plan/--time: reading plans needs the integrated planner's plan files, which this "
@@ -113,6 +108,13 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
   view.distance_style.safety_distance = scene->options.safety_distance;
   view.distance_style.labels = args.labels;
 
+  if (args.distances) {
+    const auto backend = ui::make_distance_backend(scene);
+    if (!backend->available()) throw UsageError("--distances: " + backend->unavailable_reason());
+    view.show_distances = true;
+    view.distances = backend->distances(view.state);
+  }
+
   ui::OffscreenRenderer offscreen(args.samples);
   ui::ScenePainter painter(scene, offscreen.renderer());
   const Aabb bounds = painter.bounds(view.state);
@@ -144,10 +146,11 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
 
 void add_render_command(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Render a scene to a PNG image off-screen (no display needed)");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render a scene to a PNG image off-screen (no display needed)");
   cmd->add_option("scene", args->scene, "Scene file (YAML)")->required();
-  cmd->add_option("--config", args->config, "Arm configuration q1 ... qn [rad] (default: the scene's)")
+  cmd->add_option("--config", args->config,
+                  "Arm configuration q1 ... qn [rad] (default: the scene's)")
       ->expected(1, -1);
   cmd->add_option("--camera", args->camera,
                   "Named view: the scene's cameras, or default, front, back, left, right, top");
