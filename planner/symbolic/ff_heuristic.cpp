@@ -98,23 +98,29 @@ void FFHeuristic::build() {
 
   std::vector<std::int32_t> pre;
   std::vector<std::int32_t> effects;
+  // One relaxed operator per (operator, effect condition): all its effects fire together, so
+  // the precondition counters and triggers are shared instead of repeated per effect.
+  std::vector<std::int32_t> eff_scratch;
   auto add_unary = [&](OperatorId o, const std::vector<std::int32_t>& base_pre,
-                       const std::vector<std::int32_t>& extra, std::int32_t effect) {
+                       const std::vector<std::int32_t>& extra,
+                       const std::vector<std::int32_t>& effs) {
     Unary u;
     u.op = o;
-    u.effect = effect;
     u.pre_begin = static_cast<std::int32_t>(pre_.size());
     for (std::int32_t p : base_pre) pre_.push_back(p);
     for (std::int32_t p : extra) {
       if (std::find(base_pre.begin(), base_pre.end(), p) == base_pre.end()) pre_.push_back(p);
     }
     u.pre_end = static_cast<std::int32_t>(pre_.size());
-    // An operator re-adding one of its own preconditions contributes nothing in the relaxation.
-    for (std::int32_t i = u.pre_begin; i < u.pre_end; ++i) {
-      if (pre_[i] == effect) {
-        pre_.resize(u.pre_begin);
-        return;
-      }
+    u.eff_begin = static_cast<std::int32_t>(eff_.size());
+    for (std::int32_t e : effs) {
+      // Re-adding one of its own preconditions contributes nothing in the relaxation.
+      if (std::find(pre_.begin() + u.pre_begin, pre_.end(), e) == pre_.end()) eff_.push_back(e);
+    }
+    u.eff_end = static_cast<std::int32_t>(eff_.size());
+    if (u.eff_begin == u.eff_end) {
+      pre_.resize(u.pre_begin);
+      return;
     }
     unary_.push_back(u);
   };
@@ -148,7 +154,7 @@ void FFHeuristic::build() {
     std::sort(effects.begin(), effects.end());
     effects.erase(std::unique(effects.begin(), effects.end()), effects.end());
     extra.clear();
-    for (std::int32_t e : effects) add_unary(o, pre, extra, e);
+    add_unary(o, pre, extra, effects);
     for (const Phase* ph : {&op.start, &op.end}) {
       for (const EffectGroup& g : ph->conditional) {
         // One relaxed operator per way the condition can hold.
@@ -161,10 +167,11 @@ void FFHeuristic::build() {
             for (AtomId a : g.alternatives[w].pos) extra.push_back(a);
             for (AtomId a : g.alternatives[w].neg) extra.push_back(complement_of_[a]);
           }
-          for (AtomId a : g.add) add_unary(o, pre, extra, a);
+          eff_scratch.assign(g.add.begin(), g.add.end());
           for (AtomId a : g.del) {
-            if (complement_of_[a] >= 0) add_unary(o, pre, extra, complement_of_[a]);
+            if (complement_of_[a] >= 0) eff_scratch.push_back(complement_of_[a]);
           }
+          add_unary(o, pre, extra, eff_scratch);
         }
       }
     }
@@ -282,7 +289,9 @@ void FFHeuristic::explore(const StateView& state) {
       }
       if (!(relaxed_ok_[o] & 1u)) return;
     }
-    if (unary_cost_[k] < kInfinity) push(unary_[k].effect, unary_cost_[k], k);
+    const double c = unary_cost_[k];
+    if (!(c < kInfinity)) return;
+    for (std::int32_t i = unary_[k].eff_begin; i < unary_[k].eff_end; ++i) push(eff_[i], c, k);
   };
   for (std::int32_t k : no_pre_unary_) fire(k);
 

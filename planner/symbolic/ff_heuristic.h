@@ -45,9 +45,10 @@ class FFHeuristic final : public Heuristic {
  private:
   struct Unary {
     OperatorId op;
-    std::int32_t effect;
     std::int32_t pre_begin;
     std::int32_t pre_end;
+    std::int32_t eff_begin;  ///< into eff_
+    std::int32_t eff_end;
   };
 
   void build();
@@ -65,6 +66,7 @@ class FFHeuristic final : public Heuristic {
   std::vector<AtomId> complemented_atoms_;
   std::vector<Unary> unary_;
   std::vector<std::int32_t> pre_;            ///< flat precondition props
+  std::vector<std::int32_t> eff_;            ///< flat effect props
   std::vector<std::int32_t> trigger_begin_;  ///< CSR: prop -> unary ops having it as pre
   std::vector<std::int32_t> triggers_;
   std::vector<std::int32_t> no_pre_unary_;

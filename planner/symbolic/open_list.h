@@ -17,6 +17,28 @@ class BucketOpenList {
  public:
   using Key = std::pair<double, double>;
 
+  BucketOpenList() = default;
+  // The cached `last_` must not follow a copy or move: a std::map's end() lives in the map object,
+  // so after the vector of sub-lists in AlternationOpenList grew, a moved list's cache pointed into
+  // the freed old list (heap-use-after-free found by ASan; garbage bucket choice without it).
+  BucketOpenList(const BucketOpenList& o) : buckets_(o.buckets_), size_(o.size_) {}
+  BucketOpenList(BucketOpenList&& o) noexcept : buckets_(std::move(o.buckets_)), size_(o.size_) {
+    o.clear();
+  }
+  BucketOpenList& operator=(const BucketOpenList& o) {
+    buckets_ = o.buckets_;
+    last_ = buckets_.end();
+    size_ = o.size_;
+    return *this;
+  }
+  BucketOpenList& operator=(BucketOpenList&& o) noexcept {
+    buckets_ = std::move(o.buckets_);
+    last_ = buckets_.end();
+    size_ = o.size_;
+    o.clear();
+    return *this;
+  }
+
   void push(const Key& key, const Entry& e) {
     if (last_ == buckets_.end() || last_->first != key) last_ = buckets_.try_emplace(key).first;
     last_->second.push_back(e);

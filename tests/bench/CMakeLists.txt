@@ -1,9 +1,7 @@
-# Benchmarks (not part of ctest): small timing executables; figures go to docs/benchmarks.md.
-# Each block is owned by one module; keep additions additive.
-if(NOT ATTACHE_BUILD_BENCH)
-  return()
-endif()
+# Benchmarks (timing executables and drivers; results in docs/benchmarks.md).
+# SHARED FILE: each area adds its own targets; keep edits small and additive.
 
-# Proximity (issue 3): ours vs FCL on the paper scenes, and growth with mesh size.
-add_executable(bench_proximity bench_proximity.cpp)
-target_link_libraries(bench_proximity PRIVATE attache_proximity)
+# Symbolic planner: one planner run as a JSON line, for tests/bench/symbolic_ipc.py.
+add_executable(symbolic-plan-bench symbolic_plan_bench.cpp)
+target_include_directories(symbolic-plan-bench PRIVATE "${ATTACHE_SOURCE_ROOT}")
+target_link_libraries(symbolic-plan-bench PRIVATE attache_symbolic nlohmann_json::nlohmann_json)

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """IPC benchmark table for the symbolic planner (docs/benchmarks.md, "Symbolic planner").
 
-Runs `attache-cli plan DOMAIN PROBLEM --json` on every instance listed in
-../shared/benchmarks/ipc/REFERENCE.md (one process per instance, so times include start-up,
-parsing and grounding exactly like the reference's total), optionally checks each plan with
-`attache-cli validate`, and prints a markdown table with our figures beside the reference's,
+Runs tests/bench/symbolic-plan-bench (the planner library exactly as `attache-cli plan` calls it)
+on every instance listed in ../shared/benchmarks/ipc/REFERENCE.md, one process per instance, so
+our time is wall-clock including start-up, parsing and grounding like the reference's total;
+optionally checks each plan with the independent validator (--validate), and prints a markdown table with our figures beside the reference's,
 followed by the summary the issue's targets ask for (median ratio, worst ratio, solved counts).
 
-  python3 tests/bench/symbolic_ipc.py --cli build-search/app/attache-cli \
+  python3 tests/bench/symbolic_ipc.py --bench build/tests/bench/symbolic-plan-bench \
       --time-limit 100 --validate > /tmp/ipc.md
 
 --domains restricts the run (comma-separated); --search passes a configuration through.
@@ -46,9 +46,11 @@ def parse_float(text):
 
 
 def run_instance(args, domain, problem):
-    cmd = [args.cli, "plan", domain, problem, "--json", "--time-limit", str(args.time_limit)]
+    cmd = [args.bench, domain, problem, "--time-limit", str(args.time_limit)]
     if args.search:
         cmd += ["--search", args.search]
+    if args.validate:
+        cmd.append("--validate")
     t0 = time.monotonic()
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=args.time_limit + 60)
     wall = time.monotonic() - t0
@@ -56,25 +58,18 @@ def run_instance(args, domain, problem):
     try:
         result.update(json.loads(proc.stdout))
     except json.JSONDecodeError:
-        result["error"] = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or ["?"]
-        return result
-    if args.validate and proc.returncode == 0:
-        v = subprocess.run([args.cli, "validate", domain, problem, "-"], input=result["plan_text"],
-                           capture_output=True, text=True)
-        result["valid"] = v.returncode == 0
-        if v.returncode != 0:
-            result["validation"] = (v.stdout + v.stderr).strip()
+        result["error"] = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or ["crash"]
     return result
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cli", required=True, help="path to attache-cli")
+    ap.add_argument("--bench", required=True, help="path to symbolic-plan-bench (tests/bench)")
     ap.add_argument("--ipc", default=DEFAULT_IPC, help="benchmark folder (default: %(default)s)")
     ap.add_argument("--time-limit", type=float, default=100.0)
     ap.add_argument("--search", default="")
     ap.add_argument("--domains", default="", help="comma-separated subset")
-    ap.add_argument("--validate", action="store_true", help="check every plan with attache-cli validate")
+    ap.add_argument("--validate", action="store_true", help="check every plan with the independent validator")
     args = ap.parse_args()
 
     wanted = set(d for d in args.domains.split(",") if d)
@@ -96,16 +91,15 @@ def main():
             ref_only.append(r["domain"] + "/" + r["problem"])
         if ok:
             ours = res["wall"]
-            stats = res["statistics"]
             ratio = ours / ref_total if ref_total else None
             if ratio is not None:
                 ratios.append((ratio, r["domain"] + "/" + r["problem"]))
             valid = res.get("valid")
             if valid is False:
                 invalid.append(r["domain"] + "/" + r["problem"])
-            cells = [str(res["length"]), str(stats["expanded"]), "%.2f" % ours,
+            cells = [str(res["length"]), str(res["expanded"]), "%.2f" % ours,
                      "%.2f" % ratio if ratio is not None else "—",
-                     "%.0f" % (stats["peak_memory_bytes"] / 2**20),
+                     "%.0f" % (res["peak_memory_bytes"] / 2**20),
                      "—" if valid is None else ("yes" if valid else "NO")]
         else:
             why = res.get("status") or " ".join(res.get("error", ["?"]))
