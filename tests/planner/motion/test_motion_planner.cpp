@@ -1,0 +1,206 @@
+// MotionPlanner end to end on our distance engine: reachable picks and places in the tables and
+// dexterity (board) scenes succeed with trajectories that start at the start, end at the goal
+// and keep velocity limits; an object enclosed in a box fails quickly with a "no solution"
+// reason, not a time-out; queries are deterministic for a seed; cancellation is honoured.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "core/error.h"
+#include "core/primitives.h"
+#include "core/scene_loader.h"
+#include "planner/motion/motion_planner.h"
+#include "planner/motion/proximity_clearance_world.h"
+#include "planner/motion/scene_bodies.h"
+#include "tests/planner/motion/support/fcl_clearance_world.h"
+
+namespace attache::motion {
+namespace {
+
+constexpr double kLimitSlack = 1e-6;
+/// Small roadmaps keep CI fast; the planner grows them when a query needs more.
+constexpr int kTestNodes = 300;
+/// A query that needs longer than this is not "failing quickly" [s].
+constexpr double kQuickFailure = 20.0;
+/// Building kTestNodes nodes takes seconds; a cancel this early must interrupt it [ms].
+constexpr int kCancelAfterMs = 100;
+
+std::shared_ptr<const Scene> load(const char* name) {
+  return std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
+}
+
+PlannerOptions test_options() {
+  PlannerOptions o;
+  o.initial_nodes = kTestNodes;
+  return o;
+}
+
+/// Every waypoint of the path is clear by the safety distance under FCL (an independent check of
+/// what the planner certified; dense edge checks are in test_edge_certifier).
+void expect_path_clear_under_fcl(const Scene& scene, const MotionResult& r) {
+  testing::FclClearanceWorld fcl(scene);
+  const MotionBounds bounds(*scene.robot);
+  const auto model =
+      fcl.make_model(moving_pairs(static_pairs(scene), bounds), initial_geometry(scene));
+  const auto query = model->new_query();
+  for (const Eigen::VectorXd& q : r.path) {
+    query->set_configuration(q);
+    EXPECT_TRUE(query->all_at_least(scene.options.safety_distance));
+  }
+}
+
+void expect_good_trajectory(const Scene& scene, const Eigen::VectorXd& start,
+                            const MotionResult& r) {
+  ASSERT_TRUE(r.ok()) << to_string(r.status) << ": " << r.message;
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_LE((r.trajectory.waypoints().front().q - start).norm(), 1e-9);
+  EXPECT_LE((r.trajectory.waypoints().back().q - r.q_final).norm(), 1e-9);
+  EXPECT_LE(r.trajectory.max_velocity_ratio(scene.robot->velocity_limits()), 1 + kLimitSlack);
+  for (const Eigen::VectorXd& q : r.path) EXPECT_TRUE(scene.robot->within_limits(q, kLimitSlack));
+  EXPECT_GT(r.stats.path_length, 0);
+  EXPECT_LE(r.stats.path_length, r.stats.path_length_raw + 1e-9);
+}
+
+/// Picks `object` with the first grasp that works (some grasps are legitimately unreachable),
+/// then places it at `place`.
+void pick_and_place(MotionPlanner& planner, const std::string& object, const std::string& place) {
+  const Scene& scene = planner.scene();
+  const MovableObject* m = scene.find_movable(object);
+  ASSERT_NE(m, nullptr);
+  WorldState state = planner.initial_state();
+  QueryOptions q;
+  q.time_budget = 120;
+  MotionResult pick;
+  std::string grasp;
+  for (const Grasp& g : m->grasps) {
+    pick = planner.plan_transit(state, object, g.name, q);
+    EXPECT_NE(pick.status, PlanStatus::TimedOut) << g.name << ": " << pick.message;
+    if (pick.ok()) {
+      grasp = g.name;
+      break;
+    }
+  }
+  expect_good_trajectory(scene, state.q, pick);
+  expect_path_clear_under_fcl(scene, pick);
+  state.q = pick.q_final;
+  state.held = static_cast<int>(m - scene.movables.data());
+  state.held_grasp = grasp;
+  const MotionResult put = planner.plan_transfer(state, place, q);
+  expect_good_trajectory(scene, state.q, put);
+  EXPECT_TRUE(put.X_WO_final.isApprox(scene.find_place(place)->X_WP));
+}
+
+TEST(MotionPlanner, PicksAndPlacesInTheTablesScene) {
+  MotionPlanner planner(load("tables"), make_proximity_clearance_world(load("tables")),
+                        test_options());
+  pick_and_place(planner, "red_box", "table2_p1");
+  // The roadmap is kept: the second query starts from what the first built.
+  EXPECT_GE(planner.roadmap().num_nodes(), kTestNodes);
+}
+
+TEST(MotionPlanner, PicksAndPlacesInTheDexterityBoardScene) {
+  const auto scene = load("dexterity_board");
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+  pick_and_place(planner, "cube_front", "front_top2");
+}
+
+TEST(MotionPlanner, EnclosedObjectFailsQuicklyWithoutTimeOut) {
+  Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  MovableObject& box = *scene.find_movable("red_box");
+  // A closed hollow crate around the box: outer shell plus inward-facing inner shell, 2 cm
+  // clear of the box on every side.
+  const Aabb b = box.mesh_O.aabb();
+  constexpr double kGap = 0.02, kWall = 0.01;
+  TriangleMesh crate = make_box(b.extent() + Vec3::Constant(2 * (kGap + kWall)));
+  TriangleMesh inner = make_box(b.extent() + Vec3::Constant(2 * kGap));
+  std::vector<Triangle> flipped;
+  for (Triangle t : inner.triangles()) flipped.push_back({t[0], t[2], t[1]});
+  crate.append(TriangleMesh(inner.vertices(), flipped));
+  ASSERT_TRUE(crate.is_closed());
+  SceneObject cage;
+  cage.name = "crate";
+  cage.mesh_O = crate;
+  cage.X_WO = box.X_WO * Eigen::Translation3d(b.center());
+  scene.statics.push_back(cage);
+  const auto shared = std::make_shared<const Scene>(std::move(scene));
+  MotionPlanner planner(shared, make_proximity_clearance_world(shared), test_options());
+  ASSERT_TRUE(planner.prepare());
+  QueryOptions q;
+  q.time_budget = 300;  // far above kQuickFailure: a failure must come from the planner itself
+  for (const Grasp& g : shared->find_movable("red_box")->grasps) {
+    const MotionResult r = planner.plan_transit(planner.initial_state(), "red_box", g.name, q);
+    EXPECT_TRUE(r.status == PlanStatus::NoPath || r.status == PlanStatus::NoIkSolution ||
+                r.status == PlanStatus::GoalInCollision)
+        << g.name << ": " << to_string(r.status) << " " << r.message;
+    EXPECT_LT(r.stats.seconds, kQuickFailure) << g.name;
+  }
+}
+
+TEST(MotionPlanner, SameSeedSamePath) {
+  const auto scene = load("tables");
+  std::vector<MotionResult> results;
+  for (int run = 0; run < 2; ++run) {
+    MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+    QueryOptions q;
+    q.seed = 42;
+    for (const Grasp& g : scene->find_movable("red_box")->grasps) {
+      results.push_back(planner.plan_transit(planner.initial_state(), "red_box", g.name, q));
+      if (results.back().ok()) break;
+    }
+  }
+  ASSERT_TRUE(results.back().ok()) << results.back().message;
+  ASSERT_EQ(results.size() % 2, 0u);
+  const std::size_t half = results.size() / 2;
+  for (std::size_t i = 0; i < half; ++i) {
+    EXPECT_EQ(results[i].status, results[half + i].status);
+    ASSERT_EQ(results[i].path.size(), results[half + i].path.size());
+    for (std::size_t k = 0; k < results[i].path.size(); ++k) {
+      EXPECT_EQ(results[i].path[k], results[half + i].path[k]);
+    }
+  }
+}
+
+TEST(MotionPlanner, ReportsProgressAndHonoursCancellation) {
+  const auto scene = load("tables");
+  {
+    MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+    PlanControl control;
+    int reports = 0;
+    control.progress = [&](std::string_view, double) { ++reports; };
+    EXPECT_TRUE(planner.prepare(control));
+    EXPECT_GT(reports, 0);
+  }
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+  std::atomic<bool> cancel{false};
+  PlanControl control;
+  control.cancel = &cancel;
+  // As a GUI's cancel button would, from another thread while the roadmap is being built.
+  std::thread canceller([&cancel] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(kCancelAfterMs));
+    cancel = true;
+  });
+  const bool prepared = planner.prepare(control);
+  canceller.join();
+  EXPECT_FALSE(prepared);
+  EXPECT_LT(planner.roadmap().num_nodes(), kTestNodes);
+  QueryOptions q;
+  q.control = control;
+  const MotionResult r = planner.plan_transit(planner.initial_state(), "red_box",
+                                              scene->movables.front().grasps.front().name, q);
+  EXPECT_EQ(r.status, PlanStatus::Cancelled);
+}
+
+TEST(MotionPlanner, BadNamesAreUserErrors) {
+  const auto scene = load("tables");
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+  EXPECT_THROW(planner.plan_transit(planner.initial_state(), "no_such", "top_0", {}), Error);
+  EXPECT_THROW(planner.plan_transfer(planner.initial_state(), "table2_p1", {}), Error);
+  EXPECT_THROW(planner.plan_to(planner.initial_state(), Eigen::VectorXd::Zero(3), {}), Error);
+}
+
+}  // namespace
+}  // namespace attache::motion
