@@ -15,6 +15,7 @@ followed by the summary the issue's targets ask for (median ratio, worst ratio, 
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -52,9 +53,14 @@ def run_instance(args, domain, problem):
     if args.validate:
         cmd.append("--validate")
     t0 = time.monotonic()
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=args.time_limit + 60)
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     wall = time.monotonic() - t0
-    result = {"exit": proc.returncode, "wall": wall}
+    # CPU time (user + system) of the run: on a shared, overloaded machine wall time mostly
+    # measures the other processes.
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    result = {"exit": proc.returncode, "wall": wall, "cpu": cpu}
     try:
         result.update(json.loads(proc.stdout))
     except json.JSONDecodeError:
@@ -75,9 +81,9 @@ def main():
     wanted = set(d for d in args.domains.split(",") if d)
     rows = [r for r in reference_rows(args.ipc) if not wanted or r["domain"] in wanted]
     print("| domain | problem | ref length | ref expanded | ref total s | our length | our expanded "
-          "| our total s | ratio | peak MB | valid |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    ratios, solved, ref_solved, we_only, ref_only, invalid = [], 0, 0, [], [], []
+          "| our wall s | our CPU s | ratio wall | ratio CPU | peak MB | valid |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    cpu_ratios, ratios, solved, ref_solved, we_only, ref_only, invalid = [], [], 0, 0, [], [], []
     for r in rows:
         folder = os.path.join(args.ipc, r["domain"])
         res = run_instance(args, os.path.join(folder, "domain.pddl"), os.path.join(folder, r["problem"]))
@@ -92,29 +98,35 @@ def main():
         if ok:
             ours = res["wall"]
             ratio = ours / ref_total if ref_total else None
+            cpu_ratio = res["cpu"] / ref_total if ref_total else None
             if ratio is not None:
                 ratios.append((ratio, r["domain"] + "/" + r["problem"]))
+                cpu_ratios.append((cpu_ratio, r["domain"] + "/" + r["problem"]))
             valid = res.get("valid")
             if valid is False:
                 invalid.append(r["domain"] + "/" + r["problem"])
-            cells = [str(res["length"]), str(res["expanded"]), "%.2f" % ours,
+            cells = [str(res["length"]), str(res["expanded"]), "%.2f" % ours, "%.2f" % res["cpu"],
                      "%.2f" % ratio if ratio is not None else "—",
+                     "%.2f" % cpu_ratio if cpu_ratio is not None else "—",
                      "%.0f" % (res["peak_memory_bytes"] / 2**20),
                      "—" if valid is None else ("yes" if valid else "NO")]
         else:
             why = res.get("status") or " ".join(res.get("error", ["?"]))
             cells = ["— (%s)" % why, "—", ">%.0f" % args.time_limit if why == "timeout" else "%.2f" % res["wall"],
-                     "—", "—", "—"]
+                     "%.2f" % res["cpu"], "—", "—", "—", "—"]
         print("| " + " | ".join([r["domain"], r["problem"], r["length"], r["expanded"], r["total"]] + cells) + " |")
         sys.stdout.flush()
     print()
     print("Solved %d of %d (reference: %d)." % (solved, len(rows), ref_solved))
-    if ratios:
-        values = sorted(x for x, _ in ratios)
-        worst = max(ratios)
-        print("Ratio our/reference total time over instances both solve: median %.2f, worst %.2f (%s), "
-              "%d of %d above 5x." % (statistics.median(values), worst[0], worst[1],
-                                      sum(1 for x in values if x > 5), len(values)))
+    for label, rs in (("wall", ratios), ("CPU", cpu_ratios)):
+        if not rs:
+            continue
+        values = sorted(x for x, _ in rs)
+        worst = max(rs)
+        print("Ratio our %s time / reference total time over instances both solve: median %.2f, "
+              "worst %.2f (%s), %d of %d above 5x." % (label, statistics.median(values), worst[0],
+                                                       worst[1], sum(1 for x in values if x > 5),
+                                                       len(values)))
     print("Solved by us only: %s." % (", ".join(we_only) or "none"))
     print("Solved by the reference only: %s." % (", ".join(ref_only) or "none"))
     if args.validate:
