@@ -21,6 +21,8 @@ constexpr double kInflateAbsolute = 1e-12;
 /// Scratch arena bound per side: the live chain of on-the-fly splits holds at most
 /// 2n triangle indices and 6n vertex indices for an n-triangle mesh (median splits).
 constexpr std::size_t kArenaPerTriangle = 8;
+/// Share of a lower-bound query's tolerance granted to GJK's convergence test.
+constexpr double kGjkToleranceShare = 0.5;
 
 /// A view of part of a mesh: a cached tree node or a split made in scratch.
 struct SubMesh {
@@ -258,6 +260,10 @@ class Search {
       GjkOptions go;
       go.stop_lower_bound = limit();
       if (request_.mode == QueryMode::Bounded) go.stop_upper_bound = request_.threshold;
+      // A lower-bound query needs the hull distance only to within its tolerance: GJK's
+      // certified gap is what prunes, and it is valid at every iteration.
+      if (request_.mode == QueryMode::LowerBound)
+        go.absolute_tolerance = std::max(go.absolute_tolerance, kGjkToleranceShare * eps_);
       go.initial_direction_A =
           root && initial_dir_.squaredNorm() > 0 ? initial_dir_ : Vec3(X_AB_ * b.center - a.center);
       const GjkResult g = gjk_distance({A_.vertices().data(), a.verts, a.nverts},

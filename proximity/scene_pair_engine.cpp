@@ -274,7 +274,12 @@ MinimumDistance ScenePairEngine::minimum_distance(const SceneState& state, PairS
             take(r, a, b);
           }
         }
-        if (lower == 0) break;
+        // A real pair within eps: 0 is a certified lower bound within eps of the minimum, and
+        // no further pair can improve on it.
+        if (lower == 0 || upper <= eps) {
+          lower = 0;
+          break;
+        }
       }
       best.distance = std::max(0.0, lower);
       best.intersecting = upper == 0;
