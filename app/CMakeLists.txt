@@ -4,6 +4,7 @@ attache_library(attache_cli_lib
           commands/scene_info_command.cpp
           commands/problem_command.cpp
           commands/render_command.cpp
+          commands/move_command.cpp
           commands/distance_command.cpp
           commands/validate_command.cpp
           commands/plan_command.cpp
@@ -12,6 +13,8 @@ attache_library(attache_cli_lib
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json attache_ui)
 # Integrated planning (planner/integrated): problem, plan --scene, batch.
 target_link_libraries(attache_cli_lib PRIVATE attache_integrated)
+# move: the certified motion planner (planner/motion).
+target_link_libraries(attache_cli_lib PRIVATE attache_motion)
 # validate: the symbolic planner's plan reader and validator.
 target_link_libraries(attache_cli_lib PRIVATE attache_symbolic)
 # distance: the proximity engines (ours and FCL).

@@ -17,6 +17,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_scene_info_command(app, ctx);
   add_problem_command(app, ctx);
   add_render_command(app, ctx);
+  add_move_command(app, ctx);
   add_distance_command(app, ctx);
   add_validate_command(app, ctx);
   add_plan_command(app, ctx);

@@ -16,6 +16,7 @@ struct CommandContext {
 void add_scene_info_command(CLI::App& app, CommandContext& ctx);
 void add_problem_command(CLI::App& app, CommandContext& ctx);
 void add_render_command(CLI::App& app, CommandContext& ctx);
+void add_move_command(CLI::App& app, CommandContext& ctx);
 void add_distance_command(CLI::App& app, CommandContext& ctx);
 void add_validate_command(CLI::App& app, CommandContext& ctx);
 void add_plan_command(CLI::App& app, CommandContext& ctx);
