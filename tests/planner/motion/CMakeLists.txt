@@ -10,3 +10,8 @@ foreach(name motion_bounds edge_certifier trajectory roadmap motion_planner)
                  DEPS attache_motion attache_motion_testing LABELS motion)
   endif()
 endforeach()
+# The edge referee compares with OMPL's DiscreteMotionValidator, so it sees OMPL directly.
+if(TARGET test_motion_edge_certifier)
+  target_include_directories(test_motion_edge_certifier SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(test_motion_edge_certifier PRIVATE ${ATTACHE_OMPL_LIBRARY})
+endif()

@@ -1,0 +1,201 @@
+// Certified edges against an independent referee. On random short edges between valid
+// configurations of the dexterity scene with the board, every edge our certifier (on our distance
+// engine) calls Free must stay clear under a dense FCL check: steps small enough that no robot
+// point moves more than 1 mm, same safety distance. The same edges go through OMPL's
+// DiscreteMotionValidator at its default resolution (with FCL state checks) to count how many
+// colliding edges it accepts.
+//
+// CI checks kDefaultEdges edges; the documented full run (docs/benchmarks.md, "Motion") is
+//   ATTACHE_MOTION_EDGES=10000 build/tests/planner/motion/test_motion_edge_certifier \
+//     --gtest_filter='*DenseReferee*'
+
+#include <gtest/gtest.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <thread>
+
+#include "core/scene_loader.h"
+#include "planner/motion/edge_certifier.h"
+#include "planner/motion/proximity_clearance_world.h"
+#include "planner/motion/scene_bodies.h"
+#include "tests/planner/motion/support/fcl_clearance_world.h"
+
+namespace attache::motion {
+namespace {
+
+namespace ob = ompl::base;
+
+constexpr int kDefaultEdges = 200;
+constexpr double kDenseStep = 1e-3;  ///< [m] most any robot point moves between dense checks
+/// FCL's reference distances are lowered by kSlack (rounding); the referee allows for it.
+constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
+constexpr double kMinEdge = 0.03, kMaxEdge = 0.15;  ///< [rad] near-obstacle offset
+
+std::string scene_path(const char* name) {
+  return std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + name + ".yaml";
+}
+
+int edge_count() {
+  const char* env = std::getenv("ATTACHE_MOTION_EDGES");
+  return env ? std::max(1, std::atoi(env)) : kDefaultEdges;
+}
+
+struct EdgeOutcome {
+  EdgeStatus ours = EdgeStatus::Unproven;
+  bool dmv_accepts = false;
+  bool collides = false;  ///< under the dense referee (only evaluated if someone accepted it)
+  int dense_steps = 0;
+};
+
+struct Totals {
+  int edges = 0, free = 0, blocked = 0, unproven = 0, colliding_checked = 0;
+  int ours_free_colliding = 0, dmv_accepted = 0, dmv_accepted_colliding = 0;
+  long dense_steps = 0;
+};
+
+class EdgeExperiment {
+ public:
+  explicit EdgeExperiment(const Scene& scene)
+      : scene_(scene),
+        bounds_(*scene.robot),
+        pairs_(moving_pairs(static_pairs(scene), bounds_)),
+        ours_world_(scene),
+        fcl_world_(scene),
+        ours_(ours_world_.make_model(pairs_, initial_geometry(scene))),
+        fcl_(fcl_world_.make_model(pairs_, initial_geometry(scene))),
+        certifier_(*ours_, bounds_, scene.options.safety_distance) {}
+
+  /// Edges [begin, end) of the deterministic sequence (edge i is drawn from seed i).
+  void run(int begin, int end, std::vector<EdgeOutcome>& out) const {
+    const RobotModel& robot = *scene_.robot;
+    const int dof = robot.dof();
+    const double s = scene_.options.safety_distance;
+    auto ours_q = ours_->new_query();
+    auto fcl_q = fcl_->new_query();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+    ob::RealVectorBounds limits(dof);
+    for (int j = 0; j < dof; ++j) {
+      limits.setLow(j, robot.lower_limits()[j]);
+      limits.setHigh(j, robot.upper_limits()[j]);
+    }
+    space->setBounds(limits);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    // Default resolution (1% of the space's extent), DiscreteMotionValidator (the default).
+    si->setStateValidityChecker([&](const ob::State* st) {
+      const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
+      fcl_q->set_configuration(Eigen::Map<const Eigen::VectorXd>(v, dof));
+      return fcl_q->all_at_least(s + kRefereeSlack);
+    });
+    si->setup();
+    ob::State* sa = si->allocState();
+    ob::State* sb = si->allocState();
+    const auto fcl_valid = [&](const Eigen::VectorXd& q) {
+      fcl_q->set_configuration(q);
+      return fcl_q->all_at_least(s + kRefereeSlack);
+    };
+    CertifierStats stats;
+    for (int i = begin; i < end; ++i) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(i) * 7919 + 17);
+      Eigen::VectorXd q_a(dof), q_b(dof);
+      // Edges near obstacles, where verdicts differ: even i graze (q_a is valid but a nearby
+      // configuration is not), odd i cross (their midpoint region holds an invalid
+      // configuration, both ends are valid).
+      for (;;) {
+        for (int j = 0; j < dof; ++j) {
+          q_a[j] = std::uniform_real_distribution<double>(robot.lower_limits()[j],
+                                                          robot.upper_limits()[j])(rng);
+        }
+        if (!fcl_valid(q_a)) continue;
+        Eigen::VectorXd u(dof);
+        for (int j = 0; j < dof; ++j) u[j] = std::normal_distribution<double>()(rng);
+        u.normalize();
+        const double length = std::uniform_real_distribution<double>(kMinEdge, kMaxEdge)(rng);
+        const Eigen::VectorXd q_c = q_a + length * u;
+        if (!robot.within_limits(q_c) || fcl_valid(q_c)) continue;
+        if (i % 2 == 0) {
+          Eigen::VectorXd v(dof);
+          for (int j = 0; j < dof; ++j) v[j] = std::normal_distribution<double>()(rng);
+          q_b = q_a + length * v.normalized();
+        } else {
+          q_b = q_a + 2 * length * u;
+        }
+        if (!robot.within_limits(q_b) || !fcl_valid(q_b)) continue;
+        break;
+      }
+      EdgeOutcome& o = out[i];
+      o.ours = certifier_.certify(*ours_q, q_a, q_b, stats);
+      std::copy(q_a.data(), q_a.data() + dof,
+                sa->as<ob::RealVectorStateSpace::StateType>()->values);
+      std::copy(q_b.data(), q_b.data() + dof,
+                sb->as<ob::RealVectorStateSpace::StateType>()->values);
+      o.dmv_accepts = si->checkMotion(sa, sb);
+      if (o.ours == EdgeStatus::Free || o.dmv_accepts) {
+        const Eigen::VectorXd dq = q_b - q_a;
+        const double travel = (bounds_.link_radii() * dq.cwiseAbs()).maxCoeff();
+        o.dense_steps = std::max(1, static_cast<int>(std::ceil(travel / kDenseStep)));
+        for (int k = 0; k <= o.dense_steps && !o.collides; ++k) {
+          o.collides = !fcl_valid(q_a + (static_cast<double>(k) / o.dense_steps) * dq);
+        }
+      }
+    }
+    si->freeState(sa);
+    si->freeState(sb);
+  }
+
+ private:
+  const Scene& scene_;
+  MotionBounds bounds_;
+  std::vector<BodyPair> pairs_;
+  ProximityClearanceWorld ours_world_;
+  testing::FclClearanceWorld fcl_world_;
+  std::unique_ptr<ClearanceModel> ours_, fcl_;
+  EdgeCertifier certifier_;
+};
+
+TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard) {
+  const Scene scene = load_scene(scene_path("dexterity_board"));
+  const EdgeExperiment experiment(scene);
+  const int n = edge_count();
+  std::vector<EdgeOutcome> out(n);
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      const int begin = static_cast<int>(static_cast<long>(n) * t / threads);
+      const int end = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+      experiment.run(begin, end, out);
+    });
+  }
+  for (auto& th : pool) th.join();
+  Totals t;
+  for (const EdgeOutcome& o : out) {
+    ++t.edges;
+    t.free += o.ours == EdgeStatus::Free;
+    t.blocked += o.ours == EdgeStatus::Blocked;
+    t.unproven += o.ours == EdgeStatus::Unproven;
+    t.colliding_checked += o.collides;
+    t.ours_free_colliding += o.ours == EdgeStatus::Free && o.collides;
+    t.dmv_accepted += o.dmv_accepts;
+    t.dmv_accepted_colliding += o.dmv_accepts && o.collides;
+    t.dense_steps += o.dense_steps;
+  }
+  std::printf(
+      "edges %d: certified free %d, blocked %d, unproven %d; dense referee (%ld steps of <= 1 mm): "
+      "%d accepted edges collide, of them certified free %d; OMPL DiscreteMotionValidator "
+      "(default resolution) accepts %d, of them colliding %d\n",
+      t.edges, t.free, t.blocked, t.unproven, t.dense_steps, t.colliding_checked,
+      t.ours_free_colliding, t.dmv_accepted, t.dmv_accepted_colliding);
+  EXPECT_EQ(t.ours_free_colliding, 0);
+  // The sample must exercise both verdicts, or it proves nothing.
+  EXPECT_GT(t.free, n / 10);
+  EXPECT_GT(t.blocked, 0);
+}
+
+}  // namespace
+}  // namespace attache::motion
