@@ -5,3 +5,11 @@
 add_executable(symbolic-plan-bench symbolic_plan_bench.cpp)
 target_include_directories(symbolic-plan-bench PRIVATE "${ATTACHE_SOURCE_ROOT}")
 target_link_libraries(symbolic-plan-bench PRIVATE attache_symbolic nlohmann_json::nlohmann_json)
+
+# Motion (issue 4): ours vs OMPL PRM / RRTConnect with FCL discrete checking on the paper scenes.
+if(TARGET attache_motion_testing)
+  add_executable(bench_motion bench_motion.cpp)
+  target_include_directories(bench_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(bench_motion PRIVATE attache_motion attache_motion_testing
+                                             ${ATTACHE_OMPL_LIBRARY})
+endif()
