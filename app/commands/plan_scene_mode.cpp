@@ -76,6 +76,9 @@ void add_scene_plan_options(CLI::App& plan, ScenePlanOptions& o) {
   plan.add_option("--threads", o.threads, "Roadmap threads (0: all cores; default: the problem's)")
       ->check(CLI::NonNegativeNumber);
   plan.add_flag("--no-validate", o.no_validate, "Skip the symbolic and geometric plan validation");
+  plan.add_flag("--informed", o.informed,
+                "Geometric knowledge in the heuristic: place occupancy from the scene "
+                "(scenes/domains/manipulation_informed.pddl)");
 }
 
 bool scene_plan_requested(const ScenePlanOptions& o) {
@@ -94,6 +97,7 @@ int run_scene_plan(const ScenePlanOptions& o, const std::string& search, double 
   io.node_limit = node_limit;
   io.module_path = module_path;
   io.validate = !o.no_validate;
+  io.informed = o.informed;
   if (o.seed >= 0) io.seed = static_cast<std::uint64_t>(o.seed);
   if (o.budget > 0) io.call_budget_seconds = o.budget;
   if (o.threads >= 0) io.threads = static_cast<unsigned>(o.threads);

@@ -26,6 +26,7 @@ struct ScenePlanOptions {
   double budget = 0;       ///< per geometric call [s]; 0: the problem's
   int threads = -1;        ///< roadmap threads; < 0: the problem's
   bool no_validate = false;
+  bool informed = false;
 };
 
 /// Adds --scene, --goal, --problem, --out, --seed, --budget, --threads, --no-validate to the

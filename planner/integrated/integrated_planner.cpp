@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/scene_loader.h"
+#include "planner/integrated/occupancy.h"
 #include "planner/integrated/problem_generator.h"
 #include "planner/modules/data_paths.h"
 #include "planner/modules/domain_encoding.h"
@@ -27,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 constexpr const char* kInitFunction = "initManipulation";
+constexpr const char* kInformedDomain = "scenes/domains/manipulation_informed.pddl";
 
 std::mutex& run_mutex() {
   static std::mutex m;
@@ -214,6 +216,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   out.seed = seed;
   for (const std::string& a : init.args)
     if (a.rfind("scene=", 0) == 0) out.scene_file = a.substr(6);
+  if (o.informed) add_free_facts(problem, domain, load_scene(out.scene_file));
 
   symbolic::PlannerOptions po;
   symbolic::parse_search_algorithm(o.search, po);

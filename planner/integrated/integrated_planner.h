@@ -45,6 +45,9 @@ struct IntegratedOptions {
   std::int64_t node_limit = 0;                ///< <= 0: none
   std::vector<std::string> module_path;       ///< extra folders for module libraries
   bool validate = true;                       ///< symbolic + geometric validation
+  /// Geometric knowledge in the heuristic: the informed domain (manipulation_informed.pddl)
+  /// with (free ?p) facts computed from the scene's geometry (occupancy.h).
+  bool informed = false;
   /// Set from any thread to cancel (search and running motion queries stop soon after).
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const IntegratedProgress&)> progress;

@@ -32,7 +32,7 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   motion::PlannerOptions po;
   po.roadmap.seed = options.seed;
   po.roadmap.threads = options.threads;
-  if (options.initial_nodes > 0) po.initial_nodes = options.initial_nodes;
+  po.initial_nodes = options.initial_nodes > 0 ? options.initial_nodes : kDefaultInitialNodes;
   std::shared_ptr<const Scene> scene = scene_;
   planner_ = std::make_unique<motion::MotionPlanner>(
       scene, motion::make_proximity_clearance_world(scene), po);

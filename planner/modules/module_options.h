@@ -20,6 +20,10 @@ struct ModuleOptions {
   std::string base_dir;   ///< folder relative scene paths are tried against first
 };
 
+/// Roadmap nodes built before the first query when the problem sets none: enough for the
+/// tables and dexterity scenes' open space; queries grow it where it does not connect.
+inline constexpr int kDefaultInitialNodes = 250;
+
 /// Wall-clock budget of one geometric call when the problem sets none [s].
 inline constexpr double kDefaultCallBudget = 3.0;
 

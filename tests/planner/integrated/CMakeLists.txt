@@ -8,3 +8,7 @@ target_include_directories(test_manipulation_module PRIVATE
 target_compile_definitions(test_manipulation_module PRIVATE
   ATTACHE_MANIPULATION_MODULE_DIR="${ATTACHE_MANIPULATION_MODULE_DIR}")
 add_dependencies(test_manipulation_module attache_manipulation)
+
+attache_test(test_integrated_planner SOURCES test_integrated_planner.cpp
+             DEPS attache_integrated nlohmann_json::nlohmann_json LABELS integrated TIMEOUT 600)
+add_dependencies(test_integrated_planner attache_manipulation)

@@ -1,0 +1,72 @@
+#include "app/commands/batch_command.h"
+
+#include <fstream>
+#include <memory>
+
+#include "core/error.h"
+#include "planner/integrated/batch_runner.h"
+#include "planner/modules/data_paths.h"
+
+namespace attache::cli {
+
+void add_batch_command(CLI::App& app, CommandContext& ctx) {
+  struct Options {
+    integrated::BatchOptions batch;
+    std::string format = "md";
+    std::string paper;
+    std::string out;
+    std::string search;
+    bool informed = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "batch", "Repeat integrated planning runs and tabulate them beside the paper (Tables I, II)");
+  sub->add_option("problems", o->batch.problems, "Manipulation problem files")->required();
+  sub->add_option("--runs", o->batch.runs, "Runs per problem and scene (seeds S, S+1, ...)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--seed", o->batch.seed, "First seed");
+  sub->add_option("--jobs", o->batch.jobs, "Runs at a time")->check(CLI::PositiveNumber);
+  sub->add_option("--scene", o->batch.scenes,
+                  "Run every problem against this scene (repeatable: one column each)");
+  sub->add_option("--time-limit", o->batch.time_limit_seconds, "Seconds per run (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--threads", o->batch.threads, "Roadmap threads per run")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--search", o->search, "Search configuration passed to every run");
+  sub->add_flag("--informed", o->informed, "Every run with place occupancy in the heuristic");
+  sub->add_option("--format", o->format, "md (default), csv or json")
+      ->check(CLI::IsMember({"md", "csv", "json"}));
+  sub->add_option("--paper", o->paper,
+                  "Paper figures (default: scenes/paper_results.yaml from the data root)");
+  sub->add_option("--out", o->out, "Write the table to FILE instead of stdout");
+  sub->callback([o, &ctx] {
+    if (!o->search.empty()) o->batch.extra_args = {"--search", o->search};
+    if (o->informed) o->batch.extra_args.push_back("--informed");
+    const auto runs = integrated::run_batch(o->batch);
+    const auto rows = integrated::aggregate(runs);
+    std::string text;
+    if (o->format == "csv") {
+      text = integrated::format_csv(rows);
+    } else if (o->format == "json") {
+      text = integrated::format_json(rows, runs) + "\n";
+    } else {
+      const std::string paper = o->paper.empty()
+                                    ? manipulation::resolve_data_path("scenes/paper_results.yaml")
+                                    : o->paper;
+      text = integrated::format_markdown(rows, integrated::load_paper_figures(paper));
+    }
+    if (o->out.empty()) {
+      ctx.out << text;
+    } else {
+      std::ofstream file(o->out, std::ios::binary);
+      if (!file) throw OutputError(o->out, "cannot open for writing");
+      file << text;
+      if (!file.flush()) throw OutputError(o->out, "write failed");
+    }
+    bool all = true;
+    for (const auto& r : rows) all = all && r.valid == r.runs;
+    ctx.exit_code = static_cast<int>(all ? ExitCode::Success : ExitCode::NoSolution);
+  });
+}
+
+}  // namespace attache::cli

@@ -1,0 +1,124 @@
+// End-to-end integrated planning on a few fast instances (CI runs only these): the symbolic
+// search with the geometric modules, symbolic and FCL validation, plan.json, bad input, the
+// batch aggregation and its Markdown table beside the paper's figures.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "planner/integrated/batch_runner.h"
+#include "planner/integrated/integrated_planner.h"
+
+namespace attache::integrated {
+namespace {
+
+const std::string kRoot = ATTACHE_SOURCE_DIR;
+
+IntegratedOptions fast_options() {
+  IntegratedOptions o;
+  o.threads = 2;
+  o.time_limit_seconds = 120;
+  return o;
+}
+
+TEST(IntegratedPlanner, DefaultTablesGoalIsSolvedAndValid) {
+  int progress_calls = 0;
+  IntegratedOptions o = fast_options();
+  o.progress = [&](const IntegratedProgress& p) {
+    ++progress_calls;
+    EXPECT_GE(p.elapsed_seconds, 0.0);
+  };
+  const IntegratedResult r =
+      plan_scene_goal(kRoot + "/scenes/tables.yaml", "(on red_box table2_p1)", o);
+  ASSERT_TRUE(r.solved) << symbolic::to_string(r.status);
+  EXPECT_TRUE(r.symbolic_valid) << r.invalid_reason;
+  EXPECT_TRUE(r.geometric_valid) << r.invalid_reason;
+  ASSERT_EQ(r.plan.size(), 2u);
+  EXPECT_EQ(r.plan[0].rfind("(pick-up red_box table1_p1", 0), 0u) << r.plan[0];
+  EXPECT_EQ(r.plan[1].rfind("(put-down red_box table2_p1", 0), 0u) << r.plan[1];
+  ASSERT_EQ(r.geometry.steps.size(), 2u);
+  for (const StepGeometry& s : r.geometry.steps) {
+    EXPECT_EQ(s.status, "success");
+    EXPECT_GE(s.q.size(), 2u);
+    EXPECT_EQ(s.t.size(), s.q.size());
+  }
+  EXPECT_EQ(r.geometry.steps[0].held_after, 0);  // red_box is movable 0 of the scene
+  EXPECT_EQ(r.geometry.steps[1].held_after, -1);
+  EXPECT_GT(r.geometric.samples, 100);
+  EXPECT_GT(r.stats.roadmap_nodes, 0);
+  EXPECT_GE(r.stats.trajectory_cache_hits, 2);
+  EXPECT_EQ(r.stats.trajectory_cache_misses, 0);
+
+  const auto j = nlohmann::json::parse(plan_json(r));
+  EXPECT_TRUE(j["solved"].get<bool>());
+  EXPECT_EQ(j["steps"].size(), 2u);
+  EXPECT_EQ(j["steps"][1]["poses_after"]["red_box"].size(), 12u);
+  EXPECT_FALSE(nlohmann::json::parse(plan_json(r, -1, false)).contains("steps"));
+}
+
+TEST(IntegratedPlanner, OccupiedGoalPlaceIsClearedFirst) {
+  // class2-01: blue_box stands on the goal place; only the geometric check says so.
+  const IntegratedResult r =
+      plan_problem_file(kRoot + "/scenes/tables/class2-01.pddl", fast_options());
+  ASSERT_TRUE(r.solved) << symbolic::to_string(r.status);
+  EXPECT_TRUE(r.valid) << r.invalid_reason;
+  ASSERT_GE(r.plan.size(), 4u);
+  EXPECT_NE(r.plan[0].find("blue_box"), std::string::npos) << r.plan[0];
+  EXPECT_GE(r.stats.failed_checks, 1);
+}
+
+TEST(IntegratedPlanner, CancelledBeforeStartStops) {
+  std::atomic<bool> cancel{true};
+  IntegratedOptions o = fast_options();
+  o.cancel = &cancel;
+  const IntegratedResult r =
+      plan_scene_goal(kRoot + "/scenes/tables.yaml", "(on red_box table2_p1)", o);
+  EXPECT_EQ(r.status, symbolic::SearchStatus::Cancelled);
+  EXPECT_FALSE(r.solved);
+}
+
+TEST(IntegratedPlanner, BadGoalIsLocatedInTheGoalText) {
+  try {
+    plan_scene_goal(kRoot + "/scenes/tables.yaml", "(on red_box nowhere)", fast_options());
+    FAIL() << "expected a ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().file, "--goal");
+    EXPECT_GT(e.where().column, 1);
+  }
+  EXPECT_THROW(plan_problem_file(kRoot + "/scenes/tables/no-such.pddl", fast_options()), Error);
+}
+
+TEST(BatchReport, AggregatesAndPrintsBesideThePaper) {
+  std::vector<RunResult> runs;
+  for (int i = 0; i < 4; ++i) {
+    RunResult r;
+    r.problem = "scenes/tables/class1-01.pddl";
+    r.solved = r.valid = i != 3;
+    r.seconds = 1.0 + i;
+    r.plan_length = 2;
+    r.peak_mb = 50 + i;
+    if (i == 3) r.error = "time limit";
+    runs.push_back(r);
+  }
+  const auto rows = aggregate(runs);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].key, "class1-01");
+  EXPECT_EQ(rows[0].valid, 3);
+  EXPECT_DOUBLE_EQ(rows[0].mean, 2.5);
+  EXPECT_DOUBLE_EQ(rows[0].median, 2.5);
+  EXPECT_DOUBLE_EQ(rows[0].max, 4.0);
+  EXPECT_DOUBLE_EQ(rows[0].peak_mb, 53);
+  const PaperFigures paper = load_paper_figures(kRoot + "/scenes/paper_results.yaml");
+  ASSERT_EQ(paper.at("class1-01").at("").first, 3.48);
+  ASSERT_EQ(paper.at("dexterity-11").at("with").first, 978.35);
+  const std::string md = format_markdown(rows, paper);
+  EXPECT_NE(md.find("3.48 ± 1.23"), std::string::npos) << md;
+  EXPECT_NE(md.find("3/4"), std::string::npos) << md;
+  EXPECT_NE(md.find("time limit"), std::string::npos) << md;
+  EXPECT_NE(format_csv(rows).find("class1-01,,4,3,3,0,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace attache::integrated
