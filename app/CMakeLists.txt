@@ -8,6 +8,8 @@ attache_library(attache_cli_lib
           commands/distance_command.cpp
           commands/validate_command.cpp
           commands/plan_command.cpp
+          commands/plan_scene_mode.cpp
+          commands/batch_command.cpp
           commands/default_command.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json attache_ui)

@@ -22,6 +22,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_validate_command(app, ctx);
   add_plan_command(app, ctx);
   add_default_command(app, ctx);
+  add_batch_command(app, ctx);
   try {
     try {
       app.parse(argc, argv);

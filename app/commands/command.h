@@ -21,5 +21,6 @@ void add_distance_command(CLI::App& app, CommandContext& ctx);
 void add_validate_command(CLI::App& app, CommandContext& ctx);
 void add_plan_command(CLI::App& app, CommandContext& ctx);
 void add_default_command(CLI::App& app, CommandContext& ctx);
+void add_batch_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace attache::cli
