@@ -1,4 +1,5 @@
-// symbolic-plan-bench DOMAIN PROBLEM [--search X] [--time-limit S] [--validate]: one planner run
+// symbolic-plan-bench DOMAIN PROBLEM [--search X] [--time-limit S] [--restart-after N]
+// [--validate]: one planner run
 // (planner/symbolic/planner.h) printed as one JSON line for tests/bench/symbolic_ipc.py — the same
 // library calls `attache-cli plan` makes, without the GUI/geometry libraries' start-up. With
 // --validate the plan is re-read and checked by the independent validator in the same process.
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
   using namespace attache::symbolic;
   if (argc < 3) {
     std::cerr << "usage: symbolic-plan-bench DOMAIN PROBLEM [--search X] [--time-limit S] "
-                 "[--validate]\n";
+                 "[--restart-after N] [--validate]\n";
     return static_cast<int>(ExitCode::Usage);
   }
   PlannerOptions o;
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
         parse_search_algorithm(argv[++i], o);
       } else if (a == "--time-limit" && i + 1 < argc) {
         o.limits.time_limit_seconds = std::atof(argv[++i]);
+      } else if (a == "--restart-after" && i + 1 < argc) {
+        o.restart_after_expansions = std::atol(argv[++i]);
       } else if (a == "--validate") {
         validate = true;
       } else {
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
                      {"length", r.steps.size()},
                      {"cost", r.cost},
                      {"expanded", r.search.expanded},
+                     {"algorithm", r.algorithm},
                      {"evaluated", r.search.evaluated},
                      {"grounding_seconds", r.grounding_seconds},
                      {"search_seconds", r.search_seconds},
