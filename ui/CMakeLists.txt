@@ -34,6 +34,7 @@ attache_library(attache_ui
           offscreen_context.cpp
           offscreen_renderer.cpp
           plan_preview.cpp
+          plan_file.cpp
           planning_backend.cpp
           renderer.cpp
           scene_painter.cpp
@@ -43,7 +44,8 @@ attache_library(attache_ui
           world_state.cpp
           "${ATTACHE_SHADER_CPP}"
   PUBLIC_DEPS attache_core
-  PRIVATE_DEPS attache_proximity PkgConfig::OSMESA PNG::PNG)
+  PRIVATE_DEPS attache_proximity attache_integrated nlohmann_json::nlohmann_json PkgConfig::OSMESA
+               PNG::PNG)
 
 if(ATTACHE_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/qt/CMakeLists.txt")
   add_subdirectory(qt)

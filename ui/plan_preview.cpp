@@ -15,6 +15,11 @@ namespace {
                    "step " + std::to_string(step + 1) + ": " + message);
 }
 
+int event_index(const PlanStepPreview& step) {
+  return step.event_waypoint >= 0 ? step.event_waypoint
+                                  : static_cast<int>(step.trajectory.size()) - 1;
+}
+
 }  // namespace
 
 PlanPreview::PlanPreview(std::shared_ptr<const Scene> scene, std::vector<PlanStepPreview> steps,
@@ -42,8 +47,11 @@ PlanPreview::PlanPreview(std::shared_ptr<const Scene> scene, std::vector<PlanSte
     const double motion = step.trajectory.empty() ? 0.0 : step.trajectory.back().t;
     starts_.push_back(starts_.back() + std::max(motion, kMinStepDuration));
 
-    // The world after the step: the arm where the motion ended, then release, poses, grasp.
-    if (!step.trajectory.empty()) state.q = step.trajectory.back().q;
+    // The world after the step: release and grasp where they happen, poses, then the arm
+    // where the motion ended.
+    if (step.event_waypoint >= static_cast<int>(step.trajectory.size()))
+      fail(source, k, "grasp/release waypoint beyond the trajectory");
+    if (!step.trajectory.empty()) state.q = step.trajectory[event_index(step)].q;
     forward_kinematics(*s.robot, s.X_WR, state.q, kin);
     if (!step.release_at_end.empty()) {
       const int i = movable_index(s, step.release_at_end);
@@ -68,6 +76,7 @@ PlanPreview::PlanPreview(std::shared_ptr<const Scene> scene, std::vector<PlanSte
       }
       grasp_object(s, state, kin, i);
     }
+    if (!step.trajectory.empty()) state.q = step.trajectory.back().q;
     before_.push_back(state);
   }
 }
@@ -98,7 +107,12 @@ WorldState PlanPreview::state_at(double t) const {
   if (steps_.empty()) return scene_ ? initial_world_state(*scene_) : WorldState{};
   if (t >= duration()) return before_.back();
   const int k = step_at(t);
-  WorldState state = before_[k];
+  const PlanStepPreview& step = steps_[k];
+  const bool changes_hand = !step.grasp_at_end.empty() || !step.release_at_end.empty();
+  // After the grasp/release waypoint the hand (and object poses) are as after the step.
+  const bool after_event = changes_hand && !step.trajectory.empty() &&
+                           t - starts_[k] >= step.trajectory[event_index(step)].t;
+  WorldState state = after_event ? before_[k + 1] : before_[k];
   state.q = configuration(k, t - starts_[k]);
   return state;
 }

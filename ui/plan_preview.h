@@ -24,8 +24,11 @@ struct PlanStepPreview {
   std::string label;  ///< the symbolic action, e.g. "(pick-up red_box table1_p1 top)"
   /// Arm motion of the step, times non-decreasing from 0. Empty = the arm does not move.
   std::vector<TimedConfiguration> trajectory;
-  std::string grasp_at_end;    ///< object the gripper takes when the motion ends ("" = none)
-  std::string release_at_end;  ///< object the gripper lets go of when the motion ends
+  std::string grasp_at_end;    ///< object the gripper takes during the step ("" = none)
+  std::string release_at_end;  ///< object the gripper lets go of during the step
+  /// Waypoint at which the grasp or release happens (a put-down releases at the placing
+  /// configuration, then retreats); -1 = the last.
+  int event_waypoint = -1;
   /// Object poses once the step is done (at least the released object's). Names not listed
   /// keep their pose.
   std::vector<std::pair<std::string, Isometry3>> object_poses_after;

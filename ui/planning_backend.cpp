@@ -1,33 +1,133 @@
-// The planning backend of this build. The integrated planner is wired in here when it lands;
-// until then the backend says planning is unavailable instead of pretending.
+// The planning backend of this build: the integrated task and motion planner
+// (planner/integrated/integrated_planner.h), its result turned into a PlanPreview.
 
 #include "ui/planning_backend.h"
+
+#include <exception>
+#include <mutex>
+#include <sstream>
+
+#include "planner/integrated/integrated_planner.h"
 
 namespace attache::ui {
 
 namespace {
 
-class UnavailablePlanning final : public PlanningBackend {
- public:
-  bool available() const override { return false; }
-  std::string unavailable_reason() const override {
-    return "Planning is not available in this build: the integrated task and motion planner "
-           "is not linked yet.";
+std::string describe_step(const integrated::StepGeometry& s) {
+  std::string out = "(" + s.action;
+  for (const auto& a : s.args) out += " " + a;
+  return out + ")";
+}
+
+/// Per step: its waypoints; a pick-up grasps at its release_index (the grasp configuration), a
+/// put-down releases there and retreats; poses after the step from the planner's replay.
+std::shared_ptr<const PlanPreview> to_preview(std::shared_ptr<const Scene> scene,
+                                              const integrated::PlanGeometry& g) {
+  std::vector<PlanStepPreview> steps;
+  int held = -1;
+  for (const auto& s : g.steps) {
+    PlanStepPreview p;
+    p.label = describe_step(s);
+    for (std::size_t i = 0; i < s.q.size() && i < s.t.size(); ++i)
+      p.trajectory.push_back({s.t[i], s.q[i]});
+    if (held < 0 && s.held_after >= 0) p.grasp_at_end = scene->movables[s.held_after].name;
+    if (held >= 0 && s.held_after != held) p.release_at_end = scene->movables[held].name;
+    if (held >= 0 && s.held_after >= 0 && s.held_after != held)
+      p.grasp_at_end = scene->movables[s.held_after].name;
+    if (s.release_index >= 0 && s.release_index < static_cast<int>(p.trajectory.size()))
+      p.event_waypoint = s.release_index;
+    for (std::size_t i = 0; i < s.X_WM_after.size() && i < scene->movables.size(); ++i)
+      p.object_poses_after.emplace_back(scene->movables[i].name, s.X_WM_after[i]);
+    held = s.held_after;
+    steps.push_back(std::move(p));
   }
-  PlanningResult plan(std::shared_ptr<const Scene>, const std::vector<Goal>&,
-                      const PlanningOptions&, const std::atomic<bool>&,
-                      const std::function<void(const PlanningProgress&)>&) override {
-    PlanningResult r;
-    r.status = PlanningStatus::Unavailable;
-    r.message = unavailable_reason();
-    return r;
+  return std::make_shared<const PlanPreview>(std::move(scene), std::move(steps), "plan");
+}
+
+std::string statistics(const integrated::IntegratedResult& r) {
+  std::ostringstream o;
+  o.precision(3);
+  o << r.stats.expanded << " nodes expanded, " << r.stats.module_calls << " module calls; "
+    << r.stats.total_seconds << " s (search " << r.stats.search_seconds << " s, geometry "
+    << r.stats.geometry_seconds << " s, validation " << r.stats.validation_seconds << " s)";
+  if (r.geometric.samples > 0) o << "; min clearance " << r.geometric.min_clearance * 1000 << " mm";
+  return o.str();
+}
+
+class IntegratedPlanning final : public PlanningBackend {
+ public:
+  bool available() const override { return true; }
+  std::string unavailable_reason() const override { return {}; }
+
+  PlanningResult plan(std::shared_ptr<const Scene> scene, const std::vector<Goal>& goals,
+                      const PlanningOptions& options, const std::atomic<bool>& cancel,
+                      const std::function<void(const PlanningProgress&)>& progress) override {
+    PlanningResult out;
+    try {
+      if (!scene || scene->source_path.empty()) {
+        out.status = PlanningStatus::Failed;
+        out.message = "the scene was not loaded from a file, which the planner needs";
+        return out;
+      }
+      if (goals.empty()) {
+        out.status = PlanningStatus::Failed;
+        out.message = "no goals";
+        return out;
+      }
+      integrated::IntegratedOptions o;
+      o.seed = options.seed;
+      o.time_limit_seconds = options.time_limit_s;
+      o.cancel = &cancel;
+      o.progress = [&progress](const integrated::IntegratedProgress& p) {
+        if (progress)
+          progress({"search", std::uint64_t(p.expanded), std::uint64_t(p.module_calls),
+                    p.elapsed_seconds, -1});
+      };
+      const integrated::IntegratedResult r =
+          integrated::plan_scene_goal(scene->source_path, goal_formula(goals), o);
+      out.statistics = statistics(r);
+      switch (r.status) {
+        case symbolic::SearchStatus::Solved:
+          if (!r.valid) {
+            out.status = PlanningStatus::Failed;
+            out.message = "the plan failed validation: " + r.invalid_reason;
+            return out;
+          }
+          out.status = PlanningStatus::Solved;
+          out.preview = to_preview(scene, r.geometry);
+          out.plan_json = integrated::plan_json(r);
+          out.plan_ipc = integrated::ipc_plan_text(r);
+          return out;
+        case symbolic::SearchStatus::Unsolvable:
+          out.status = PlanningStatus::NoSolution;
+          out.message = "no plan reaches the goals (the search space is exhausted)";
+          return out;
+        case symbolic::SearchStatus::TimedOut:
+        case symbolic::SearchStatus::NodeLimit:
+          out.status = PlanningStatus::TimedOut;
+          out.message = std::string("stopped at the ") +
+                        (r.status == symbolic::SearchStatus::TimedOut ? "time" : "node") +
+                        " limit without a plan";
+          return out;
+        case symbolic::SearchStatus::Cancelled:
+          out.status = PlanningStatus::Cancelled;
+          out.message = "cancelled";
+          return out;
+      }
+      out.status = PlanningStatus::Failed;
+      out.message = "unknown planner status";
+    } catch (const std::exception& e) {
+      out.status = cancel ? PlanningStatus::Cancelled : PlanningStatus::Failed;
+      out.message = e.what();
+    }
+    return out;
   }
 };
 
 }  // namespace
 
 std::unique_ptr<PlanningBackend> make_planning_backend() {
-  return std::make_unique<UnavailablePlanning>();
+  return std::make_unique<IntegratedPlanning>();
 }
 
 }  // namespace attache::ui

@@ -19,7 +19,9 @@ namespace attache::ui {
 struct PlanningOptions {
   std::uint64_t seed = 1;
   double time_limit_s = 60.0;
-  double safety_distance = 0.01;  ///< [m]
+  /// [m] Clearance shown as safe in the view and status bar. The integrated planner keeps the
+  /// scene file's own safety distance (it has no override yet).
+  double safety_distance = 0.01;
 };
 
 /// Snapshot of a running search, for the progress bar.

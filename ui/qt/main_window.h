@@ -86,6 +86,7 @@ class MainWindow : public QMainWindow {
   PlanPanel* planPanel() const { return plan_panel_; }
   QLabel* minDistanceLabel() const { return min_distance_label_; }
   QMenu* goalsMenu() const { return goals_menu_; }
+  const PlanWorker* planWorker() const { return worker_; }
 
  signals:
   void sceneOpened(const QString& path);

@@ -1,9 +1,18 @@
 #include "ui/qt/plan_worker.h"
 
 #include <QMetaObject>
+#include <chrono>
 #include <exception>
 
 namespace attache::ui {
+
+namespace {
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
 
 PlanWorker::PlanWorker(PlanningBackend& backend, QObject* parent)
     : QObject(parent), backend_(backend) {}
@@ -22,6 +31,7 @@ void PlanWorker::start(std::shared_ptr<const Scene> scene, std::vector<Goal> goa
   Q_ASSERT(!running_);
   join();  // the previous run has reported already; reap its thread
   cancel_ = false;
+  cancel_latency_ms_ = -1.0;
   running_ = true;
   thread_ = std::thread([this, scene = std::move(scene), goals = std::move(goals), options] {
     auto result = std::make_shared<PlanningResult>();
@@ -35,6 +45,7 @@ void PlanWorker::start(std::shared_ptr<const Scene> scene, std::vector<Goal> goa
       result->status = PlanningStatus::Failed;
       result->message = std::string("internal planner error: ") + e.what();
     }
+    if (cancel_) cancel_latency_ms_ = double(now_ns() - cancel_time_ns_) / 1e6;
     std::shared_ptr<const PlanningResult> done = std::move(result);
     QMetaObject::invokeMethod(
         this,

@@ -4,6 +4,7 @@
 
 #include <QObject>
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -26,6 +27,9 @@ class PlanWorker : public QObject {
   void start(std::shared_ptr<const Scene> scene, std::vector<Goal> goals, PlanningOptions options);
   /// Asks the running plan to stop; finished() follows with status Cancelled.
   void cancel();
+  /// Of the last cancelled run: time from cancel() until the backend returned [ms] (what the
+  /// 200 ms contract bounds; the GUI sees finished() once its event loop gets to it). < 0: none.
+  double lastCancelLatencyMs() const { return cancel_latency_ms_; }
 
  signals:
   void progressed(const attache::ui::PlanningProgress& progress);
@@ -37,6 +41,8 @@ class PlanWorker : public QObject {
   PlanningBackend& backend_;
   std::thread thread_;
   std::atomic<bool> cancel_{false};
+  std::atomic<std::int64_t> cancel_time_ns_{0};
+  std::atomic<double> cancel_latency_ms_{-1.0};
   bool running_ = false;
 };
 
