@@ -97,8 +97,8 @@ void run(const Options& o, CommandContext& ctx) {
       ctx.out << "  " << std::left << std::setw(static_cast<int>(wa)) << bodies[p.body_a].name
               << "  " << std::setw(static_cast<int>(wb)) << bodies[p.body_b].name << std::right
               << "  " << std::fixed << std::setprecision(kTextPrecision) << p.distance << "  "
-              << vec3(p.p_W) << "  " << vec3(p.q_W) << (p.intersecting ? "  INTERSECTING" : "")
-              << "\n";
+              << vec3(p.p_W) << "  " << vec3(p.q_W)
+              << (p.intersecting ? "  touching or intersecting" : "") << "\n";
     ctx.out.unsetf(std::ios::floatfield);
   }
   ctx.exit_code = static_cast<int>(ExitCode::Success);
