@@ -219,14 +219,28 @@ double FFHeuristic::operator_cost(OperatorId o, const StateView& state) {
   return c;
 }
 
-void FFHeuristic::push(std::int32_t prop, double cost, std::int32_t unary) {
+// The hot path (bucket queue) is small enough to inline into explore(); the switch to the heap
+// is rare and stays out of line.
+inline void FFHeuristic::push(std::int32_t prop, double cost, std::int32_t unary) {
   if (!(cost < prop_cost_[prop])) return;
   prop_cost_[prop] = cost;
   reached_by_[prop] = unary;
   if (use_buckets_) {
     const std::size_t b = static_cast<std::size_t>(cost);
+    if (b < buckets_.size()) {
+      buckets_[b].push_back(prop);
+      ++queued_;
+      return;
+    }
+  }
+  push_slow(prop, cost);
+}
+
+void FFHeuristic::push_slow(std::int32_t prop, double cost) {
+  if (use_buckets_) {
+    const std::size_t b = static_cast<std::size_t>(cost);
     if (b < kMaxBuckets) {
-      if (b >= buckets_.size()) buckets_.resize(b + 1);
+      buckets_.resize(b + 1);
       buckets_[b].push_back(prop);
       ++queued_;
       return;

@@ -56,6 +56,7 @@ class FFHeuristic final : public Heuristic {
   double operator_cost(OperatorId op, const StateView& state);
   void explore(const StateView& state);
   void push(std::int32_t prop, double cost, std::int32_t unary);
+  void push_slow(std::int32_t prop, double cost);
 
   const GroundTask& task_;
   HeuristicCost cost_type_;
