@@ -6,12 +6,6 @@
 
 namespace attache::symbolic {
 
-namespace {
-// Reading the clock costs ~20 ns; checking every 64 expansions keeps limits accurate to well
-// under a millisecond even for expensive module calls.
-constexpr std::int64_t kClockCheckInterval = 64;
-}  // namespace
-
 const char* to_string(SearchStatus s) {
   switch (s) {
     case SearchStatus::Solved:
@@ -98,7 +92,11 @@ bool SearchEngine::limit_reached(SearchStatus* why) {
     *why = SearchStatus::NodeLimit;
     return true;
   }
-  if (stats_.expanded % kClockCheckInterval == 0) {
+  // The clock is read on every call (~20 ns, far below one expansion). Reading it only every 64th
+  // expansion let a search with expensive expansions (module calls, large heuristics) overrun its
+  // time limit by 64 expansions, and a lazy search popping duplicates, which do not count as
+  // expansions, skip the check entirely (time limit missed by 24 % in test_search_bounds).
+  {
     const double t = elapsed();
     if (limits_.time_limit_seconds > 0 && t >= limits_.time_limit_seconds) {
       *why = SearchStatus::TimedOut;
