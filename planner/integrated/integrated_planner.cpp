@@ -319,8 +319,10 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
 }
 
 symbolic::Domain load_domain(const IntegratedOptions& o, std::vector<symbolic::Warning>& w) {
-  return symbolic::parse_domain_file(
-      o.domain.empty() ? manipulation::default_domain_path() : o.domain, w);
+  if (!o.domain.empty()) return symbolic::parse_domain_file(o.domain, w);
+  return symbolic::parse_domain_file(o.informed ? manipulation::resolve_data_path(kInformedDomain)
+                                                : manipulation::default_domain_path(),
+                                     w);
 }
 
 }  // namespace
