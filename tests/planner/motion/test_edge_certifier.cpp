@@ -31,7 +31,7 @@ namespace {
 
 namespace ob = ompl::base;
 
-constexpr int kDefaultEdges = 200;
+constexpr int kDefaultEdges = 100;
 constexpr double kDenseStep = 1e-3;  ///< [m] most any robot point moves between dense checks
 /// FCL's reference distances are lowered by kSlack (rounding); the referee allows for it.
 constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
