@@ -13,3 +13,8 @@ if(TARGET attache_motion_testing)
   target_link_libraries(bench_motion PRIVATE attache_motion attache_motion_testing
                                              ${ATTACHE_OMPL_LIBRARY})
 endif()
+
+# Proximity (issue 3): ours vs FCL on the paper scenes (exact, bounded, lower bound, collision)
+# and growth with mesh size.
+add_executable(bench_proximity bench_proximity.cpp)
+target_link_libraries(bench_proximity PRIVATE attache_proximity)
