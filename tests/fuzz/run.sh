@@ -22,10 +22,13 @@ artifacts="$build/fuzz-artifacts/$target"
 mkdir -p "$work" "$artifacts"
 dict=()
 [[ -f "$here/dict/$target.dict" ]] && dict=("-dict=$here/dict/$target.dict")
-# A hang is any input that takes more than 1 s; 2 GiB RSS is far above what any seed needs.
+# A hang is any input that takes more than 1 s (wall clock; ATTACHE_FUZZ_TIMEOUT overrides it
+# on a machine so loaded that wall time says little) and every input slower than 1 s is logged
+# ("Slowest unit"); 2 GiB RSS is far above what any seed needs.
+timeout="${ATTACHE_FUZZ_TIMEOUT:-1}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/lsan.supp:print_suppressions=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 exec "$exe" "$work" "$here/corpus/$target" \
-  -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -max_len=65536 \
+  -max_total_time="$seconds" -timeout="$timeout" -report_slow_units=1 -rss_limit_mb=2048 -max_len=65536 \
   -artifact_prefix="$artifacts/" -print_final_stats=1 "${dict[@]}" "$@"
