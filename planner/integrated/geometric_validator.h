@@ -42,7 +42,7 @@ class GeometricValidator {
   /// Held object vs. support: contact allowed this close to the lift-off or placing pose [m].
   static constexpr double kContactZone = 0.08;
   /// Pairs up to this much beyond the safety distance are measured (for min_clearance) [m].
-  static constexpr double kClearanceRange = 0.05;
+  static constexpr double kClearanceRange = 0.005;
 
   /// `scene` (its safety distance is the one the plan was made with) must outlive the validator.
   GeometricValidator(std::shared_ptr<const Scene> scene);

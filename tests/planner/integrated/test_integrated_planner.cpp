@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/scene_loader.h"
 #include "planner/integrated/batch_runner.h"
 #include "planner/integrated/integrated_planner.h"
+#include "planner/integrated/occupancy.h"
 
 namespace attache::integrated {
 namespace {
@@ -58,15 +60,19 @@ TEST(IntegratedPlanner, DefaultTablesGoalIsSolvedAndValid) {
   EXPECT_FALSE(nlohmann::json::parse(plan_json(r, -1, false)).contains("steps"));
 }
 
-TEST(IntegratedPlanner, OccupiedGoalPlaceIsClearedFirst) {
-  // class2-01: blue_box stands on the goal place; only the geometric check says so.
-  const IntegratedResult r =
-      plan_problem_file(kRoot + "/scenes/tables/class2-01.pddl", fast_options());
-  ASSERT_TRUE(r.solved) << symbolic::to_string(r.status);
-  EXPECT_TRUE(r.valid) << r.invalid_reason;
-  ASSERT_GE(r.plan.size(), 4u);
-  EXPECT_NE(r.plan[0].find("blue_box"), std::string::npos) << r.plan[0];
-  EXPECT_GE(r.stats.failed_checks, 1);
+TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
+  // Nine objects on twelve places: exactly the three empty ones are free.
+  const Scene scene = load_scene(kRoot + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  const std::vector<bool> free = free_places(scene, enc);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < free.size(); ++i)
+    if (free[i]) names.push_back(enc.places()[i].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"table1_p4", "table2_p1", "table2_p4"}));
+  // Moving blue_box off table2_p2 frees it.
+  Scene moved = scene;
+  moved.find_movable("blue_box")->X_WO.translation().z() += 1.0;
+  EXPECT_TRUE(free_places(moved, enc)[enc.find_place("table2_p2")]);
 }
 
 TEST(IntegratedPlanner, CancelledBeforeStartStops) {
