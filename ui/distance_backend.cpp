@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include "core/kinematics.h"
 #include "proximity/distance_engine.h"
 
 namespace attache::ui {
@@ -16,6 +17,9 @@ namespace {
 
 /// Robot-environment pairs farther apart than this get no line; the minimum is still reported.
 constexpr double kMaxLineDistance = 0.30;  // [m]
+
+// Joint offset used to find the links that move with q.
+constexpr double kMoveProbe = 0.05;  // [rad or m]
 
 proximity::SceneState to_scene_state(const WorldState& state) {
   proximity::SceneState s;
@@ -29,7 +33,21 @@ proximity::SceneState to_scene_state(const WorldState& state) {
 class EngineDistances final : public DistanceBackend {
  public:
   explicit EngineDistances(std::shared_ptr<const Scene> scene)
-      : engine_(proximity::make_distance_engine(proximity::EngineKind::Ours, std::move(scene))) {}
+      : engine_(proximity::make_distance_engine(proximity::EngineKind::Ours, scene)) {
+    // Links fixed to the base (the base itself) keep the same clearance to the fixed world
+    // whatever the arm does; their lines (base to floor) would hide the arm's real minimum.
+    const RobotModel& robot = *scene->robot;
+    KinematicsData k0(robot), k1(robot);
+    forward_kinematics(robot, scene->X_WR, scene->q_initial, k0);
+    forward_kinematics(robot, scene->X_WR,
+                       scene->q_initial + Eigen::VectorXd::Constant(robot.dof(), kMoveProbe), k1);
+    for (const auto& b : engine_->bodies()) {
+      const bool fixed = b.kind == proximity::BodyKind::RobotLink &&
+                         k0.X_WL[b.index].isApprox(k1.X_WL[b.index], 1e-12);
+      fixed_.push_back(fixed);
+      static_.push_back(b.kind == proximity::BodyKind::Static);
+    }
+  }
 
   bool available() const override { return true; }
   std::string unavailable_reason() const override { return {}; }
@@ -43,6 +61,7 @@ class EngineDistances final : public DistanceBackend {
         engine_->all_distances(s, proximity::PairSet::RobotEnvironment, kMaxLineDistance);
     std::map<int, proximity::PairDistance> nearest;
     for (const auto& p : pairs) {
+      if (ignored(p.body_a, p.body_b)) continue;
       auto it = nearest.find(p.body_a);
       if (it == nearest.end() || p.distance < it->second.distance) nearest[p.body_a] = p;
     }
@@ -53,14 +72,18 @@ class EngineDistances final : public DistanceBackend {
     // The overall minimum (self pairs included) always has a line, wherever it is.
     const proximity::MinimumDistance m =
         engine_->minimum_distance(s, proximity::PairSet::Robot, proximity::QueryRequest::exact());
-    if (m.body_a >= 0 && m.result.has_points && m.result.distance < min_distance(out))
+    if (m.body_a >= 0 && !ignored(m.body_a, m.body_b) && m.result.has_points &&
+        m.result.distance < min_distance(out))
       out.push_back({bodies[m.body_a].name, bodies[m.body_b].name, m.result.p_W, m.result.q_W,
                      m.result.distance});
     return out;
   }
 
  private:
+  bool ignored(int a, int b) const { return fixed_[a] && static_[b]; }
+
   std::unique_ptr<proximity::DistanceEngine> engine_;
+  std::vector<bool> fixed_, static_;  // per engine body
 };
 
 class UnavailableDistances final : public DistanceBackend {

@@ -21,7 +21,9 @@ class DistanceBackend {
   /// Closest-point segments in `state`: one per robot-side body (link or held object) to its
   /// nearest environment body within line range, plus the overall closest pair (self pairs of
   /// non-adjacent links included) when it is not among them. So min_distance() of the result
-  /// is the robot's true clearance. Thread-safe; never throws for valid states.
+  /// is the robot's clearance. Pairs of links fixed to the base (which never move with q) and
+  /// static bodies are left out: their distance is a constant of the scene. Thread-safe; never
+  /// throws for valid states.
   virtual std::vector<DistanceSegment> distances(const WorldState& state) const = 0;
 };
 

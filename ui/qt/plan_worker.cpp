@@ -58,6 +58,8 @@ void PlanWorker::start(std::shared_ptr<const Scene> scene, std::vector<Goal> goa
 }
 
 void PlanWorker::cancel() {
+  if (!running_ || cancel_) return;
+  cancel_time_ns_ = now_ns();
   cancel_ = true;
 }
 
