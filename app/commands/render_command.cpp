@@ -15,6 +15,7 @@
 #include "ui/camera.h"
 #include "ui/distance_backend.h"
 #include "ui/offscreen_renderer.h"
+#include "ui/plan_file.h"
 #include "ui/view_content.h"
 
 namespace attache::cli {
@@ -39,7 +40,7 @@ struct RenderArgs {
   bool no_shadows = false;
   bool distances = false;
   std::string plan;
-  int step = 0;
+  std::optional<int> step;
   std::optional<double> time;
   std::string out;
 };
@@ -74,12 +75,7 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
   if (args.eye.empty() != args.target.empty()) throw UsageError("--eye and --target go together");
   if (!(args.fov_deg > 1.0 && args.fov_deg < 170.0))
     throw UsageError("--fov: expected degrees in (1, 170)");
-  if (!args.plan.empty() || args.time) {
-    throw UsageError(
-        "--plan/--time: reading plans needs the integrated planner's plan files, which this "
-        "build does not have yet");
-  }
-
+  if (args.plan.empty() && (args.step || args.time)) throw UsageError("--step/--time need --plan");
   auto scene = std::make_shared<const Scene>(load_scene(args.scene));
   ui::ViewContent view;
   view.state = ui::initial_world_state(*scene);
@@ -93,6 +89,29 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
     if (!view.state.q.allFinite()) throw UsageError("--config: values must be finite");
     if (!scene->robot->within_limits(view.state.q))
       ctx.err << "attache-cli render: warning: --config is outside the joint limits\n";
+  }
+  std::shared_ptr<const ui::PlanPreview> plan;
+  if (!args.plan.empty()) {
+    plan = ui::read_plan_file(args.plan, scene);
+    if (plan->empty()) throw UsageError("--plan: " + args.plan + " has no steps");
+    if (args.step && (*args.step < 1 || *args.step > plan->num_steps())) {
+      throw UsageError("--step: expected 1.." + std::to_string(plan->num_steps()) + ", got " +
+                       std::to_string(*args.step));
+    }
+    const int k = args.step ? *args.step - 1 : -1;
+    double t = k >= 0 ? plan->step_start(k) : 0.0;
+    if (args.time) {
+      const double limit = k >= 0 ? plan->step_duration(k) : plan->duration();
+      if (!(*args.time >= 0 && *args.time <= limit)) {
+        throw UsageError("--time: expected 0.." + std::to_string(limit) + " s" +
+                         (k >= 0 ? " into step " + std::to_string(k + 1) : " into the plan"));
+      }
+      t += *args.time;
+    }
+    if (!args.config.empty()) throw UsageError("--config and --plan exclude each other");
+    view.state = plan->state_at(t);
+    view.plan = plan;
+    view.trajectory_step = k >= 0 ? k : plan->step_at(t);
   }
   for (const auto& p : args.highlight) {
     if (!scene->find_place(p)) {
@@ -168,7 +187,8 @@ void add_render_command(CLI::App& app, CommandContext& ctx) {
                 "Draw closest-point lines between robot and objects, coloured by distance");
   cmd->add_option("--plan", args->plan, "Plan file (JSON) written by attache-cli plan --out");
   cmd->add_option("--step", args->step, "Plan step to show (1-based) with its trajectory");
-  cmd->add_option("--time", args->time, "Time into the plan [s] (default: start of --step)");
+  cmd->add_option("--time", args->time,
+                  "Time [s] into --step (or into the whole plan without --step); default 0");
   cmd->add_option("--out", args->out, "Output PNG file")->required();
   cmd->callback([args, &ctx] { ctx.exit_code = run_render(*args, ctx); });
 }
