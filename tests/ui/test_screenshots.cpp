@@ -4,7 +4,7 @@
 // tests/ui/screenshots/ and named in the failure message.
 //
 // Regenerate the goldens after an intended visual change (then look at them!):
-//   ATTACHE_UPDATE_GOLDENS=1 ctest --test-dir build -R test_ui_screenshots
+//   ATTACHE_UPDATE_GOLDENS=1 ctest --test-dir build -R ScreenshotTest
 
 #include <gtest/gtest.h>
 
@@ -60,7 +60,7 @@ class ScreenshotTest : public ::testing::Test {
       return;
     }
     ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; regenerate with "
-                                    << "ATTACHE_UPDATE_GOLDENS=1 ctest -R test_ui_screenshots";
+                                    << "ATTACHE_UPDATE_GOLDENS=1 ctest -R ScreenshotTest";
     const Image expected = read_png(golden.string());
     const ImageComparison cmp = compare_images(actual, expected, kChannelTolerance);
     const bool ok = cmp.same_size && cmp.differing_fraction <= kMaxDifferingFraction;
