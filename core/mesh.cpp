@@ -1,5 +1,6 @@
 #include "core/mesh.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <unordered_map>
@@ -71,12 +72,17 @@ std::size_t TriangleMesh::merge_vertices(double tolerance) {
   // Snap to a grid of cell `tolerance` and look at the 27 neighbouring cells, so points closer
   // than the tolerance always meet even when they straddle a cell boundary.
   const double cell = tolerance > 0 ? tolerance : 1e-12;
-  auto key_of = [cell](const Vec3& p, int dx, int dy, int dz) {
-    const auto ix = static_cast<std::int64_t>(std::floor(p.x() / cell)) + dx;
-    const auto iy = static_cast<std::int64_t>(std::floor(p.y() / cell)) + dy;
-    const auto iz = static_cast<std::int64_t>(std::floor(p.z() / cell)) + dz;
-    return static_cast<std::uint64_t>(ix * 73856093) ^ static_cast<std::uint64_t>(iy * 19349663) ^
-           static_cast<std::uint64_t>(iz * 83492791);
+  // Cell indices are clamped before the cast and hashed in unsigned arithmetic: a far-away
+  // vertex (found by fuzz_mesh: 1e14 m at cell 1e-9) overflowed int64, which is undefined.
+  constexpr double kMaxCellIndex = 4.0e18;
+  auto cell_of = [cell, kMaxCellIndex](double v, int d) {
+    const double c = std::clamp(std::floor(v / cell), -kMaxCellIndex, kMaxCellIndex);
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(c)) +
+           static_cast<std::uint64_t>(static_cast<std::int64_t>(d));
+  };
+  auto key_of = [&cell_of](const Vec3& p, int dx, int dy, int dz) {
+    return cell_of(p.x(), dx) * 73856093u ^ cell_of(p.y(), dy) * 19349663u ^
+           cell_of(p.z(), dz) * 83492791u;
   };
   std::unordered_multimap<std::uint64_t, std::uint32_t> grid;
   grid.reserve(vertices_.size());
