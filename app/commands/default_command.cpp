@@ -31,7 +31,11 @@ void run_default_job(const DefaultJobOptions& options, CommandContext& ctx) {
   // Stage 2 (planner/integrated): plan the scene's default goal, validated, and print the plan.
   integrated::IntegratedResult plan;
   const bool has_goal = !scene.options.default_goal.empty();
-  if (has_goal) plan = integrated::plan_scene_goal(path, scene.options.default_goal, {});
+  if (has_goal) {
+    integrated::IntegratedOptions planning;
+    planning.time_limit_seconds = options.time_limit_seconds;
+    plan = integrated::plan_scene_goal(path, scene.options.default_goal, planning);
+  }
   if (options.json) {
     nlohmann::ordered_json j;
     j["job"] = has_goal ? "plan-default-goal" : "scene-summary";
@@ -65,9 +69,9 @@ void run_default_job(const DefaultJobOptions& options, CommandContext& ctx) {
       ctx.out << buf;
     }
   }
-  ctx.exit_code = static_cast<int>(!has_goal || (plan.solved && plan.valid)
-                                        ? ExitCode::Success
-                                        : plan.solved ? ExitCode::Invalid : ExitCode::NoSolution);
+  ctx.exit_code = static_cast<int>(!has_goal || (plan.solved && plan.valid) ? ExitCode::Success
+                                   : plan.solved                            ? ExitCode::Invalid
+                                                                            : ExitCode::NoSolution);
 }
 
 void add_default_command(CLI::App& app, CommandContext& ctx) {
@@ -77,6 +81,8 @@ void add_default_command(CLI::App& app, CommandContext& ctx) {
                      std::string(kDefaultScene) + ") and plan its default goal");
   sub->add_option("--scene", opts->scene, "Use this scene file instead of the bundled default");
   sub->add_flag("--json", opts->json, "Print one JSON object instead of text");
+  sub->add_option("--time-limit", opts->time_limit_seconds, "Planning time limit [s]")
+      ->check(CLI::PositiveNumber);
   sub->callback([opts, &ctx] { run_default_job(*opts, ctx); });
 }
 

@@ -13,9 +13,13 @@ namespace attache::cli {
 /// source tree the program was built from).
 inline constexpr const char* kDefaultScene = "scenes/tables.yaml";
 
+inline constexpr double kDefaultJobTimeLimitSeconds = 60.0;
+
 struct DefaultJobOptions {
   std::string scene;  ///< scene file; empty = kDefaultScene from the data root
   bool json = false;  ///< one JSON object instead of text
+  /// Planning time limit [s]; the main job must end even on a scene whose goal is hard.
+  double time_limit_seconds = kDefaultJobTimeLimitSeconds;
 };
 
 /// Runs the main job: resolves and loads the scene, then reports on it on ctx.out. Each stage

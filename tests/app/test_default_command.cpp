@@ -29,13 +29,15 @@ TEST(DefaultCommand, SummarisesTheBundledTablesScene) {
       << r.out;
 }
 
-TEST(DefaultCommand, JsonAndOtherScene) {
-  const auto r = run_cli({"default", "--json", "--scene", kScenes + "/dexterity.yaml"});
+TEST(DefaultCommand, JsonPlansTheDefaultGoal) {
+  const auto r = run_cli({"default", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
-  EXPECT_EQ(j["job"], "scene-summary");
-  EXPECT_EQ(j["summary"]["scene"], "dexterity");
+  EXPECT_EQ(j["job"], "plan-default-goal");
+  EXPECT_EQ(j["summary"]["scene"], "tables");
   EXPECT_EQ(j["summary"]["robot"]["dof"], 7);
+  EXPECT_EQ(j["result"]["solved"], true);
+  EXPECT_EQ(j["result"]["valid"], true);
 }
 
 TEST(DefaultCommand, BadSceneExitCodes) {
@@ -44,6 +46,7 @@ TEST(DefaultCommand, BadSceneExitCodes) {
   EXPECT_NE(missing.err.find("missing.yaml"), std::string::npos) << missing.err;
   EXPECT_EQ(run_cli({"default", "--scene"}).code, static_cast<int>(ExitCode::Usage));
   EXPECT_EQ(run_cli({"default", "extra"}).code, static_cast<int>(ExitCode::Usage));
+  EXPECT_EQ(run_cli({"default", "--time-limit", "0"}).code, static_cast<int>(ExitCode::Usage));
 }
 
 }  // namespace
