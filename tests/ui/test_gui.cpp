@@ -244,9 +244,9 @@ class GuiTest : public QObject {
     const double latency = w.planWorker()->lastCancelLatencyMs();
     qInfo("real planner cancelled after %.1f ms", latency);
     QVERIFY(latency >= 0);
-    // Known gap in planner/integrated (measured 1.3 s on the 2-core VM): it does not yet
-    // check the cancel flag often enough. XFAIL keeps it visible; an XPASS flags the fix.
-    QEXPECT_FAIL("", "integrated planner's cancel latency exceeds 200 ms (issue 6)", Continue);
+    // The issue's bound. The module library's cancel flag now stops motion queries too
+    // (measured 39 ms); on a machine at load 20 it was 1.3-2.9 s, so a failure here under heavy
+    // load says the planner polls its flag too rarely somewhere.
     QVERIFY2(latency < kCancelBoundMs, qPrintable(QString::number(latency)));
     QVERIFY(!w.planning());
   }
