@@ -153,30 +153,30 @@ void Roadmap::connect(int n) {
 
 bool Roadmap::certify_all(const PlanControl& control) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<int> todo;
+  std::vector<int> unknown_edges;
   for (int e = 0; e < num_edges(); ++e) {
-    if (edges_[e].state == EdgeState::Unknown) todo.push_back(e);
+    if (edges_[e].state == EdgeState::Unknown) unknown_edges.push_back(e);
   }
   const unsigned workers = static_cast<unsigned>(queries_.size());
-  std::vector<EdgeStatus> result(todo.size(), EdgeStatus::Unproven);
-  std::vector<char> done(todo.size(), 0);
+  std::vector<EdgeStatus> result(unknown_edges.size(), EdgeStatus::Unproven);
+  std::vector<char> done(unknown_edges.size(), 0);
   std::vector<CertifierStats> worker_stats(workers);
   std::atomic<std::size_t> finished{0};
   parallel_for(
-      todo.size(), workers,
+      unknown_edges.size(), workers,
       [&](std::size_t i, unsigned w) {
-        const RoadmapEdge& e = edges_[todo[i]];
+        const RoadmapEdge& e = edges_[unknown_edges[i]];
         result[i] = certifier_->certify(query(w), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
                                         nodes_[e.b].eta, worker_stats[w]);
         done[i] = 1;
         const std::size_t f = finished.fetch_add(1) + 1;
         // Progress only from the calling thread (the contract of PlanControl::progress).
-        if (w == 0 && f % 256 == 0) control.report("edges", static_cast<double>(f) / todo.size());
+        if (w == 0 && f % 256 == 0) control.report("edges", static_cast<double>(f) / unknown_edges.size());
       },
       [&control] { return control.should_stop(); });
   for (const auto& s : worker_stats) stats_.certifier.add(s);
   bool complete = true;
-  for (std::size_t i = 0; i < todo.size(); ++i) {
+  for (std::size_t i = 0; i < unknown_edges.size(); ++i) {
     if (!done[i]) {
       complete = false;
       continue;
@@ -184,7 +184,7 @@ bool Roadmap::certify_all(const PlanControl& control) {
     ++stats_.edges_certified;
     const bool free = result[i] == EdgeStatus::Free;
     if (!free) ++stats_.edges_blocked;
-    edges_[todo[i]].state = free ? EdgeState::Free : EdgeState::Blocked;
+    edges_[unknown_edges[i]].state = free ? EdgeState::Free : EdgeState::Blocked;
   }
   stats_.build_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
