@@ -1,10 +1,11 @@
 #include "planner/motion/roadmap.h"
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+
 #include <algorithm>
 #include <cassert>
 #include <chrono>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/datastructures/NearestNeighborsGNAT.h>
 
 #include "planner/motion/parallel_for.h"
 #include "planner/motion/scene_bodies.h"
@@ -80,7 +81,9 @@ Roadmap::Roadmap(const Scene& scene, const ClearanceWorld& world, RoadmapOptions
 
 Roadmap::~Roadmap() = default;
 
-ClearanceQuery& Roadmap::query(unsigned worker) { return *queries_[worker]; }
+ClearanceQuery& Roadmap::query(unsigned worker) {
+  return *queries_[worker];
+}
 
 int Roadmap::grow(int count, const PlanControl& control) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -171,7 +174,8 @@ bool Roadmap::certify_all(const PlanControl& control) {
         done[i] = 1;
         const std::size_t f = finished.fetch_add(1) + 1;
         // Progress only from the calling thread (the contract of PlanControl::progress).
-        if (w == 0 && f % 256 == 0) control.report("edges", static_cast<double>(f) / unknown_edges.size());
+        if (w == 0 && f % 256 == 0)
+          control.report("edges", static_cast<double>(f) / unknown_edges.size());
       },
       [&control] { return control.should_stop(); });
   for (const auto& s : worker_stats) stats_.certifier.add(s);
@@ -206,8 +210,8 @@ int Roadmap::add_configuration(const Eigen::VectorXd& q) {
 EdgeState Roadmap::certify_edge(int id) {
   RoadmapEdge& e = edges_[id];
   if (e.state != EdgeState::Unknown) return e.state;
-  const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q,
-                                           nodes_[e.a].eta, nodes_[e.b].eta, stats_.certifier);
+  const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
+                                           nodes_[e.b].eta, stats_.certifier);
   ++stats_.edges_certified;
   e.state = s == EdgeStatus::Free ? EdgeState::Free : EdgeState::Blocked;
   if (e.state == EdgeState::Blocked) ++stats_.edges_blocked;
@@ -219,8 +223,7 @@ bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& et
 }
 
 EdgeStatus Roadmap::certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
-                                    const Eigen::VectorXd& q_b,
-                                    const std::vector<double>& eta_b) {
+                                    const Eigen::VectorXd& q_b, const std::vector<double>& eta_b) {
   return certifier_->certify(query(0), q_a, q_b, eta_a, eta_b, stats_.certifier);
 }
 
