@@ -141,7 +141,7 @@ symbolic::ModuleOption& prepare_module_options(symbolic::Problem& problem,
                                    : manipulation::resolve_data_path(o.scene_override);
       args.push_back("scene=" + fs::absolute(file).string());
     } else if ((key == "seed" && o.seed) || (key == "budget" && o.call_budget_seconds) ||
-               (key == "threads" && o.threads)) {
+               (key == "threads" && o.threads) || (key == "safety" && o.safety_distance)) {
       continue;  // replaced below
     } else {
       if (key == "seed") seed_out = std::strtoull(value.c_str(), nullptr, 10);
@@ -157,6 +157,7 @@ symbolic::ModuleOption& prepare_module_options(symbolic::Problem& problem,
   }
   if (o.call_budget_seconds) args.push_back("budget=" + number(*o.call_budget_seconds));
   if (o.threads) args.push_back("threads=" + std::to_string(*o.threads));
+  if (o.safety_distance) args.push_back("safety=" + number(*o.safety_distance));
   init->args = std::move(args);
   return *init;
 }

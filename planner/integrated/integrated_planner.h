@@ -39,6 +39,7 @@ struct IntegratedOptions {
   std::string scene_override;  ///< run against this scene instead of the problem's (same objects)
   std::optional<std::uint64_t> seed;          ///< override the problem's seed
   std::optional<double> call_budget_seconds;  ///< override the per-call budget
+  std::optional<double> safety_distance;      ///< [m] override the module option safety=
   std::optional<unsigned> threads;            ///< roadmap threads (module option threads=)
   std::string search = "lazy-gbfs";           ///< as `plan --search`
   double time_limit_seconds = 0;              ///< <= 0: none
