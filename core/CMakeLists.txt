@@ -5,6 +5,7 @@ attache_library(attache_core
           mesh.cpp
           primitives.cpp
           mesh_io.cpp
+          ply_check.cpp
           robot_model.cpp
           kinematics.cpp
           inverse_kinematics.cpp

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/ply_check.h"
 
 namespace attache {
 
@@ -99,6 +100,10 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
   if (!std::ifstream(path).good()) throw FileNotFoundError(path, "permission denied");
 
   Assimp::Importer importer;
+  // assimp reads .ply files, and files of an extension it does not know by their magic line.
+  const std::string ext = lower_extension(path);
+  if (ext == ".ply" || (!importer.IsExtensionSupported(ext) && has_ply_magic(path)))
+    check_ply_file(path);
   // Our frames are z-up like URDF/ROS; assimp would otherwise rotate Z_UP Collada files to y-up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

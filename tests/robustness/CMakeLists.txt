@@ -5,3 +5,5 @@ attache_test(test_robustness_search_bounds SOURCES test_search_bounds.cpp DEPS a
   LABELS robustness TIMEOUT 300)
 attache_test(test_robustness_open_list SOURCES test_open_list.cpp DEPS attache_symbolic
   LABELS robustness)
+attache_test(test_robustness_ply_check SOURCES test_ply_check.cpp DEPS attache_core
+  LABELS robustness)
