@@ -14,9 +14,11 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <thread>
 
@@ -31,7 +33,7 @@ namespace {
 
 namespace ob = ompl::base;
 
-constexpr int kDefaultEdges = 50;  // CI sample: the dense FCL referee costs 1-3 s CPU per edge
+constexpr int kDefaultEdges = 50;    // CI sample: the dense FCL referee costs 1-3 s CPU per edge
 constexpr double kDenseStep = 1e-3;  ///< [m] most any robot point moves between dense checks
 /// FCL's reference distances are lowered by kSlack (rounding); the referee allows for it.
 constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
@@ -99,6 +101,13 @@ class EdgeExperiment {
       fcl_q->set_configuration(q);
       return fcl_q->all_at_least(s + kRefereeSlack);
     };
+    // The dense referee: a step collides when some pair is closer than s by more than FCL's
+    // rounding allowance. all_at_least culls pairs by their AABBs (at distance >= the bound) and
+    // runs FCL's distance with an early out at the bound for the rest.
+    const auto dense_clear = [&](const Eigen::VectorXd& q) {
+      fcl_q->set_configuration(q);
+      return fcl_q->all_at_least(s - kRefereeSlack);
+    };
     CertifierStats stats;
     for (int i = begin; i < end; ++i) {
       std::mt19937_64 rng(static_cast<std::uint64_t>(i) * 7919 + 17);
@@ -140,7 +149,7 @@ class EdgeExperiment {
         const double travel = (bounds_.link_radii() * dq.cwiseAbs()).maxCoeff();
         o.dense_steps = std::max(1, static_cast<int>(std::ceil(travel / kDenseStep)));
         for (int k = 0; k <= o.dense_steps && !o.collides; ++k) {
-          o.collides = !fcl_valid(q_a + (static_cast<double>(k) / o.dense_steps) * dq);
+          o.collides = !dense_clear(q_a + (static_cast<double>(k) / o.dense_steps) * dq);
         }
       }
     }
@@ -163,6 +172,8 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
   const EdgeExperiment experiment(scene);
   const int n = edge_count();
   std::vector<EdgeOutcome> out(n);
+  const std::clock_t cpu0 = std::clock();
+  const auto wall0 = std::chrono::steady_clock::now();
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t) {
@@ -173,6 +184,9 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
     });
   }
   for (auto& th : pool) th.join();
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   Totals t;
   for (const EdgeOutcome& o : out) {
     ++t.edges;
@@ -191,6 +205,8 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
       "(default resolution) accepts %d, of them colliding %d\n",
       t.edges, t.free, t.blocked, t.unproven, t.dense_steps, t.colliding_checked,
       t.ours_free_colliding, t.dmv_accepted, t.dmv_accepted_colliding);
+  std::printf("%u threads: %.1f s CPU, %.1f s wall (%.3f s CPU per edge)\n", threads, cpu, wall,
+              cpu / n);
   EXPECT_EQ(t.ours_free_colliding, 0);
   // The sample must exercise both verdicts, or it proves nothing.
   EXPECT_GT(t.free, n / 10);

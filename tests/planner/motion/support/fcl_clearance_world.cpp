@@ -102,6 +102,10 @@ class FclQuery : public ClearanceQuery {
  private:
   double box_distance(std::size_t i) const;
   double exact(std::size_t i) const;
+  /// Distance of pair i if it is below `bound`, else `bound` (FCL prunes every bounding-volume
+  /// pair at least `bound` apart, so far pairs cost a few BV tests instead of a full descent).
+  double bounded(std::size_t i, double bound) const;
+  bool contained(std::size_t i) const;
 
   const FclModel& model_;
   KinematicsData kin_;
@@ -153,13 +157,20 @@ double FclQuery::box_distance(std::size_t i) const {
 }
 
 double FclQuery::exact(std::size_t i) const {
+  return bounded(i, std::numeric_limits<double>::infinity());
+}
+
+double FclQuery::bounded(std::size_t i, double bound) const {
   const BodyPair& p = model_.pair(i);
   const BodyGeometry& a = model_.world().geometry(p.a, model_.state());
   const BodyGeometry& b = model_.world().geometry(p.b, model_.state());
   if (!a.bvh || !b.bvh) return std::numeric_limits<double>::infinity();
   fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
+  // FCL's traversal only lowers min_distance and prunes BV pairs at least min_distance apart:
+  // starting it at the bound makes the query answer "closer than bound?" with an early out.
+  fcl::DistanceResultd result(bound + FclClearanceWorld::kSlack);
   double d = fcl::distance(a.bvh.get(), X_a_[i], b.bvh.get(), X_b_[i], request, result);
+  d = std::min(d, result.min_distance);
   if (d <= FclClearanceWorld::kSlack) {
     fcl::CollisionRequestd creq;
     fcl::CollisionResultd cres;
@@ -168,27 +179,33 @@ double FclQuery::exact(std::size_t i) const {
     d = std::max(d, 0.0);
   }
   // Surfaces apart: one solid may still contain the other.
+  if (contained(i)) return 0.0;
+  return std::min(bound, std::max(0.0, d - FclClearanceWorld::kSlack));
+}
+
+bool FclQuery::contained(std::size_t i) const {
+  const BodyPair& p = model_.pair(i);
+  const BodyGeometry& a = model_.world().geometry(p.a, model_.state());
+  const BodyGeometry& b = model_.world().geometry(p.b, model_.state());
   if (b.closed && box_contains(box_b_[i], box_a_[i]) &&
       inside(*b.mesh, X_b_[i].inverse() * (X_a_[i] * a.mesh->vertices().front()))) {
-    return 0.0;
+    return true;
   }
-  if (a.closed && box_contains(box_a_[i], box_b_[i]) &&
-      inside(*a.mesh, X_a_[i].inverse() * (X_b_[i] * b.mesh->vertices().front()))) {
-    return 0.0;
-  }
-  return std::max(0.0, d - FclClearanceWorld::kSlack);
+  return a.closed && box_contains(box_a_[i], box_b_[i]) &&
+         inside(*a.mesh, X_a_[i].inverse() * (X_b_[i] * b.mesh->vertices().front()));
 }
 
 double FclQuery::lower_bound(std::size_t i, double want) {
   const double box = box_distance(i);
   if (box >= want) return box;  // the boxes contain the meshes: a valid lower bound
-  return exact(i);
+  // bounded() returns min(want, d - slack): within tolerance() of min(d, want), never above d.
+  return bounded(i, want);
 }
 
 bool FclQuery::all_at_least(double d) {
   for (std::size_t i = 0; i < model_.num_pairs(); ++i) {
     if (box_distance(i) >= d) continue;
-    if (exact(i) < d) return false;
+    if (bounded(i, d) < d) return false;  // d - slack < d: as the exact check
   }
   return true;
 }
