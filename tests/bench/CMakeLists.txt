@@ -18,3 +18,8 @@ endif()
 # and growth with mesh size.
 add_executable(bench_proximity bench_proximity.cpp)
 target_link_libraries(bench_proximity PRIVATE attache_proximity)
+
+# Scenes (issue 6): which grasps pick each movable and where it can be put down, with one
+# roadmap for the whole survey (used to lay out scenes/tables.yaml; docs/scenes.md).
+add_executable(scene_reach_survey scene_reach_survey.cpp)
+target_link_libraries(scene_reach_survey PRIVATE attache_motion)
