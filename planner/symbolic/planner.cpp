@@ -64,7 +64,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     }
     engine = std::make_unique<EagerSearch>(task, gen, oracle, limits, o);
   }
-  if (with_goalcount) run.name += "(ff,goalcount)";
+  if (with_goalcount) run.name += preferred ? "(ff,goalcount)" : "(ff,goalcount,no-preferred)";
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
@@ -116,7 +116,28 @@ void timeline(const GroundTask& task, ModuleOracle* oracle, const std::vector<Op
 
 }  // namespace
 
-void parse_search_algorithm(const std::string& text, PlannerOptions& o) {
+void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
+  if (text_in == "portfolio") {
+    const PlannerOptions defaults;
+    o.algorithm = defaults.algorithm;
+    o.preferred_operators = defaults.preferred_operators;
+    o.goal_count = defaults.goal_count;
+    o.restart_after_expansions = defaults.restart_after_expansions;
+    return;
+  }
+  std::string text = text_in;
+  bool goal_count = false;
+  const std::size_t paren = text.find('(');
+  if (paren != std::string::npos) {
+    const std::string hs = text.substr(paren);
+    if (hs == "(ff,goalcount)") {
+      goal_count = true;
+    } else if (hs != "(ff)") {
+      throw UsageError("--search: unknown heuristics '" + hs +
+                       "' (expected (ff) or (ff,goalcount), e.g. lazy-gbfs(ff,goalcount))");
+    }
+    text = text.substr(0, paren);
+  }
   if (text == "lazy-gbfs") {
     o.algorithm = SearchAlgorithm::LazyGreedy;
   } else if (text == "gbfs") {
@@ -136,9 +157,13 @@ void parse_search_algorithm(const std::string& text, PlannerOptions& o) {
     o.algorithm = SearchAlgorithm::WeightedAStar;
     o.weight = v;
   } else {
-    throw UsageError("--search: unknown algorithm '" + text +
-                     "' (expected lazy-gbfs, gbfs or wastar:W)");
+    throw UsageError("--search: unknown algorithm '" + text_in +
+                     "' (expected portfolio, lazy-gbfs, gbfs or wastar:W, the last three "
+                     "optionally with (ff,goalcount))");
   }
+  o.goal_count = goal_count;
+  o.preferred_operators = true;
+  o.restart_after_expansions = 0;
 }
 
 std::size_t peak_memory_bytes() {
@@ -183,17 +208,18 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
     limits.node_limit = options.restart_after_expansions;
   }
   SearchRun run = run_search(task, generator, oracle.get(), limits, options.algorithm,
-                             options.weight, options.preferred_operators, false);
+                             options.weight, options.preferred_operators, options.goal_count);
   r.search = run.stats;
   if (restart && run.status == SearchStatus::NodeLimit &&
       (options.limits.node_limit <= 0 || run.stats.expanded < options.limits.node_limit)) {
-    // The first configuration stalled: try a differently guided one with the rest of the budget.
+    // The first configuration stalled: search again without the preferred-operator queues,
+    // which are what holds greedy search in a deep local minimum, with the rest of the budget.
     SearchLimits second = options.limits;
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
     const SearchRun again =
-        run_search(task, generator, oracle.get(), second, SearchAlgorithm::EagerGreedy,
-                   options.weight, options.preferred_operators, true);
+        run_search(task, generator, oracle.get(), second, SearchAlgorithm::LazyGreedy,
+                   options.weight, false, options.goal_count);
     add(r.search, again.stats);
     r.search.restarts = 1;
     run.status = again.status;

@@ -6,7 +6,7 @@
 //   std::vector<Warning> w;
 //   Domain d = parse_domain_file("domain.pddl", w);
 //   Problem p = parse_problem_file("problem.pddl", d, w);
-//   PlannerOptions o;                       // lazy GBFS, FF + preferred operators
+//   PlannerOptions o;                       // "portfolio": lazy GBFS, FF + goal count
 //   o.limits.time_limit_seconds = 60;
 //   PlanResult r = plan(d, p, o);
 //   if (r.status == SearchStatus::Solved) std::cout << format_ipc_plan(r);
@@ -23,25 +23,41 @@
 namespace attache::symbolic {
 
 enum class SearchAlgorithm {
-  LazyGreedy,     ///< "lazy-gbfs": deferred evaluation, FF + preferred operators (default)
+  LazyGreedy,     ///< "lazy-gbfs": deferred evaluation, FF + preferred operators
   EagerGreedy,    ///< "gbfs": eager greedy best-first, FF + preferred operators
   WeightedAStar,  ///< "wastar:W": eager weighted A* with f = g + W·h_FF, reopening
 };
 
+/// Expansions after which the default configuration gives up on its first search and restarts.
+constexpr std::int64_t kDefaultRestartAfterExpansions = 20000;
+
+/// Defaults are the "portfolio" configuration: lazy GBFS alternating FF and the goal count with
+/// preferred operators, restarting without preferred operators after
+/// kDefaultRestartAfterExpansions expansions.
 struct PlannerOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::LazyGreedy;
   double weight = 5.0;  ///< WeightedAStar only
   bool preferred_operators = true;
-  /// Lazy GBFS only: when the first search fails by exhausting its state space budget
-  /// (`restart_after_expansions`), run a second configuration (eager GBFS alternating FF and the
-  /// goal count) with what is left of the limits. 0 disables.
-  std::int64_t restart_after_expansions = 0;
+  /// Alternate the FF heuristic with the goal count (one regular and one preferred-operator
+  /// queue each, as Fast Downward's lazy_greedy([ff, goalcount], preferred=[ff])): the goal
+  /// count keeps making progress where FF's relaxed plans lead into long plateaus (visitall).
+  bool goal_count = true;
+  /// Lazy GBFS only: when the first search has expanded this many states without a solution,
+  /// start again with the same heuristics but without preferred operators (the helpful actions
+  /// are what keeps greedy search in a deep local minimum, e.g. depot p05), with what is left of
+  /// the limits. 0 disables.
+  std::int64_t restart_after_expansions = kDefaultRestartAfterExpansions;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
   ModuleSearchPath module_path;
   bool memoize_modules = true;
 };
 
-/// Parses a --search value: "lazy-gbfs", "gbfs", "wastar:W" (W > 0). Throws UsageError otherwise.
+/// Parses a --search value into the search fields of `options`:
+///  * "portfolio": the defaults above;
+///  * "lazy-gbfs", "gbfs", "wastar:W" (W > 0): one search with FF and preferred operators, no
+///    restart, optionally followed by the heuristics, "(ff)" or "(ff,goalcount)", e.g.
+///    "lazy-gbfs(ff,goalcount)".
+/// Throws UsageError otherwise.
 void parse_search_algorithm(const std::string& text, PlannerOptions& options);
 
 /// One plan step. Plain actions get start = index and duration 1 (sequential, IPC style).

@@ -203,6 +203,48 @@ TEST(Planner, ParsesSearchFlags) {
   EXPECT_THROW(parse_search_algorithm("wastar:0", o), UsageError);
   EXPECT_THROW(parse_search_algorithm("wastar:x", o), UsageError);
   EXPECT_THROW(parse_search_algorithm("astar", o), UsageError);
+  EXPECT_THROW(parse_search_algorithm("lazy-gbfs(ff,landmarks)", o), UsageError);
+}
+
+TEST(Planner, PortfolioIsTheDefaultAndExplicitSearchesDoNotRestart) {
+  PlannerOptions o;
+  EXPECT_EQ(o.algorithm, SearchAlgorithm::LazyGreedy);
+  EXPECT_TRUE(o.goal_count);
+  EXPECT_EQ(o.restart_after_expansions, kDefaultRestartAfterExpansions);
+  parse_search_algorithm("lazy-gbfs", o);
+  EXPECT_FALSE(o.goal_count);
+  EXPECT_EQ(o.restart_after_expansions, 0);
+  parse_search_algorithm("gbfs(ff,goalcount)", o);
+  EXPECT_EQ(o.algorithm, SearchAlgorithm::EagerGreedy);
+  EXPECT_TRUE(o.goal_count);
+  parse_search_algorithm("lazy-gbfs(ff)", o);
+  EXPECT_FALSE(o.goal_count);
+  parse_search_algorithm("portfolio", o);
+  EXPECT_EQ(o.algorithm, SearchAlgorithm::LazyGreedy);
+  EXPECT_TRUE(o.goal_count);
+  EXPECT_EQ(o.restart_after_expansions, kDefaultRestartAfterExpansions);
+}
+
+TEST(Planner, PortfolioRestartsWithoutPreferredOperatorsAndStillSolves) {
+  const auto g = ground_text(kGripper, gripper_problem(4));
+  PlannerOptions o;
+  o.restart_after_expansions = 3;  // far fewer than the plan needs
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.search.restarts, 1);
+  EXPECT_EQ(r.algorithm, "lazy-gbfs(ff,goalcount) then lazy-gbfs(ff,goalcount,no-preferred)");
+  EXPECT_GT(r.search.expanded, 3);
+  EXPECT_TRUE(replay_reaches_goal(g.task, [&] {
+    std::vector<OperatorId> ops;
+    for (const PlannedStep& s : r.steps) ops.push_back(s.op);
+    return ops;
+  }()));
+
+  // A node limit is shared by both searches: the second gets what the first left.
+  o.limits.node_limit = 5;
+  const PlanResult limited = plan_ground(g.domain, g.problem, g.task, o);
+  EXPECT_EQ(limited.status, SearchStatus::NodeLimit);
+  EXPECT_EQ(limited.search.expanded, 5);
 }
 
 }  // namespace
