@@ -203,6 +203,14 @@ void FFHeuristic::build() {
   reached_by_.assign(num_props_, -1);
   unary_cost_.assign(unary_.size(), 0.0);
   unsatisfied_.assign(unary_.size(), 0);
+  initial_unsatisfied_.resize(unary_.size());
+  initial_unary_cost_.resize(unary_.size());
+  for (std::int32_t k = 0; k < static_cast<std::int32_t>(unary_.size()); ++k) {
+    initial_unsatisfied_[k] = unary_[k].pre_end - unary_[k].pre_begin;
+    const double c = static_cost_[unary_[k].op];
+    initial_unary_cost_[k] = c;
+    if (std::isnan(c)) dynamic_unary_.push_back(k);
+  }
   marked_.assign(num_props_, 0);
   in_plan_.assign(num_ops, 0);
   relaxed_ok_.assign(num_ops, 0);
@@ -266,12 +274,10 @@ void FFHeuristic::explore(const StateView& state) {
   queued_ = 0;
   heap_.clear();
   for (OperatorId o : dynamic_ops_) op_cost_[o] = operator_cost(o, state);
-  const std::int32_t num_unary = static_cast<std::int32_t>(unary_.size());
-  for (std::int32_t k = 0; k < num_unary; ++k) {
-    unsatisfied_[k] = unary_[k].pre_end - unary_[k].pre_begin;
-    const OperatorId o = unary_[k].op;
-    unary_cost_[k] = std::isnan(static_cost_[o]) ? op_cost_[o] : static_cost_[o];
-  }
+  // Copies of precomputed arrays: this runs once per evaluated state over every unary operator.
+  std::copy(initial_unsatisfied_.begin(), initial_unsatisfied_.end(), unsatisfied_.begin());
+  std::copy(initial_unary_cost_.begin(), initial_unary_cost_.end(), unary_cost_.begin());
+  for (std::int32_t k : dynamic_unary_) unary_cost_[k] = op_cost_[unary_[k].op];
   // Atoms true in the state, then complements of false atoms.
   const int atom_words = state.layout().atom_words;
   for (int w = 0; w < atom_words; ++w) {

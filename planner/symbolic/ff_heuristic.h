@@ -76,6 +76,9 @@ class FFHeuristic final : public Heuristic {
   std::vector<double> static_cost_;  ///< per operator, after the cost transform; NaN = dynamic
   std::vector<char> relaxed_check_;  ///< per operator: has module conditions to ask relaxed
   std::vector<OperatorId> dynamic_ops_;
+  std::vector<std::int32_t> dynamic_unary_;        ///< unary operators of dynamic_ops_
+  std::vector<std::int32_t> initial_unsatisfied_;  ///< per unary: number of preconditions
+  std::vector<double> initial_unary_cost_;         ///< per unary: static cost, NaN = dynamic
   bool integral_costs_ = true;
 
   // Scratch for one evaluation.
