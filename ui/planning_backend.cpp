@@ -4,6 +4,7 @@
 #include "ui/planning_backend.h"
 
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -44,13 +45,32 @@ std::shared_ptr<const PlanPreview> to_preview(std::shared_ptr<const Scene> scene
   return std::make_shared<const PlanPreview>(std::move(scene), std::move(steps), "plan");
 }
 
-std::string statistics(const integrated::IntegratedResult& r) {
+constexpr double kMetresToMm = 1000.0;
+
+/// One "name: value" per line, so the Goals panel can show it in a narrow column.
+std::string statistics(const integrated::IntegratedResult& r, double safety_distance) {
   std::ostringstream o;
   o.precision(3);
-  o << r.stats.expanded << " nodes expanded, " << r.stats.module_calls << " module calls; "
-    << r.stats.total_seconds << " s (search " << r.stats.search_seconds << " s, geometry "
-    << r.stats.geometry_seconds << " s, validation " << r.stats.validation_seconds << " s)";
-  if (r.geometric.samples > 0) o << "; min clearance " << r.geometric.min_clearance * 1000 << " mm";
+  o << "Nodes expanded: " << r.stats.expanded << "\n"
+    << "Module calls: " << r.stats.module_calls << " (" << r.stats.geometric_checks
+    << " geometric checks, " << r.stats.failed_checks << " failed)\n"
+    << "Total time: " << r.stats.total_seconds << " s\n"
+    << "  search: " << r.stats.search_seconds << " s\n"
+    << "  geometry: " << r.stats.geometry_seconds << " s\n"
+    << "  validation: " << r.stats.validation_seconds << " s\n"
+    << "Safety distance: " << safety_distance * kMetresToMm << " mm";
+  if (r.geometric.samples > 0) {
+    o << "\nMin clearance: ";
+    if (r.geometric.min_clearance <
+        safety_distance + integrated::GeometricValidator::kClearanceRange)
+      o << r.geometric.min_clearance * kMetresToMm << " mm";
+    else
+      o << "> " << (safety_distance + integrated::GeometricValidator::kClearanceRange) * kMetresToMm
+        << " mm";
+    o << " (" << r.geometric.samples << " samples)";
+  }
+  if (r.stats.roadmap_nodes > 0)
+    o << "\nRoadmap: " << r.stats.roadmap_nodes << " nodes, " << r.stats.roadmap_edges << " edges";
   return o.str();
 }
 
@@ -77,6 +97,7 @@ class IntegratedPlanning final : public PlanningBackend {
       integrated::IntegratedOptions o;
       o.seed = options.seed;
       o.time_limit_seconds = options.time_limit_s;
+      o.safety_distance = options.safety_distance;
       o.cancel = &cancel;
       o.progress = [&progress](const integrated::IntegratedProgress& p) {
         if (progress)
@@ -85,7 +106,14 @@ class IntegratedPlanning final : public PlanningBackend {
       };
       const integrated::IntegratedResult r =
           integrated::plan_scene_goal(scene->source_path, goal_formula(goals), o);
-      out.statistics = statistics(r);
+      out.statistics = statistics(r, options.safety_distance);
+      out.safety_distance = options.safety_distance;
+      out.clearance_range = integrated::GeometricValidator::kClearanceRange;
+      if (r.geometric.samples > 0)
+        out.min_clearance =
+            r.geometric.min_clearance < options.safety_distance + out.clearance_range
+                ? r.geometric.min_clearance
+                : std::numeric_limits<double>::infinity();
       switch (r.status) {
         case symbolic::SearchStatus::Solved:
           if (!r.valid) {

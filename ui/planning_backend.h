@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,8 +20,9 @@ namespace attache::ui {
 struct PlanningOptions {
   std::uint64_t seed = 1;
   double time_limit_s = 60.0;
-  /// [m] Clearance shown as safe in the view and status bar. The integrated planner keeps the
-  /// scene file's own safety distance (it has no override yet).
+  /// [m] Clearance every configuration of the plan keeps (the planner's module option
+  /// `safety=` and its validation), and the threshold of the view's and status bar's colours.
+  /// The main window resets it to the scene file's `safety_distance` when a scene is opened.
   double safety_distance = 0.01;
 };
 
@@ -44,8 +46,16 @@ struct PlanningResult {
   /// The plan in the formats File > Export plan writes.
   std::string plan_json;
   std::string plan_ipc;
-  /// Human-readable statistics (search vs. geometry time, module calls, ...).
+  /// Human-readable statistics, one "name: value" per line (search vs. geometry time, module
+  /// calls, clearance, ...).
   std::string statistics;
+  /// [m] The safety distance the planner held the plan to (NaN when it did not run).
+  double safety_distance = std::numeric_limits<double>::quiet_NaN();
+  /// [m] Smallest robot clearance the geometric validation measured among the pairs within
+  /// `clearance_range` of the safety distance; +inf when none came that close; NaN unknown.
+  double min_clearance = std::numeric_limits<double>::quiet_NaN();
+  /// [m] How far beyond the safety distance the validation measures clearance.
+  double clearance_range = 0;
 };
 
 class PlanningBackend {

@@ -11,6 +11,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
@@ -22,6 +23,7 @@
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTextEdit>
 #include <QtTest>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,7 @@
 #include "ui/qt/main_window.h"
 #include "ui/qt/plan_panel.h"
 #include "ui/qt/plan_worker.h"
+#include "ui/qt/planning_dialog.h"
 #include "ui/qt/scene_view.h"
 
 Q_DECLARE_METATYPE(attache::ui::PlanningStatus)
@@ -183,6 +186,43 @@ class GuiTest : public QObject {
     QVERIFY(QImage(tmp.filePath("view.png")).size() == mid.size());
     QVERIFY(w.exportPlan(tmp.filePath("plan.json"), PlanFileFormat::Json));
     QVERIFY(QFileInfo(tmp.filePath("plan.json")).size() > 0);
+  }
+
+  /// The safety distance of Planning > Options reaches the planner: with 15 mm the plan keeps
+  /// 15 mm (less the validator's 1 mm tolerance); the scene's 10 mm gives this goal a plan with
+  /// about 13 mm of clearance, so a planner still using the scene's value fails here.
+  void safetyDistanceOptionReachesThePlanner() {
+    auto real = make_planning_backend();
+    if (!real->available()) QSKIP("this build links no planner");
+    MainWindow w(std::move(real));
+    w.show();
+    QVERIFY(w.openScene(default_scene_path()));
+    QCOMPARE(w.planningOptions().safety_distance, w.scene()->options.safety_distance);
+    constexpr double kSafetyMm = 15.0, kToleranceMm = 1.0;
+    {
+      PlanningDialog dialog(w.planningOptions(), &w);
+      auto* safety = dialog.findChild<QDoubleSpinBox*>("safetyDistance");
+      QVERIFY(safety);
+      QCOMPARE(safety->value(), w.scene()->options.safety_distance * 1000.0);
+      safety->setValue(kSafetyMm);
+      w.setPlanningOptions(dialog.options());
+    }
+    QCOMPARE(w.planningOptions().safety_distance, kSafetyMm / 1000.0);
+    QVERIFY(w.addGoal({"red_box", "table2_p1"}));
+    QSignalSpy finished(&w, &MainWindow::planningFinished);
+    w.startPlanning();
+    QVERIFY(finished.wait(kPlanTimeoutMs));
+    const auto& r = w.lastResult();
+    QVERIFY2(r && r->status == PlanningStatus::Solved, qPrintable(w.lastError()));
+    QCOMPARE(r->safety_distance, kSafetyMm / 1000.0);
+    QVERIFY2(r->min_clearance >= (kSafetyMm - kToleranceMm) / 1000.0,
+             qPrintable(QString::number(r->min_clearance * 1000.0) + " mm"));
+    QVERIFY(w.goalPanel()->statistics()->isVisible());
+    QVERIFY(w.goalPanel()->statistics()->toPlainText().contains("Safety distance: 15 mm"));
+    w.grab().save(out_dir() + "/gui_window_safety15.png");
+    // A new scene brings its own safety distance back.
+    QVERIFY(w.openScene(default_scene_path()));
+    QCOMPARE(w.planningOptions().safety_distance, w.scene()->options.safety_distance);
   }
 
   void unavailablePlannerIsReportedNotFaked() {

@@ -1,14 +1,23 @@
 #include "ui/qt/goal_panel.h"
 
+#include <QAbstractTextDocumentLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QStyle>
+#include <QTextEdit>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 namespace attache::ui {
+
+namespace {
+/// The details box grows with its text up to this many lines, then scrolls.
+constexpr int kMaxDetailLines = 14;
+}  // namespace
 
 GoalPanel::GoalPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
@@ -46,6 +55,26 @@ GoalPanel::GoalPanel(QWidget* parent) : QWidget(parent) {
   progress_label_->setObjectName("planProgressLabel");
   progress_label_->setWordWrap(true);
   layout->addWidget(progress_label_);
+  // The outcome's details (the planner's statistics, a failure's full reason) in a read-only
+  // text box of fixed height that wraps anywhere (long paths too) and scrolls, so nothing is
+  // cut off however narrow the dock or long the text.
+  details_ = new QTextEdit(this);
+  details_->setObjectName("planStatistics");
+  details_->setReadOnly(true);
+  details_->setAcceptRichText(false);
+  details_->setWordWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
+  details_->setLineWrapMode(QTextEdit::WidgetWidth);
+  details_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  details_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  // Fit the box to its wrapped text (re-laid out whenever the dock changes width).
+  connect(details_->document()->documentLayout(), &QAbstractTextDocumentLayout::documentSizeChanged,
+          this, [this](const QSizeF& size) {
+            const int max = details_->fontMetrics().lineSpacing() * kMaxDetailLines;
+            details_->setFixedHeight(std::min(int(std::ceil(size.height())), max) +
+                                     2 * details_->frameWidth());
+          });
+  details_->setVisible(false);
+  layout->addWidget(details_);
 
   connect(remove_, &QPushButton::clicked, this, [this] {
     if (list_->currentRow() >= 0) emit removeRequested(list_->currentRow());
@@ -81,6 +110,8 @@ void GoalPanel::setPlanning(bool planning) {
   if (planning) {
     progress_->setRange(0, 0);  // busy until the first progress report
     progress_label_->setText(tr("Planning…"));
+    details_->clear();
+    details_->setVisible(false);
   }
   updateButtons();
 }
@@ -99,8 +130,10 @@ void GoalPanel::showProgress(const PlanningProgress& p) {
                                .arg(p.elapsed_s, 0, 'f', 1));
 }
 
-void GoalPanel::showOutcome(const QString& text) {
-  progress_label_->setText(text);
+void GoalPanel::showOutcome(const QString& headline, const QString& details) {
+  progress_label_->setText(headline);
+  details_->setPlainText(details);
+  details_->setVisible(!details.isEmpty());
 }
 
 }  // namespace attache::ui

@@ -9,6 +9,7 @@
 
 class QLabel;
 class QListWidget;
+class QTextEdit;
 class QProgressBar;
 class QPushButton;
 
@@ -30,8 +31,10 @@ class GoalPanel : public QWidget {
   /// Switches between idle and planning (progress visible, Cancel enabled).
   void setPlanning(bool planning);
   void showProgress(const PlanningProgress& progress);
-  /// A one-line outcome under the buttons ("Solved: 6 steps", "Cancelled", ...).
-  void showOutcome(const QString& text);
+  /// The outcome under the buttons: a short headline ("Solved: 6 steps", "Cancelled", ...)
+  /// and optional details (statistics, the full reason of a failure) in a scrolling box.
+  void showOutcome(const QString& headline, const QString& details = QString());
+  QTextEdit* statistics() const { return details_; }
 
  signals:
   void removeRequested(int index);
@@ -49,6 +52,7 @@ class GoalPanel : public QWidget {
   QPushButton* cancel_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* progress_label_ = nullptr;
+  QTextEdit* details_ = nullptr;
   bool planning_ = false;
 };
 

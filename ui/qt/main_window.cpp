@@ -150,6 +150,8 @@ bool MainWindow::openScene(const QString& path) {
   segments_.clear();
   min_distance_ = std::numeric_limits<double>::infinity();
   state_ = initial_world_state(*scene_);
+  // Each scene states the clearance it needs; an operator's change holds until the next scene.
+  options_.safety_distance = scene_->options.safety_distance;
   distance_backend_ = make_distance_backend(scene_);
   distance_worker_->setBackend(distance_backend_);
   view_->setScene(scene_);
@@ -242,16 +244,17 @@ void MainWindow::onPlanningFinished(const std::shared_ptr<const PlanningResult>&
                                 .arg(what)
                                 .arg(result->preview->num_steps())
                                 .arg(result->preview->duration(), 0, 'f', 1);
-    goal_panel_->showOutcome(outcome + (result->statistics.empty()
-                                            ? QString()
-                                            : "\n" + QString::fromStdString(result->statistics)));
+    goal_panel_->showOutcome(outcome, QString::fromStdString(result->statistics));
     showStatus(outcome);
     plan_panel_->setTime(0);
   } else if (result->status == PlanningStatus::Cancelled) {
     goal_panel_->showOutcome(what);
     showStatus(what);
   } else {
-    goal_panel_->showOutcome(what + ": " + QString::fromStdString(result->message));
+    goal_panel_->showOutcome(what, QString::fromStdString(result->message) +
+                                       (result->statistics.empty()
+                                            ? QString()
+                                            : "\n\n" + QString::fromStdString(result->statistics)));
     reportError(what, QString::fromStdString(result->message));
   }
   emit planningFinished(result->status);

@@ -74,6 +74,14 @@ void MainWindow::buildMenus() {
 
   goals_menu_ = menuBar()->addMenu(tr("&Goals"));
   goals_menu_->setObjectName("goalsMenu");
+  connect(goals_menu_, &QMenu::aboutToShow, this, [this] {
+    for (QAction* a : goals_menu_->actions()) {
+      if (a->objectName() == "removeGoalAction")
+        a->setEnabled(goal_panel_->list()->currentRow() >= 0);
+      else if (a->objectName() == "clearGoalsAction")
+        a->setEnabled(!goals_.empty());
+    }
+  });
 
   QMenu* plan = menuBar()->addMenu(tr("&Planning"));
   plan_action_ = plan->addAction(tr("&Plan"), this, &MainWindow::startPlanning,
