@@ -11,11 +11,11 @@ Tables scene (scenes/tables.yaml): nine objects on twelve places, three of them 
   class II  the goal place is taken by another object, which must be moved first (the planner
             learns this only from the geometric put-down check);
   class III several objects must move (swaps and rotations need a free place in between).
-Class I goals were checked with `attache-cli move scenes/tables.yaml --place OBJECT GRASP PLACE`
-over every grasp (2026-12-16): table2_p4 (0.81 m from the base) has no place IK for any object,
-so no class I goal uses it; red/blue/green_box reach table1_p4 and table2_p1 with top grasps.
-Problems marked INFEASIBLE below cannot be fixed here: their object cannot be picked from its
-start place (or, bottle1, put down anywhere free) -- that needs a scene change.
+Every pick and put-down these problems need was checked in the scene (2026-12-16, second
+half) with `build/tests/bench/scene_reach_survey scenes/tables.yaml [--at OBJECT=PLACE]...`
+(one roadmap for all queries; `attache-cli move` checks single ones): every object can be
+picked from its start and put down on each of the three free places, and each intermediate
+state of the class II/III problems below admits the next pick and put-down.
 Dexterity scene (scenes/dexterity.yaml, and the same problems against dexterity_board.yaml):
 small cubes into the holes of the front, left and right compartments; 03-05, 10 and 11 involve
 the rear cubes, 11 puts both rear cubes into the left and right holes.
@@ -32,16 +32,16 @@ TABLES = {
     "class1-01": "(on red_box table2_p1)",
     "class1-02": "(on red_box table1_p4)",
     "class1-03": "(on blue_box table2_p1)",
-    "class1-04": "(on blue_box table1_p4)",     # was table2_p4: no place IK for any grasp
-    "class1-05": "(on green_box table1_p4)",    # was table2_p4: no place IK for any grasp
-    "class1-06": "(on yellow_box table2_p1)",   # INFEASIBLE: no grasp picks it at table3_p4
-    "class1-07": "(on bottle1 table1_p4)",      # INFEASIBLE: top-grasp put-downs collide, side grasps do not pick
+    "class1-04": "(on blue_box table2_p4)",
+    "class1-05": "(on green_box table2_p4)",
+    "class1-06": "(on yellow_box table2_p1)",
+    "class1-07": "(on bottle1 table1_p4)",
     "class1-08": "(on bottle2 table2_p1)",
-    "class1-09": "(on bottle3 table1_p4)",      # INFEASIBLE: no grasp picks it at table3_p3
-    "class1-10": "(on cereal1 table1_p4)",      # INFEASIBLE: no grasp picks it at table1_p3
-    "class1-11": "(on cereal2 table2_p1)",      # INFEASIBLE: no grasp picks it at table3_p2
+    "class1-09": "(on bottle3 table1_p4)",
+    "class1-10": "(on cereal1 table1_p4)",
+    "class1-11": "(on cereal2 table2_p1)",
     "class1-12": "(on green_box table2_p1)",
-    "class1-13": "(on bottle1 table2_p1)",      # INFEASIBLE: as class1-07
+    "class1-13": "(on bottle1 table2_p1)",
     # Class II: the goal place is occupied.
     "class2-01": "(on red_box table2_p2)",     # blue_box stands there (the paper's Fig. 4)
     "class2-02": "(on green_box table1_p2)",   # bottle1 stands there

@@ -19,29 +19,29 @@ parameters:
   table_leg_radius:      0.025
   table_leg_segments:    24  # tessellation, chosen for about 2500 environment triangles
   table_leg_inset:       0.06  # leg axis to the table's edges
-  front_table_gap:       0.42  # base centre to the front table's near edge (the base ends at x = 0.30)
-  front_table_depth:     0.60  # along x
-  front_table_width:     1.00  # along y
-  side_table_gap:        0.42  # base centre to the near edge of the left/right tables
-  side_table_depth:      0.50  # away from the robot (along y)
-  side_table_width:      0.70  # along x
-  side_table_x:          0.12  # centre of the side tables along x (the arm stands at x = 0.20)
+  front_table_gap:       0.46  # base centre to the front table's near edge (the base ends at x = 0.30)
+  front_table_depth:     0.45  # along x
+  front_table_width:     0.60  # along y; fits between the side tables
+  side_table_gap:        0.31  # base centre to the near edge of the left/right tables (the base ends at y = 0.30)
+  side_table_depth:      0.40  # away from the robot (along y)
+  side_table_width:      0.60  # along x
+  side_table_x:          0.20  # centre of the side tables along x (the arm stands at x = 0.20)
   front_table_x:         front_table_gap + front_table_depth / 2  # derived
   side_table_y:          side_table_gap + side_table_depth / 2  # derived
-  place_near_row:        0.12  # near row of places, from a table's near edge
-  place_far_row:         0.34  # far row of places, from a table's near edge
-  front_place_spread:    0.22  # places either side of the front table's centre line
-  side_place_spread:     0.16  # places either side of a side table's centre line
+  place_near_row:        0.09  # near row of places, from a table's near edge
+  place_far_row:         0.22  # far row of places, from a table's near edge
+  front_place_spread:    0.15  # places either side of the front table's centre line
+  side_place_spread:     0.13  # places either side of a side table's centre line
   box_width:             0.06  # red/blue/green/yellow boxes: square footprint
   box_height:            0.12
-  cereal_depth:          0.19  # cereal boxes: wide side
-  cereal_width:          0.06  # cereal boxes: thin side, the fingers close across it
-  cereal_height:         0.27
+  cereal_depth:          0.15  # cereal boxes: wide side, along the table edge (y of the place)
+  cereal_width:          0.06  # cereal boxes: thin side (x of the place), the fingers close across it
+  cereal_height:         0.20  # low enough for top grasps at every place
   bottle_radius:         0.033  # body radius; baked: edit scenes/generate_scenes.py
-  bottle_height:         0.24  # baked: edit scenes/generate_scenes.py
+  bottle_height:         0.20  # a 0.5 l bottle; low enough for top grasps at every place; baked: edit scenes/generate_scenes.py
   bottle_neck_radius:    0.0145  # baked: edit scenes/generate_scenes.py
   bottle_segments:       24  # tessellation around; baked: edit scenes/generate_scenes.py
-  bottle_grasp_height:   0.09  # side grasps around the body
+  bottle_grasp_height:   0.10  # side grasps around the body, high enough that the wrist clears the table top
 
 robot:
   urdf: robot/attache_arm.urdf          # resolved against resources/ (docs/formats.md)
@@ -54,11 +54,12 @@ options:
   default_goal: "(on red_box table2_p1)"
 
 grasp_sets:
-  # Boxes: the fingers fit across either side, from above or from the side.
+  # Boxes: the fingers fit across either side, from above or from the side (high on the box,
+  # so the wrist clears the table top).
   box:
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-    - {generate: side, count: 4, height_fraction: 0.5, max_width: grasp_max_width,
+    - {generate: side, count: 4, height_fraction: 0.75, max_width: grasp_max_width,
        approach_distance: grasp_approach}
   # Bottles: around the body in eight directions, or from above by the neck.
   bottle:
@@ -174,12 +175,12 @@ movables:
     grasps: [bottle]
   - name: cereal1
     place: table1_p3
-    geometry: {box: [cereal_depth, cereal_width, cereal_height]}
+    geometry: {box: [cereal_width, cereal_depth, cereal_height]}
     color: [0.95, 0.60, 0.15, 1]
     grasps: [cereal]
   - name: cereal2
     place: table3_p2
-    geometry: {box: [cereal_depth, cereal_width, cereal_height]}
+    geometry: {box: [cereal_width, cereal_depth, cereal_height]}
     color: [0.80, 0.20, 0.50, 1]
     grasps: [cereal]
 
