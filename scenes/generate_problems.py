@@ -18,7 +18,9 @@ picked from its start and put down on each of the three free places, and each in
 state of the class II/III problems below admits the next pick and put-down.
 Dexterity scene (scenes/dexterity.yaml, and the same problems against dexterity_board.yaml):
 small cubes into the holes of the front, left and right compartments; 03-05, 10 and 11 involve
-the rear cubes, 11 puts both rear cubes into the left and right holes.
+the rear cubes, 11 puts both rear cubes into the left and right holes. NOT geometrically
+solvable yet in either dexterity scene (no put-down into a hole, no rear cube onto a top):
+see docs/scenes.md, "Known limits of the dexterity scene".
 """
 
 import os
