@@ -14,6 +14,7 @@ attache_library(attache_manipulation SHARED
   SOURCES module_options.cpp
           geometric_snapshot.cpp
           manipulation_session.cpp
+          geometric_knowledge.cpp
           manipulation_module.cpp
   PRIVATE_DEPS attache_manipulation_domain attache_motion attache_core
                nlohmann_json::nlohmann_json)

@@ -106,7 +106,10 @@ double check(CallKind kind, const modules::ParameterList& params,
              modules::numericalFluentCallbackType fluents, int relaxed) {
   ManipulationSession& s = session();
   const CallArgs a = resolve(s, params);
-  if (relaxed != 0) return 0.0;  // no relaxed answer: the heuristic assumes it holds
+  if (relaxed != 0) {
+    // The heuristic's question: answered from what the session knows, no motion planning.
+    return s.relaxed_check(kind, a.target, a.place, a.grasp) ? 0.0 : modules::INFINITE_COST;
+  }
   // The symbolic preconditions guarantee these; read them as the paper's modules do, so a
   // planner that calls us out of turn gets "does not hold" rather than a wrong motion.
   if (kind == CallKind::Transit) {
@@ -186,13 +189,26 @@ json step_json(const ManipulationSession& s, const attache::manipulation::Replay
 
 json stats_json(const ManipulationSession& s) {
   const auto& st = s.stats();
-  return {{"transit_calls", st.transit_calls},       {"transfer_calls", st.transfer_calls},
-          {"transit_failures", st.transit_failures}, {"transfer_failures", st.transfer_failures},
-          {"apply_calls", st.apply_calls},           {"cache_hits", st.cache_hits},
-          {"cache_misses", st.cache_misses},         {"relaxed_calls", st.relaxed_calls},
-          {"quick_rejects", st.quick_rejects},       {"motion_seconds", st.motion_seconds},
-          {"prepare_seconds", st.prepare_seconds},   {"roadmap_nodes", s.roadmap_nodes()},
-          {"roadmap_edges", s.roadmap_edges()},      {"cached_results", s.cached_results()}};
+  return {{"transit_calls", st.transit_calls},
+          {"transfer_calls", st.transfer_calls},
+          {"transit_failures", st.transit_failures},
+          {"transfer_failures", st.transfer_failures},
+          {"apply_calls", st.apply_calls},
+          {"cache_hits", st.cache_hits},
+          {"cache_misses", st.cache_misses},
+          {"relaxed_calls", st.relaxed_calls},
+          {"quick_rejects", st.quick_rejects},
+          {"occupancy_rejects", st.occupancy_rejects},
+          {"learned_rejects", st.learned_rejects},
+          {"relaxed_rejects", st.relaxed_rejects},
+          {"home_returns", st.home_returns},
+          {"occupancy_seconds", s.knowledge_stats().seconds},
+          {"occupancy_checks", s.knowledge_stats().occupancy_checks},
+          {"motion_seconds", st.motion_seconds},
+          {"prepare_seconds", st.prepare_seconds},
+          {"roadmap_nodes", s.roadmap_nodes()},
+          {"roadmap_edges", s.roadmap_edges()},
+          {"cached_results", s.cached_results()}};
 }
 
 }  // namespace
@@ -267,6 +283,16 @@ ATTACHE_EXPORT int applyTransfer(const modules::ParameterList& params,
                                  modules::numericalFluentCallbackType n, int,
                                  std::vector<double>& written) {
   return apply(CallKind::Transfer, params, n, written);
+}
+
+/// The checkers answer relaxed questions (knowledge=1 makes the answers informative), and those
+/// answers change as the session learns, so the planner must not memoize them; exact answers are
+/// memoized by the session itself (keyed by the whole geometric state).
+ATTACHE_EXPORT unsigned attacheModuleFlags(const char* function) {
+  const std::string f = function != nullptr ? function : "";
+  if (f == "checkTransit" || f == "checkTransfer")
+    return modules::ATTACHE_MODULE_RELAXED | modules::ATTACHE_MODULE_NO_CACHE;
+  return 0;
 }
 
 ATTACHE_EXPORT void attacheManipulationSetBaseDir(const char* dir) {

@@ -34,8 +34,9 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   po.roadmap.threads = options.threads;
   po.initial_nodes = options.initial_nodes > 0 ? options.initial_nodes : kDefaultInitialNodes;
   std::shared_ptr<const Scene> scene = scene_;
-  planner_ = std::make_unique<motion::MotionPlanner>(
-      scene, motion::make_proximity_clearance_world(scene), po);
+  world_ = motion::make_proximity_clearance_world(scene);
+  planner_ = std::make_unique<motion::MotionPlanner>(scene, world_, po);
+  knowledge_ = std::make_unique<GeometricKnowledge>(scene, world_);
 }
 
 ManipulationSession::~ManipulationSession() = default;
@@ -59,6 +60,14 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     return r;
   }
   const std::string& grasp_name = scene_->movables[m].grasps[k].name;
+  if (fail_fast(kind, state, target, place, grasp, r)) {
+    if (trace_)
+      std::fprintf(stderr, "[manipulation] %s %s %s %s: refused without motion planning: %s\n",
+                   kind == CallKind::Transit ? "transit" : "transfer",
+                   encoding_->movables()[m].c_str(), encoding_->places()[place].name.c_str(),
+                   grasp_name.c_str(), r.message.c_str());
+    return r;
+  }
   if (!prepared_) {
     const auto t0 = Clock::now();
     planner_->prepare();
@@ -83,16 +92,10 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     mr = planner_->plan_transit(world, scene_->movables[m].name, grasp_name, q);
   } else {
     const int scene_place = encoding_->places()[place].scene_place;
-    if (scene_place < 0) {
-      // Implicit start places exist only to pick objects up from where the scene put them.
-      ++stats_.quick_rejects;
-      r.status = motion::PlanStatus::GoalInCollision;
-      r.message = "'" + encoding_->places()[place].name + "' is a start pose, not a place";
-      return r;
-    }
     world.held = m;
     world.held_grasp = grasp_name;
     mr = planner_->plan_transfer(world, scene_->places[scene_place].name, q);
+    if (mr.ok() && options_.home) return_home(world, m, q, mr);
   }
   const double took = seconds_since(t0);
   stats_.motion_seconds += took;
@@ -112,8 +115,118 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     r.q_after.assign(mr.q_final.data(), mr.q_final.data() + mr.q_final.size());
     r.q_goal.assign(mr.q_goal.data(), mr.q_goal.data() + mr.q_goal.size());
     r.pose_after = encode_pose(mr.X_WO_final);
+  } else {
+    learn_from_failure(kind, state, target, place, grasp, r);
   }
   return r;
+}
+
+void ManipulationSession::return_home(const motion::WorldState& world, int target,
+                                      const motion::QueryOptions& q, motion::MotionResult& mr) {
+  // After a put-down the arm goes back to where the scene starts it. Every hand-empty state then
+  // has the same arm fluents, so the search recognises a state it has seen (putting an object
+  // back where it was is the state before picking it up), instead of treating every retreat
+  // configuration as a new state — with them, class II/III searches never end.
+  motion::WorldState after = world;
+  after.held = -1;
+  after.held_grasp.clear();
+  after.X_WM[target] = mr.X_WO_final;
+  after.q = mr.q_final;
+  if ((after.q - scene_->q_initial).cwiseAbs().maxCoeff() == 0.0) return;
+  const motion::MotionResult home = planner_->plan_to(after, scene_->q_initial, q);
+  if (!home.ok()) return;  // still a valid put-down; it just ends where the retreat does
+  std::vector<Eigen::VectorXd> path = mr.path;
+  path.insert(path.end(), home.path.begin() + 1, home.path.end());
+  mr.trajectory = motion::Trajectory::from_path(
+      path,
+      motion::timing_limits(scene_->robot->velocity_limits(), planner_->options().default_velocity,
+                            planner_->options().acceleration_per_velocity));
+  mr.path = std::move(path);
+  mr.q_final = home.q_final;
+  mr.stats.seconds += home.stats.seconds;
+  mr.stats.roadmap_nodes = home.stats.roadmap_nodes;
+  mr.stats.nodes_added += home.stats.nodes_added;
+  mr.stats.path_length += home.stats.path_length;
+  ++stats_.home_returns;
+}
+
+std::string ManipulationSession::goal_key(CallKind kind, const GeometricSnapshot& state, int target,
+                                          int place, int grasp) const {
+  std::string key = grasp_key(kind, target, place, grasp);
+  for (const auto& pose : state.poses)
+    key.append(reinterpret_cast<const char*>(pose.data()), sizeof(double) * pose.size());
+  return key;
+}
+
+std::string ManipulationSession::grasp_key(CallKind kind, int target, int place, int grasp) const {
+  std::string key(1, static_cast<char>(kind));
+  const int ids[3] = {target, place, grasp};
+  key.append(reinterpret_cast<const char*>(ids), sizeof ids);
+  return key;
+}
+
+bool ManipulationSession::fail_fast(CallKind kind, const GeometricSnapshot& state, int target,
+                                    int place, int grasp, GeometricResult& r) {
+  const EncodedPlace& p = encoding_->places()[place];
+  r.status = motion::PlanStatus::GoalInCollision;
+  if (kind == CallKind::Transfer) {
+    if (p.scene_place < 0) {
+      // Implicit start places exist only to pick objects up from where the scene put them.
+      ++stats_.quick_rejects;
+      r.message = "'" + p.name + "' is a start pose, not a place";
+      return true;
+    }
+    for (int k = 0; k < static_cast<int>(state.poses.size()); ++k) {
+      if (k == target) continue;
+      if (knowledge_->blocks(target, p.X_WP, k, decode_pose(state.poses[k].data()))) {
+        ++stats_.occupancy_rejects;
+        r.message = "'" + p.name + "' is occupied: '" + encoding_->movables()[target] +
+                    "' would be closer than the safety distance to '" + encoding_->movables()[k] +
+                    "'";
+        return true;
+      }
+    }
+  }
+  auto it = failed_goals_.find(goal_key(kind, state, target, place, grasp));
+  if (it != failed_goals_.end()) {
+    ++stats_.learned_rejects;
+    r.status = it->second;
+    r.message =
+        "no usable goal configuration with these object poses (learnt from an earlier call)";
+    return true;
+  }
+  return false;
+}
+
+void ManipulationSession::learn_from_failure(CallKind kind, const GeometricSnapshot& state,
+                                             int target, int place, int grasp,
+                                             const GeometricResult& r) {
+  // Only failures at the goal (IK, clearance of the grasp/placing configurations and their
+  // straight approach) are learnt: they depend on the object poses, not on where the arm starts.
+  // A missing path or an exhausted budget is not.
+  if (r.status != motion::PlanStatus::NoIkSolution &&
+      r.status != motion::PlanStatus::GoalInCollision)
+    return;
+  failed_goals_.emplace(goal_key(kind, state, target, place, grasp), r.status);
+  failed_grasps_.insert(grasp_key(kind, target, place, grasp));
+}
+
+bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, int grasp) {
+  ++stats_.relaxed_calls;
+  if (encoding_->grasp_of(target, grasp) < 0) return false;
+  if (kind == CallKind::Transfer && encoding_->places()[place].scene_place < 0) return false;
+  if (!options_.knowledge) return true;
+  if (failed_grasps_.count(grasp_key(kind, target, place, grasp)) == 0) return true;
+  // This grasp failed here before. Steer the relaxed plan (and so the preferred operators) to
+  // one that has not — but never make the heuristic call a state a dead end by that alone: if
+  // every grasp failed here, they all count as possible.
+  for (int g : encoding_->grasp_ids(target)) {
+    if (failed_grasps_.count(grasp_key(kind, target, place, g)) == 0) {
+      ++stats_.relaxed_rejects;
+      return false;
+    }
+  }
+  return true;
 }
 
 const GeometricResult& ManipulationSession::check(CallKind kind, const GeometricSnapshot& state,

@@ -14,17 +14,20 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "core/scene.h"
 #include "planner/modules/domain_encoding.h"
+#include "planner/modules/geometric_knowledge.h"
 #include "planner/modules/geometric_snapshot.h"
 #include "planner/modules/module_options.h"
 #include "planner/motion/motion_types.h"
 
 namespace attache::motion {
 class MotionPlanner;
-}
+class ClearanceWorld;
+}  // namespace attache::motion
 
 namespace attache::manipulation {
 
@@ -50,10 +53,14 @@ struct SessionStats {
   long transit_calls = 0, transfer_calls = 0;  ///< checker calls (exact)
   long transit_failures = 0, transfer_failures = 0;
   long apply_calls = 0;
-  long cache_hits = 0;     ///< applicator / replay calls served from the checker's cache
-  long cache_misses = 0;   ///< ... that had to plan again
-  long relaxed_calls = 0;  ///< heuristic (relaxed) checker calls
-  long quick_rejects = 0;  ///< transfers refused without motion planning (place not in scene)
+  long cache_hits = 0;         ///< applicator / replay calls served from the checker's cache
+  long cache_misses = 0;       ///< ... that had to plan again
+  long relaxed_calls = 0;      ///< heuristic (relaxed) checker calls
+  long quick_rejects = 0;      ///< transfers refused without motion planning (place not in scene)
+  long occupancy_rejects = 0;  ///< transfers refused: another movable stands at the place
+  long learned_rejects = 0;    ///< calls refused: the same goal failed before with the same poses
+  long relaxed_rejects = 0;    ///< relaxed calls answered "no" from what was learnt
+  long home_returns = 0;       ///< put-downs that end back at the initial configuration
   double motion_seconds = 0;
   double prepare_seconds = 0;  ///< initial roadmap
 };
@@ -83,6 +90,11 @@ class ManipulationSession {
   /// Condition checker: plans (or finds in the cache) the motion. `grasp` indexes grasps().
   const GeometricResult& check(CallKind kind, const GeometricSnapshot& state, int target, int place,
                                int grasp);
+  /// The heuristic's relaxed question (TFD/M relaxed = 1): could the call succeed in some state
+  /// the relaxed plan reaches? "No" for a start place as put-down target; with
+  /// ModuleOptions::knowledge also for a grasp that failed at this place before while another
+  /// grasp has not (so the relaxed plan, and the preferred operators, try that one). Else "yes".
+  bool relaxed_check(CallKind kind, int target, int place, int grasp);
   /// Effect applicator: the checker's result for the same call (planned again on a miss).
   const GeometricResult& apply(CallKind kind, const GeometricSnapshot& state, int target, int place,
                                int grasp);
@@ -95,6 +107,7 @@ class ManipulationSession {
       const std::vector<std::pair<std::string, std::vector<std::string>>>& plan);
 
   const SessionStats& stats() const { return stats_; }
+  const KnowledgeStats& knowledge_stats() const { return knowledge_->stats(); }
   /// Checker and applicator calls so far (progress reports).
   long calls() const { return stats_.transit_calls + stats_.transfer_calls + stats_.apply_calls; }
   /// Flag polled by every motion query; set from any thread to cancel. Not owned; may be null.
@@ -110,11 +123,30 @@ class ManipulationSession {
  private:
   GeometricResult plan(CallKind kind, const GeometricSnapshot& state, int target, int place,
                        int grasp, const std::string& key);
+  /// Refusals that need no motion query (start place, occupied place, a goal that failed with
+  /// the same object poses); true and `r` filled if the call is refused.
+  bool fail_fast(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
+                 GeometricResult& r);
+  /// Remembers a failure at the goal stage (see the .cpp for why only those).
+  void learn_from_failure(CallKind kind, const GeometricSnapshot& state, int target, int place,
+                          int grasp, const GeometricResult& r);
+  /// Appends the way back to the scene's initial (home) configuration to a put-down.
+  void return_home(const motion::WorldState& world, int target, const motion::QueryOptions& q,
+                   motion::MotionResult& mr);
+  /// (kind, target, place, grasp) and every object pose — not the arm configuration.
+  std::string goal_key(CallKind kind, const GeometricSnapshot& state, int target, int place,
+                       int grasp) const;
+  /// (kind, target, place, grasp) only.
+  std::string grasp_key(CallKind kind, int target, int place, int grasp) const;
 
   ModuleOptions options_;
   std::shared_ptr<Scene> scene_;
   std::unique_ptr<DomainEncoding> encoding_;
+  std::shared_ptr<const motion::ClearanceWorld> world_;
   std::unique_ptr<motion::MotionPlanner> planner_;
+  std::unique_ptr<GeometricKnowledge> knowledge_;
+  std::unordered_map<std::string, motion::PlanStatus> failed_goals_;  ///< goal_key() → failure
+  std::unordered_set<std::string> failed_grasps_;  ///< grasp_key()s that failed at least once
   std::unordered_map<std::string, GeometricResult> cache_;
   SessionStats stats_;
   bool prepared_ = false;

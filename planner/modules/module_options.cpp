@@ -49,12 +49,16 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       o.threads = static_cast<unsigned>(parse_unsigned(key, value));
     } else if (key == "nodes") {
       o.initial_nodes = static_cast<int>(parse_unsigned(key, value));
+    } else if (key == "knowledge" || key == "home") {
+      if (value != "0" && value != "1")
+        throw std::invalid_argument("module option " + key + "=" + value + ": expected 0 or 1");
+      (key == "home" ? o.home : o.knowledge) = value == "1";
     } else if (key == "dir") {
       o.base_dir = value;
     } else {
       throw std::invalid_argument("module option '" + key +
                                   "' is unknown (known: scene, seed, safety, budget, threads, "
-                                  "nodes, dir)");
+                                  "nodes, knowledge, home, dir)");
     }
   }
   if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");

@@ -1,7 +1,7 @@
 #pragma once
 // The manipulation module library's init options, as a problem's (:moduleoptions) writes them:
 //   (initManipulation@libattache_manipulation.so scene=scenes/tables.yaml seed=7 safety=0.01
-//                                                budget=2 threads=1 nodes=600)
+//                                                budget=2 threads=1 nodes=600 knowledge=1)
 
 #include <cstdint>
 #include <optional>
@@ -18,6 +18,12 @@ struct ModuleOptions {
   unsigned threads = 0;                   ///< roadmap construction threads; 0 = all cores
   int initial_nodes = 0;  ///< roadmap size before the first query; <= 0: planner default
   std::string base_dir;   ///< folder relative scene paths are tried against first
+  /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
+  /// learnt statically unreachable. Off: they always answer "yes", as in the paper.
+  bool knowledge = false;
+  /// Every put-down ends back at the scene's initial arm configuration (home=1, default), so
+  /// hand-empty states differ only in object poses and the search recognises repeated states.
+  bool home = true;
 };
 
 /// Roadmap nodes built before the first query when the problem sets none: enough for the
