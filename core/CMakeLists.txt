@@ -6,6 +6,7 @@ attache_library(attache_core
           primitives.cpp
           mesh_io.cpp
           ply_check.cpp
+          output_file.cpp
           robot_model.cpp
           kinematics.cpp
           inverse_kinematics.cpp

@@ -622,6 +622,19 @@ class SceneReader {
       fail(*urdf, std::string("cannot load robot: ") + e.what());
     }
     const RobotModel& robot = *scene.robot;
+    // A URDF without actuated joints up to the tool (a typo'd joint type, the wrong file) would
+    // load as a robot that can never move; planning would then report every goal unreachable.
+    int chain_dof = 0;
+    for (int link = robot.tool_link(); robot.links()[link].parent_joint >= 0;) {
+      const Joint& j = robot.joints()[robot.links()[link].parent_joint];
+      chain_dof += j.q_index >= 0;
+      link = j.parent_link;
+    }
+    if (chain_dof == 0)
+      fail(*urdf, "robot " + in_quotes(robot.name()) + " has no actuated joint between its root " +
+                      "link " + in_quotes(robot.links().front().name) + " and its tool link " +
+                      in_quotes(robot.links()[robot.tool_link()].name) +
+                      " (the planner needs an arm: a chain of revolute or prismatic joints)");
     if (const Located* b = get("base_pose")) scene.X_WR = pose(*b, "'base_pose'");
     scene.q_initial = Eigen::VectorXd::Zero(robot.dof());
     if (const Located* q = get("initial_configuration")) {

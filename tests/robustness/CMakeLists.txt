@@ -7,3 +7,5 @@ attache_test(test_robustness_open_list SOURCES test_open_list.cpp DEPS attache_s
   LABELS robustness)
 attache_test(test_robustness_ply_check SOURCES test_ply_check.cpp DEPS attache_core
   LABELS robustness)
+attache_test(test_robustness_output_file SOURCES test_output_file.cpp DEPS attache_core
+  LABELS robustness)
