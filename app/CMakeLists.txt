@@ -11,6 +11,9 @@ attache_library(attache_cli_lib
           commands/plan_scene_mode.cpp
           commands/batch_command.cpp
           commands/default_command.cpp
+          commands/option_checks.cpp
+          commands/memory_limit.cpp
+          commands/json_measurements.cpp
   PUBLIC_DEPS attache_core
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json attache_ui)
 # Integrated planning (planner/integrated): problem, plan --scene, batch.

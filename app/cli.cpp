@@ -41,7 +41,12 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         out << (app.get_subcommands().empty() ? app.help() : app.get_subcommands().front()->help());
         return 0;
       }
-      err << "attache-cli: " << e.what() << "\nRun with --help for usage.\n";
+      // A rejected flag value names the subcommand, like the commands' own usage errors
+      // ("problem: --budget: must not be negative (got -1)").
+      const bool flag_value = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr;
+      const auto& subs = app.get_subcommands();
+      err << (flag_value && !subs.empty() ? subs.front()->get_name() : "attache-cli") << ": "
+          << e.what() << "\nRun with --help for usage.\n";
       return static_cast<int>(ExitCode::Usage);
     }
     return ctx.exit_code;

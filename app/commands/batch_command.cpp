@@ -1,9 +1,10 @@
 #include "app/commands/batch_command.h"
 
-#include <fstream>
 #include <memory>
 
+#include "app/commands/option_checks.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "planner/integrated/batch_runner.h"
 #include "planner/modules/data_paths.h"
 
@@ -17,23 +18,27 @@ void add_batch_command(CLI::App& app, CommandContext& ctx) {
     std::string out;
     std::string search;
     bool informed = false;
+    std::string memory_limit;  ///< passed to every run as plan --memory-limit
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "batch", "Repeat integrated planning runs and tabulate them beside the paper (Tables I, II)");
   sub->add_option("problems", o->batch.problems, "Manipulation problem files")->required();
   sub->add_option("--runs", o->batch.runs, "Runs per problem and scene (seeds S, S+1, ...)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub->add_option("--seed", o->batch.seed, "First seed");
-  sub->add_option("--jobs", o->batch.jobs, "Runs at a time")->check(CLI::PositiveNumber);
+  sub->add_option("--jobs", o->batch.jobs, "Runs at a time")->check(positive_number());
   sub->add_option("--scene", o->batch.scenes,
                   "Run every problem against this scene (repeatable: one column each)");
   sub->add_option("--time-limit", o->batch.time_limit_seconds, "Seconds per run (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   sub->add_option("--threads", o->batch.threads, "Roadmap threads per run")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   sub->add_option("--search", o->search, "Search configuration passed to every run");
   sub->add_flag("--informed", o->informed, "Every run with place occupancy in the heuristic");
+  sub->add_option("--memory-limit", o->memory_limit,
+                  "Resident memory limit per run [MB]; a run over it stops with exit 3 (0: none)")
+      ->check(non_negative_number());
   sub->add_option("--format", o->format, "md (default), csv or json")
       ->check(CLI::IsMember({"md", "csv", "json"}));
   sub->add_option("--paper", o->paper,
@@ -42,6 +47,10 @@ void add_batch_command(CLI::App& app, CommandContext& ctx) {
   sub->callback([o, &ctx] {
     if (!o->search.empty()) o->batch.extra_args = {"--search", o->search};
     if (o->informed) o->batch.extra_args.push_back("--informed");
+    if (!o->memory_limit.empty())
+      o->batch.extra_args.insert(o->batch.extra_args.end(), {"--memory-limit", o->memory_limit});
+    // Runs take minutes: find an unusable --out before them, not after.
+    if (!o->out.empty()) check_output_writable(o->out);
     const auto runs = integrated::run_batch(o->batch);
     const auto rows = integrated::aggregate(runs);
     std::string text;
@@ -58,10 +67,7 @@ void add_batch_command(CLI::App& app, CommandContext& ctx) {
     if (o->out.empty()) {
       ctx.out << text;
     } else {
-      std::ofstream file(o->out, std::ios::binary);
-      if (!file) throw OutputError(o->out, "cannot open for writing");
-      file << text;
-      if (!file.flush()) throw OutputError(o->out, "write failed");
+      write_file_atomically(o->out, text);
     }
     bool all = true;
     for (const auto& r : rows) all = all && r.valid == r.runs;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "app/commands/option_checks.h"
 #include "app/commands/scene_info_command.h"
 #include "core/error.h"
 #include "core/scene_loader.h"
@@ -82,7 +83,7 @@ void add_default_command(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--scene", opts->scene, "Use this scene file instead of the bundled default");
   sub->add_flag("--json", opts->json, "Print one JSON object instead of text");
   sub->add_option("--time-limit", opts->time_limit_seconds, "Planning time limit [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub->callback([opts, &ctx] { run_default_job(*opts, ctx); });
 }
 

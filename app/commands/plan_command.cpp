@@ -6,6 +6,9 @@
 #include <ostream>
 
 #include "app/commands/command.h"
+#include "app/commands/json_measurements.h"
+#include "app/commands/memory_limit.h"
+#include "app/commands/option_checks.h"
 #include "app/commands/plan_scene_mode.h"
 #include "core/error.h"
 #include "planner/symbolic/pddl_parser.h"
@@ -138,9 +141,32 @@ int run_plan_task(const Domain& domain, const Problem& problem,
   po.module_path.dirs = o.module_path;
   po.memoize_modules = !o.no_module_cache;
   for (const Warning& w : warnings) err << w.str() << "\n";
-  const PlanResult r = plan(domain, problem, po);
+  CancellationToken memory_cancel;
+  po.limits.cancel = &memory_cancel;
+  PlanResult r;
+  bool memory_exceeded = false;
+  std::string memory_message;
+  {
+    const MemoryLimit memory(o.memory_limit_mb, [&memory_cancel] { memory_cancel.cancel(); });
+    r = plan(domain, problem, po);
+    memory_exceeded = memory.exceeded() && r.status == SearchStatus::Cancelled;
+    memory_message = memory.message();
+  }
+  if (memory_exceeded) {
+    if (o.json) {
+      nlohmann::json j = to_json(r);
+      j["status"] = "memory-limit";
+      j["error"] = memory_message;
+      out << j.dump(kJsonIndent) << "\n";
+    } else {
+      err << "plan: " << memory_message << "; search stopped\n";
+      print_statistics(r, err);
+    }
+    return static_cast<int>(ExitCode::ResourceLimit);
+  }
   if (o.json) {
-    out << to_json(r).dump(kJsonIndent) << "\n";
+    const std::string text = to_json(r).dump(kJsonIndent);
+    out << (o.reproducible ? strip_measurements(text, kJsonIndent) : text) << "\n";
   } else {
     for (const std::string& w : r.warnings) err << "warning: " << w << "\n";
     out << format_ipc_plan(r);
@@ -182,6 +208,12 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
   sub->add_flag("--no-module-cache", opts->no_module_cache,
                 "Call modules every time instead of memoizing their results");
   sub->add_flag("--json", opts->json, "Print one JSON object (plan and statistics) on stdout");
+  sub->add_option("--memory-limit", opts->memory_limit_mb,
+                  "Stop with exit 3 when the process's resident memory exceeds MB (0: none)")
+      ->check(non_negative_number());
+  sub->add_flag("--reproducible", opts->reproducible,
+                "Leave measured times and memory out of --json and --out, so the same inputs and "
+                "seed give byte-identical output");
   // Integrated mode (--scene / --problem): planner/integrated, app/commands/plan_scene_mode.h.
   auto scene = std::make_shared<ScenePlanOptions>();
   add_scene_plan_options(*sub, *scene);
@@ -189,6 +221,8 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
     if (scene_plan_requested(*scene)) {
       if (!opts->domain.empty() || !opts->problem.empty())
         throw UsageError("plan: DOMAIN PROBLEM and --scene/--problem exclude each other");
+      scene->memory_limit_mb = opts->memory_limit_mb;
+      scene->reproducible = opts->reproducible;
       ctx.exit_code = run_scene_plan(*scene, opts->search, opts->time_limit, opts->node_limit,
                                      opts->module_path, opts->json, ctx.out, ctx.err);
       return;

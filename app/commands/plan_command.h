@@ -5,7 +5,7 @@
 // Solves a PDDL/M task with the symbolic planner (planner/symbolic/planner.h). Output: the plan
 // in IPC format on stdout (pipe it to `attache-cli validate DOMAIN PROBLEM -`), statistics on
 // stderr; with --json one JSON object holding both on stdout. Exit codes (README "Exit codes"):
-// 0 solved, 1 proven unsolvable, 2 time limit, 3 node limit, 4 cancelled, 64 bad flags,
+// 0 solved, 1 proven unsolvable, 2 time limit, 3 node or memory limit, 4 cancelled, 64 bad flags,
 // 65 malformed domain/problem, 66 unreadable file, 67 module library/symbol missing.
 //
 // Extension point for the scene mode (`plan --scene S --goal G`): add the flags to
@@ -30,6 +30,8 @@ struct PlanCommandOptions {
   std::vector<std::string> module_path;
   bool no_module_cache = false;
   bool json = false;
+  double memory_limit_mb = 0;  ///< resident memory limit (app/commands/memory_limit.h); 0: none
+  bool reproducible = false;   ///< JSON without measured times/memory (json_measurements.h)
 };
 
 /// Parses DOMAIN and PROBLEM and runs run_plan_task. Throws attache::Error for bad input.

@@ -1,16 +1,21 @@
 #include "app/commands/plan_scene_mode.h"
 
+#include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <ostream>
 
+#include "app/commands/json_measurements.h"
+#include "app/commands/memory_limit.h"
+#include "app/commands/option_checks.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "planner/integrated/integrated_planner.h"
 
 namespace attache::cli {
 namespace {
 
 constexpr double kBytesPerMegabyte = 1024.0 * 1024.0;
+constexpr int kJsonIndent = 2;
 
 std::string fixed(double v, int digits = 3) {
   char buf[64];
@@ -70,11 +75,11 @@ void add_scene_plan_options(CLI::App& plan, ScenePlanOptions& o) {
                   "Integrated mode: a manipulation problem file (its scene, or --scene's)");
   plan.add_option("--out", o.out, "Write plan.json (trajectories, poses, statistics) to FILE");
   plan.add_option("--seed", o.seed, "Seed of the geometric planner (default: the problem's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   plan.add_option("--budget", o.budget, "Seconds per geometric call (default: the problem's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   plan.add_option("--threads", o.threads, "Roadmap threads (0: all cores; default: the problem's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   plan.add_flag("--no-validate", o.no_validate, "Skip the symbolic and geometric plan validation");
   plan.add_flag("--informed", o.informed,
                 "Geometric knowledge in the heuristic: place occupancy from the scene "
@@ -91,6 +96,8 @@ int run_scene_plan(const ScenePlanOptions& o, const std::string& search, double 
   if (!o.goal.empty() && !o.problem.empty())
     throw UsageError("plan: --goal and --problem exclude each other (the problem has its goal)");
   if (!o.goal.empty() && o.scene.empty()) throw UsageError("plan: --goal needs --scene");
+  // Planning takes minutes: find an unusable --out before it, not after.
+  if (!o.out.empty()) check_output_writable(o.out);
   integrated::IntegratedOptions io;
   io.search = search;
   io.time_limit_seconds = time_limit;
@@ -101,21 +108,40 @@ int run_scene_plan(const ScenePlanOptions& o, const std::string& search, double 
   if (o.seed >= 0) io.seed = static_cast<std::uint64_t>(o.seed);
   if (o.budget > 0) io.call_budget_seconds = o.budget;
   if (o.threads >= 0) io.threads = static_cast<unsigned>(o.threads);
+  std::atomic<bool> memory_cancel{false};
+  io.cancel = &memory_cancel;
   integrated::IntegratedResult r;
-  if (!o.problem.empty()) {
-    io.scene_override = o.scene;
-    r = integrated::plan_problem_file(o.problem, io);
-  } else {
-    r = integrated::plan_scene_goal(o.scene, o.goal, io);
+  bool memory_exceeded = false;
+  std::string memory_message;
+  {
+    const MemoryLimit memory(o.memory_limit_mb, [&memory_cancel] { memory_cancel.store(true); });
+    if (!o.problem.empty()) {
+      io.scene_override = o.scene;
+      r = integrated::plan_problem_file(o.problem, io);
+    } else {
+      r = integrated::plan_scene_goal(o.scene, o.goal, io);
+    }
+    memory_exceeded = memory.exceeded();
+    memory_message = memory.message();
+  }
+  if (memory_exceeded) {
+    // Whatever the planner returned after the cancellation is partial: no plan.json.
+    if (json) {
+      out << "{\"status\": \"memory-limit\", \"solved\": false, \"error\": \"" << memory_message
+          << "\"}\n";
+    } else {
+      err << "plan: " << memory_message << "; planning stopped\n";
+    }
+    return static_cast<int>(ExitCode::ResourceLimit);
   }
   if (!o.out.empty()) {
-    std::ofstream file(o.out, std::ios::binary);
-    if (!file) throw OutputError(o.out, "cannot open for writing");
-    file << integrated::plan_json(r) << "\n";
-    if (!file.flush()) throw OutputError(o.out, "write failed");
+    const std::string text = integrated::plan_json(r, kJsonIndent);
+    write_file_atomically(o.out,
+                          (o.reproducible ? strip_measurements(text, kJsonIndent) : text) + "\n");
   }
   if (json) {
-    out << integrated::plan_json(r, 2, false) << "\n";
+    const std::string text = integrated::plan_json(r, kJsonIndent, false);
+    out << (o.reproducible ? strip_measurements(text, kJsonIndent) : text) << "\n";
   } else {
     for (const std::string& w : r.warnings) err << "warning: " << w << "\n";
     out << integrated::ipc_plan_text(r);

@@ -6,7 +6,9 @@
 // The symbolic plan goes to stdout (IPC format), validation and statistics to stderr; --json
 // prints one object (solved, valid, plan, stats, validation) instead; --out writes plan.json
 // with every step's trajectory and the poses after each step. Exit codes: 0 solved and valid,
-// 1 unsolvable, 2 time limit, 3 node limit, 4 cancelled, 5 plan failed validation, 64–73 bad input.
+// 1 unsolvable, 2 time limit, 3 node or memory limit, 4 cancelled, 5 plan failed validation,
+// 64–73 bad input. --out is checked before planning and written atomically (core/output_file.h),
+// not at all when the memory limit stopped planning.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -27,6 +29,8 @@ struct ScenePlanOptions {
   int threads = -1;        ///< roadmap threads; < 0: the problem's
   bool no_validate = false;
   bool informed = false;
+  double memory_limit_mb = 0;  ///< plan's --memory-limit (app/commands/memory_limit.h); 0: none
+  bool reproducible = false;   ///< plan's --reproducible (app/commands/json_measurements.h)
 };
 
 /// Adds --scene, --goal, --problem, --out, --seed, --budget, --threads, --no-validate to the

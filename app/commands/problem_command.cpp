@@ -1,10 +1,11 @@
 #include "app/commands/problem_command.h"
 
-#include <fstream>
 #include <memory>
 
 #include "app/commands/command.h"
+#include "app/commands/option_checks.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "core/scene_loader.h"
 #include "planner/integrated/problem_generator.h"
 #include "planner/modules/data_paths.h"
@@ -34,14 +35,16 @@ void add_problem_command(CLI::App& app, CommandContext& ctx) {
                   "default_goal");
   sub->add_option("--name", opts->name, "Problem name (default: <scene>-problem)");
   sub->add_option("-o,--output", opts->output, "Write to FILE instead of stdout");
-  sub->add_option("--domain", opts->domain,
-                  "Domain to check the problem against (default: scenes/domains/manipulation.pddl)");
+  sub->add_option(
+      "--domain", opts->domain,
+      "Domain to check the problem against (default: scenes/domains/manipulation.pddl)");
   sub->add_option("--seed", opts->seed, "Seed the module options give the geometric planner");
   sub->add_option("--safety-distance", opts->safety,
                   "Safety distance [m] for the module (default: the scene's)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--budget", opts->budget, "Planning budget per module call [s] (default: the module's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
+  sub->add_option("--budget", opts->budget,
+                  "Planning budget per module call [s] (default: the module's)")
+      ->check(non_negative_number());
   sub->add_option("--comment", opts->comment, "Comment written at the top of the file");
   sub->callback([opts, &ctx] {
     const Scene scene = load_scene(opts->scene);
@@ -70,10 +73,7 @@ void add_problem_command(CLI::App& app, CommandContext& ctx) {
     if (opts->output.empty()) {
       ctx.out << text;
     } else {
-      std::ofstream file(opts->output, std::ios::binary);
-      if (!file) throw OutputError(opts->output, "cannot open for writing");
-      file << text;
-      if (!file.flush()) throw OutputError(opts->output, "write failed");
+      write_file_atomically(opts->output, text);
     }
     ctx.exit_code = static_cast<int>(ExitCode::Success);
   });

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -218,8 +219,31 @@ TEST_F(BadInput, WrongModuleDeclaration) {
 TEST_F(BadInput, UnwritableOutputPathForProblem) {
   const std::string out = path("no/such/folder/p.pddl");
   expect_failure(run_cli({"problem", source("scenes/tables.yaml"), "-o", out}),
-                 ExitCode::CantCreate, {out + ": cannot write: cannot open for writing"});
+                 ExitCode::CantCreate,
+                 {out + ": cannot write: folder '" + path("no/such/folder") + "' does not exist"});
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(BadInput, OutputPathIsAFolder) {
+  expect_failure(run_cli({"problem", source("scenes/tables.yaml"), "-o", dir_.string()}),
+                 ExitCode::CantCreate, {dir_.string() + ": cannot write: is a folder"});
+  EXPECT_TRUE(fs::is_directory(dir_));
+}
+
+TEST_F(BadInput, FailedRunLeavesAnExistingOutputFileUntouched) {
+  // Output is written through a temporary file and a rename: a run that fails (here: the domain
+  // does not parse) neither truncates the previous file nor leaves a temporary one.
+  const std::string out = write("p.pddl", "previous problem\n");
+  const std::string domain = write("broken.pddl", "(define (domain d)\n  (:predicates (p)\n");
+  const CliResult r =
+      run_cli({"problem", source("scenes/tables.yaml"), "--domain", domain, "-o", out});
+  EXPECT_EQ(r.code, code(ExitCode::DataError)) << r.err;
+  std::ifstream in(out);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "previous problem\n");
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2u) << "a temporary file was left behind";
 }
 
 TEST_F(BadInput, UnwritableOutputPathForRender) {
@@ -230,8 +254,30 @@ TEST_F(BadInput, UnwritableOutputPathForRender) {
 }
 
 TEST_F(BadInput, NegativeModuleBudget) {
-  expect_failure(run_cli({"problem", source("scenes/tables.yaml"), "--budget", "-1"}),
-                 ExitCode::Usage, {"--budget: Value -1 not in range"});
+  const CliResult r = run_cli({"problem", source("scenes/tables.yaml"), "--budget", "-1"});
+  expect_failure(r, ExitCode::Usage, {"problem: --budget: must not be negative (got -1)"});
+  EXPECT_EQ(r.err.find("not in range"), std::string::npos) << "CLI11's raw message: " << r.err;
+}
+
+TEST_F(BadInput, NonPositiveRunCount) {
+  expect_failure(run_cli({"batch", source("scenes/tables/class1-01.pddl"), "--runs", "0"}),
+                 ExitCode::Usage, {"batch: --runs: must be positive (got 0)"});
+  expect_failure(run_cli({"batch", source("scenes/tables/class1-01.pddl"), "--jobs", "nan"}),
+                 ExitCode::Usage, {"batch: --jobs"});
+}
+
+TEST_F(BadInput, UrdfWithoutActuatedChain) {
+  // Every joint fixed (a typo'd joint type, the wrong file): the robot could never move.
+  const std::string urdf = write("rigid.urdf", R"(<robot name="rigid">
+  <link name="base"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <link name="tool0"/>
+  <joint name="mount" type="fixed"><parent link="base"/><child link="tool0"/></joint>
+</robot>
+)");
+  const std::string f = tables_variant("robot: {urdf: " + urdf + "}\n");
+  expect_failure(run_cli({"scene-info", f}), ExitCode::DataError,
+                 {f + ":3:15: error: robot 'rigid' has no actuated joint between its root link "
+                      "'base' and its tool link 'tool0' (the planner needs an arm"});
 }
 
 // ---- plan and validate: modules, goals, limits
@@ -294,6 +340,27 @@ TEST_F(BadPlanInput, SceneGoalNamesUnknownObject) {
                                "(on purple_box table2_p1)", "--out", out});
   expect_failure(r, ExitCode::DataError, {"--goal:1:5: error: undefined object 'purple_box'"});
   EXPECT_FALSE(fs::exists(out)) << "partial output left behind";
+}
+
+TEST_F(BadPlanInput, SceneOutputFolderIsCheckedBeforePlanning) {
+  REQUIRE_COMMAND("plan");
+  const std::string out = path("no/such/folder/plan.json");
+  const CliResult r = run_cli({"plan", "--scene", source("scenes/tables.yaml"), "--out", out});
+  expect_failure(r, ExitCode::CantCreate,
+                 {out + ": cannot write: folder '" + path("no/such/folder") + "' does not exist"});
+  // Before planning: no plan, no statistics.
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.err.find("status:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(BadPlanInput, BatchOutputFolderIsCheckedBeforeTheRuns) {
+  REQUIRE_COMMAND("batch");
+  const std::string out = path("no/such/folder/table.md");
+  const CliResult r = run_cli({"batch", source("scenes/tables/class1-01.pddl"), "--out", out});
+  expect_failure(r, ExitCode::CantCreate, {out + ": cannot write: folder '"});
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(BadPlanInput, UnreachableGoal) {
