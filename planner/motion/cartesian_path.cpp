@@ -23,9 +23,8 @@ std::optional<std::vector<Eigen::VectorXd>> cartesian_path(const RobotModel& rob
   const Eigen::Quaterniond r_from(X_WG_from.linear()), r_to(X_WG_to.linear());
   const double distance = (X_WG_to.translation() - X_WG_from.translation()).norm();
   const double angle = r_from.angularDistance(r_to);
-  const int steps = std::max(
-      1, static_cast<int>(std::ceil(std::max(distance / options.step,
-                                             angle / options.max_rotation_step))));
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(
+                                    distance / options.step, angle / options.max_rotation_step))));
   IkOptions ik;
   ik.max_attempts = 1;  // no random restarts: stay on the branch of the previous waypoint
   ik.max_solutions = 1;

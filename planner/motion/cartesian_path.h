@@ -29,10 +29,8 @@ Isometry3 tool_pose(const RobotModel& robot, const Isometry3& X_WR, const Eigen:
 
 /// Waypoints from q_from (first element, unchanged) to a configuration whose tool pose is
 /// X_WG_to (last element). nullopt if IK fails or a joint jumps. Deterministic.
-std::optional<std::vector<Eigen::VectorXd>> cartesian_path(const RobotModel& robot,
-                                                           const Isometry3& X_WR,
-                                                           const Eigen::VectorXd& q_from,
-                                                           const Isometry3& X_WG_to,
-                                                           const CartesianPathOptions& options = {});
+std::optional<std::vector<Eigen::VectorXd>> cartesian_path(
+    const RobotModel& robot, const Isometry3& X_WR, const Eigen::VectorXd& q_from,
+    const Isometry3& X_WG_to, const CartesianPathOptions& options = {});
 
 }  // namespace attache::motion

@@ -36,8 +36,8 @@ struct BodyPair {
 
 /// A movable object held rigidly by a robot link.
 struct Attachment {
-  int movable = -1;  ///< index into Scene::movables (its mesh is used)
-  int link = -1;     ///< robot link it moves with (the tool link)
+  int movable = -1;                        ///< index into Scene::movables (its mesh is used)
+  int link = -1;                           ///< robot link it moves with (the tool link)
   Isometry3 X_LO = Isometry3::Identity();  ///< object frame O in the link frame L
 };
 
@@ -70,6 +70,11 @@ class ClearanceQuery {
 
   /// Bound on how far below the true distance a lower_bound() answer may be (see above) [m].
   virtual double tolerance() const = 0;
+
+  /// Drops warm-start state carried between calls (e.g. last separating directions), so the next
+  /// answers depend only on the configuration, not on what this evaluator did before. Parallel
+  /// loops call it per work item, so results do not depend on which thread took which item.
+  virtual void reset_warm_start() {}
 };
 
 /// A fixed list of body pairs with the non-robot geometry frozen at creation. Immutable; all

@@ -13,7 +13,8 @@ DynamicFactor::DynamicFactor(std::unique_ptr<ClearanceModel> model,
 
 bool DynamicFactor::node_valid(const Roadmap& roadmap, int node) {
   if (trivial()) return true;
-  if (node >= static_cast<int>(node_state_.size())) node_state_.resize(roadmap.num_nodes(), kUnknown);
+  if (node >= static_cast<int>(node_state_.size()))
+    node_state_.resize(roadmap.num_nodes(), kUnknown);
   if (node_state_[node] != kUnknown) {
     ++cache_hits_;
     return node_state_[node] == kValid;
@@ -46,11 +47,15 @@ EdgeState DynamicFactor::edge_state(const Roadmap& roadmap, int edge) {
 }
 
 bool DynamicFactor::clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {
+  return clearance(q, eta, margin_);
+}
+
+bool DynamicFactor::clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin) {
   if (trivial()) {
     eta.clear();
     return true;
   }
-  return certifier_.clearance(*query_, q, margin_, eta, stats_);
+  return certifier_.clearance(*query_, q, margin, eta, stats_);
 }
 
 EdgeStatus DynamicFactor::certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,

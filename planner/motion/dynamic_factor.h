@@ -37,14 +37,17 @@ class DynamicFactor {
     return edge < static_cast<int>(edge_state_.size()) && edge_state_[edge] == EdgeState::Blocked;
   }
 
-  /// Uncached checks for configurations and segments that are not in the roadmap.
+  /// Uncached checks for configurations and segments that are not in the roadmap. Bounds are
+  /// resolved up to s + margin (default: the factor's clearance margin).
   bool clearance(const Eigen::VectorXd& q, std::vector<double>& eta);
+  bool clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin);
   EdgeStatus certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
                      const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);
 
   /// Lower bounds of every pair at q (no early exit), for diagnostics and contact detection.
   std::vector<double> all_bounds(const Eigen::VectorXd& q);
   const ClearanceModel& model() const { return *model_; }
+  const EdgeCertifier& certifier() const { return certifier_; }
 
   const CertifierStats& stats() const { return stats_; }
   std::uint64_t cache_hits() const { return cache_hits_; }

@@ -110,13 +110,17 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   return EdgeStatus::Free;
 }
 
+double EdgeCertifier::max_motion_bound(const Eigen::VectorXd& abs_dq) const {
+  double m = 0;
+  for (const auto& w : weights_) m = std::max(m, w.dot(abs_dq));
+  return m;
+}
+
 EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& q_a,
                                   const Eigen::VectorXd& q_b, CertifierStats& stats) const {
   std::vector<double> eta_a, eta_b;
   // Endpoint bounds are worth resolving up to the largest motion any pair makes on this edge.
-  const Eigen::VectorXd abs_dq = (q_b - q_a).cwiseAbs();
-  double margin = 0;
-  for (const auto& w : weights_) margin = std::max(margin, w.dot(abs_dq));
+  const double margin = max_motion_bound((q_b - q_a).cwiseAbs());
   if (!clearance(query, q_a, margin, eta_a, stats)) return EdgeStatus::Blocked;
   if (!clearance(query, q_b, margin, eta_b, stats)) return EdgeStatus::Blocked;
   return certify(query, q_a, q_b, eta_a, eta_b, stats);

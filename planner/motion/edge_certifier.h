@@ -74,6 +74,9 @@ class EdgeCertifier {
   double motion_bound(std::size_t pair, const Eigen::VectorXd& abs_dq) const {
     return weights_[pair].dot(abs_dq);
   }
+  /// max_P λ_P: the clearance margin above s worth resolving at the end of a straight motion of
+  /// at most |Δq| = abs_dq (per joint); beyond it every pair passes the test without bisection.
+  double max_motion_bound(const Eigen::VectorXd& abs_dq) const;
 
  private:
   const ClearanceModel& model_;

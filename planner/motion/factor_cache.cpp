@@ -9,7 +9,9 @@ namespace attache::motion {
 
 namespace {
 
-void append(std::string& key, int v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); }
+void append(std::string& key, int v) {
+  key.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
 
 /// The pose's exact bits: equal keys mean identical geometry, never "close enough".
 void append(std::string& key, const Isometry3& X) {
@@ -48,6 +50,7 @@ void FactorCache::begin_query() {
     const auto it = factors_.find(order[i].second);
     evicted_hits_ += it->second->cache_hits();
     evicted_queries_ += it->second->stats().pair_queries;
+    evicted_configurations_ += it->second->stats().configurations;
     factors_.erase(it);
   }
 }
@@ -115,6 +118,12 @@ std::shared_ptr<const MotionBounds> FactorCache::bounds_for(const Attachment& at
 std::uint64_t FactorCache::total_cache_hits() const {
   std::uint64_t total = evicted_hits_;
   for (const auto& [key, f] : factors_) total += f->cache_hits();
+  return total;
+}
+
+std::uint64_t FactorCache::total_configurations() const {
+  std::uint64_t total = evicted_configurations_;
+  for (const auto& [key, f] : factors_) total += f->stats().configurations;
   return total;
 }
 

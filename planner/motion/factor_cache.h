@@ -48,6 +48,7 @@ class FactorCache {
   /// Sum of all live factors' cache hits and certifier statistics.
   std::uint64_t total_cache_hits() const;
   std::uint64_t total_pair_queries() const;
+  std::uint64_t total_configurations() const;
 
  private:
   DynamicFactor* get(const std::string& key, std::vector<BodyPair> pairs,
@@ -61,7 +62,7 @@ class FactorCache {
   std::uint64_t generation_ = 0;
   std::unordered_map<std::string, std::unique_ptr<DynamicFactor>> factors_;
   std::unordered_map<std::string, std::shared_ptr<const MotionBounds>> bounds_;
-  std::uint64_t evicted_hits_ = 0, evicted_queries_ = 0;
+  std::uint64_t evicted_hits_ = 0, evicted_queries_ = 0, evicted_configurations_ = 0;
 };
 
 }  // namespace attache::motion

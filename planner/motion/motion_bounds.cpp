@@ -9,7 +9,9 @@ namespace attache::motion {
 namespace {
 
 /// Distance of p from the line through the origin with unit direction a.
-double axis_distance(const Vec3& p, const Vec3& a) { return (p - a * a.dot(p)).norm(); }
+double axis_distance(const Vec3& p, const Vec3& a) {
+  return (p - a * a.dot(p)).norm();
+}
 
 }  // namespace
 

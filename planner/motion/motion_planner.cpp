@@ -52,6 +52,12 @@ std::vector<Eigen::VectorXd> reversed(std::vector<Eigen::VectorXd> v) {
 
 }  // namespace
 
+PlanStatus stop_status(const PlanControl& control) {
+  if (control.cancelled()) return PlanStatus::Cancelled;
+  if (control.work_exhausted()) return PlanStatus::NoPath;
+  return PlanStatus::TimedOut;
+}
+
 const char* to_string(PlanStatus status) {
   switch (status) {
     case PlanStatus::Success:
@@ -73,8 +79,8 @@ const char* to_string(PlanStatus status) {
 }
 
 struct MotionPlanner::GoalCandidate {
-  Eigen::VectorXd q_connect;             ///< where the roadmap path ends
-  std::vector<Eigen::VectorXd> tail;     ///< certified motion after q_connect (excluding it)
+  Eigen::VectorXd q_connect;          ///< where the roadmap path ends
+  std::vector<Eigen::VectorXd> tail;  ///< certified motion after q_connect (excluding it)
   Eigen::VectorXd q_goal;
 };
 
@@ -85,15 +91,25 @@ struct MotionPlanner::QueryContext {
   Clock::time_point t0 = Clock::now();
   std::uint64_t queries_before = 0;
   std::uint64_t hits_before = 0;
+  std::uint64_t work_before = 0;
+  /// Per-query factors outside the cache (approach/lift exemptions); their work counts too.
+  std::vector<const DynamicFactor*> temporaries;
 };
+
+std::uint64_t MotionPlanner::work_used(const QueryContext& ctx) const {
+  std::uint64_t total =
+      roadmap_->stats().certifier.configurations + factors_->total_configurations();
+  for (const DynamicFactor* f : ctx.temporaries) total += f->stats().configurations;
+  return total - ctx.work_before;
+}
 
 MotionPlanner::MotionPlanner(std::shared_ptr<const Scene> scene,
                              std::shared_ptr<const ClearanceWorld> world, PlannerOptions options)
     : scene_(std::move(scene)), world_(std::move(world)), options_(options) {
   roadmap_ = std::make_unique<Roadmap>(*scene_, *world_, options_.roadmap);
-  factors_ = std::make_unique<FactorCache>(
-      *scene_, *world_, std::make_shared<const MotionBounds>(*scene_->robot),
-      options_.roadmap.clearance_margin);
+  factors_ = std::make_unique<FactorCache>(*scene_, *world_,
+                                           std::make_shared<const MotionBounds>(*scene_->robot),
+                                           options_.roadmap.clearance_margin);
 }
 
 MotionPlanner::~MotionPlanner() = default;
@@ -171,9 +187,11 @@ Attachment MotionPlanner::held_attachment(const WorldState& state) const {
 
 bool MotionPlanner::begin(QueryContext& ctx) {
   ctx.control = ctx.options.control.with_budget(ctx.options.time_budget);
+  ctx.work_before = work_used(ctx);
   ctx.queries_before = roadmap_->stats().certifier.pair_queries + factors_->total_pair_queries();
   ctx.hits_before = factors_->total_cache_hits();
   factors_->begin_query();
+
   if (!prepared_) {
     const auto t0 = Clock::now();
     const int missing = options_.initial_nodes - roadmap_->num_nodes();
@@ -183,12 +201,16 @@ bool MotionPlanner::begin(QueryContext& ctx) {
     }
     ctx.result.stats.roadmap_seconds += seconds_since(t0);
     if (ctx.control.should_stop()) {
-      ctx.result.status =
-          ctx.control.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
+      ctx.result.status = stop_status(ctx.control);
       ctx.result.message = "stopped while building the roadmap";
       return false;
     }
     prepared_ = true;
+  }
+  // The initial roadmap is the scene's, not the query's: the work budget starts after it.
+  ctx.work_before = work_used(ctx);  // temporaries are still empty: an absolute count
+  if (ctx.options.work_budget > 0) {
+    ctx.control.out_of_work = [this, &ctx] { return work_used(ctx) >= ctx.options.work_budget; };
   }
   return true;
 }
@@ -198,9 +220,15 @@ MotionResult MotionPlanner::end(QueryContext& ctx) {
   r.stats.seconds = seconds_since(ctx.t0);
   r.stats.roadmap_nodes = roadmap_->num_nodes();
   r.stats.roadmap_edges = roadmap_->num_edges();
-  r.stats.pair_queries = roadmap_->stats().certifier.pair_queries +
-                         factors_->total_pair_queries() - ctx.queries_before;
+  r.stats.pair_queries = roadmap_->stats().certifier.pair_queries + factors_->total_pair_queries() -
+                         ctx.queries_before;
   r.stats.factor_cache_hits = factors_->total_cache_hits() - ctx.hits_before;
+  r.stats.work = work_used(ctx);
+  if (r.status == PlanStatus::NoPath && ctx.control.work_exhausted()) {
+    r.message = "work budget used up (" + std::to_string(r.stats.work) + " of " +
+                std::to_string(ctx.options.work_budget) + " configuration evaluations)" +
+                (r.message.empty() ? "" : ": " + r.message);
+  }
   if (r.ok() && r.message.empty()) r.message = "ok";
   return r;
 }
@@ -244,9 +272,10 @@ bool MotionPlanner::start_ok(QueryContext& ctx, const Eigen::VectorXd& q,
   }
   PathChecker checker(*roadmap_, factors);
   GroupClearance c;
-  if (checker.clearance(q, c)) return true;
+  if (checker.clearance(q, c, Eigen::VectorXd::Zero(q.size()))) return true;
   ctx.result.status = PlanStatus::StartInvalid;
-  ctx.result.message = "the start configuration is not clear: " + closest_pair(q, factors, attachment);
+  ctx.result.message =
+      "the start configuration is not clear: " + closest_pair(q, factors, attachment);
   return false;
 }
 
@@ -316,8 +345,8 @@ MotionResult MotionPlanner::plan_to(const WorldState& state, const Eigen::Vector
   if (!start_ok(ctx, state.q, factors, attachment)) return end(ctx);
   finish(ctx, state.q, {}, {GoalCandidate{q_goal, {}, q_goal}}, factors);
   if (ctx.result.status == PlanStatus::GoalInCollision) {
-    ctx.result.message = "the goal configuration is not clear: " +
-                         closest_pair(q_goal, factors, attachment);
+    ctx.result.message =
+        "the goal configuration is not clear: " + closest_pair(q_goal, factors, attachment);
   }
   if (ctx.result.ok() && attachment) {
     ctx.result.X_WO_final =
@@ -355,6 +384,7 @@ MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::str
   geometry.X_WM = state.X_WM;
   const auto target_contact = factors_->make(movable_pairs(*scene_, m, finger_links(robot)),
                                              geometry, factors_->robot_bounds());
+  ctx.temporaries.push_back(target_contact.get());
   std::vector<DynamicFactor*> contact;
   for (int k = 0; k < static_cast<int>(scene_->movables.size()); ++k) {
     if (k != m) contact.push_back(factors_->movable(k, state.X_WM[k]));
@@ -373,16 +403,20 @@ MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::str
   if (solutions.empty()) {
     ctx.result.stats.ik_seconds = seconds_since(t_ik);
     ctx.result.status = PlanStatus::NoIkSolution;
-    ctx.result.message = "no arm configuration reaches grasp '" + grasp_name + "' of '" + object + "'";
+    ctx.result.message =
+        "no arm configuration reaches grasp '" + grasp_name + "' of '" + object + "'";
     return end(ctx);
   }
   PathChecker contact_checker(*roadmap_, contact);
   std::vector<GoalCandidate> candidates;
   int in_collision = 0, no_straight = 0, blocked = 0;
   GroupClearance c;
+  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(robot.dof());
   for (const Eigen::VectorXd& q_grasp : solutions) {
+    // Solutions come nearest to the start first: a few usable ones are enough to connect.
+    if (static_cast<int>(candidates.size()) >= options.max_goal_candidates) break;
     if (ctx.control.should_stop()) break;
-    if (!contact_checker.clearance(q_grasp, c)) {
+    if (!contact_checker.clearance(q_grasp, c, validity_only)) {
       ++in_collision;
       continue;
     }
@@ -401,7 +435,7 @@ MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::str
   ctx.result.stats.ik_seconds = seconds_since(t_ik);
   ctx.result.stats.goal_candidates = static_cast<int>(candidates.size());
   if (ctx.control.should_stop()) {
-    ctx.result.status = ctx.control.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
+    ctx.result.status = stop_status(ctx.control);
     ctx.result.message = "stopped while computing grasp configurations";
     return end(ctx);
   }
@@ -477,11 +511,13 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
     }
   }
   const auto lift_held = factors_->make(attached_pairs(*scene_, touching), geometry, bounds);
+  ctx.temporaries.push_back(lift_held.get());
   const std::vector<DynamicFactor*> lift_factors = with({lift_held.get()});
   if (!start_ok(ctx, q_start, lift_factors, att)) return end(ctx);
   const Isometry3 X_WG_lifted =
       Eigen::Translation3d(lift * X_WO_start.linear().col(2)) * X_WG_start;
-  const auto lift_path = cartesian_path(robot, scene_->X_WR, q_start, X_WG_lifted, options_.cartesian);
+  const auto lift_path =
+      cartesian_path(robot, scene_->X_WR, q_start, X_WG_lifted, options_.cartesian);
   if (!lift_path || !PathChecker(*roadmap_, lift_factors).certify_path(*lift_path)) {
     ctx.result.status = PlanStatus::StartInvalid;
     ctx.result.message = "the held object cannot be lifted straight off its support";
@@ -494,12 +530,14 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
     place_support.push_back(static_cast<int>(support - scene_->statics.data()));
   }
   const auto lower_held = factors_->make(attached_pairs(*scene_, place_support), geometry, bounds);
+  ctx.temporaries.push_back(lower_held.get());
   const std::vector<DynamicFactor*> place_factors = with({lower_held.get()});
   GeometryState placed = geometry;
   placed.attached.reset();
   placed.X_WM[h] = place->X_WP;
   const auto release = factors_->make(movable_pairs(*scene_, h, finger_links(robot)), placed,
                                       factors_->robot_bounds());
+  ctx.temporaries.push_back(release.get());
   std::vector<DynamicFactor*> retreat_factors, after_factors;
   for (int k = 0; k < static_cast<int>(scene_->movables.size()); ++k) {
     if (k != h) retreat_factors.push_back(factors_->movable(k, state.X_WM[k]));
@@ -509,7 +547,8 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
   after_factors.push_back(factors_->movable(h, place->X_WP));
 
   const Isometry3 X_WG_place = place->X_WP * grasp.X_OG;
-  const Isometry3 X_WG_above = Eigen::Translation3d(lift * place->X_WP.linear().col(2)) * X_WG_place;
+  const Isometry3 X_WG_above =
+      Eigen::Translation3d(lift * place->X_WP.linear().col(2)) * X_WG_place;
   const Isometry3 X_WG_retreat =
       X_WG_place * Eigen::Translation3d(-grasp.approach_G.normalized() * grasp.approach_distance);
   IkOptions ik;
@@ -532,9 +571,11 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
   std::vector<GoalCandidate> candidates;
   int in_collision = 0, no_straight = 0, blocked = 0;
   GroupClearance c;
+  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(robot.dof());
   for (const Eigen::VectorXd& q_place : solutions) {
+    if (static_cast<int>(candidates.size()) >= options.max_goal_candidates) break;
     if (ctx.control.should_stop()) break;
-    if (!place_checker.clearance(q_place, c)) {
+    if (!place_checker.clearance(q_place, c, validity_only)) {
       ++in_collision;
       continue;
     }
@@ -547,7 +588,7 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
     }
     const std::vector<Eigen::VectorXd> lower = reversed(*up);  // above .. place
     if (!place_checker.certify_path(lower) || !retreat_checker.certify_path(*away) ||
-        !after_checker.clearance(away->back(), c)) {
+        !after_checker.clearance(away->back(), c, validity_only)) {
       ++blocked;
       continue;
     }
@@ -561,7 +602,7 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
   ctx.result.stats.ik_seconds = seconds_since(t_ik);
   ctx.result.stats.goal_candidates = static_cast<int>(candidates.size());
   if (ctx.control.should_stop()) {
-    ctx.result.status = ctx.control.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
+    ctx.result.status = stop_status(ctx.control);
     ctx.result.message = "stopped while computing placing configurations";
     return end(ctx);
   }

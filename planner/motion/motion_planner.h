@@ -39,10 +39,10 @@ struct PlannerOptions {
   int initial_nodes = 600;  ///< roadmap size built before the first query
   ConnectorOptions connector;
   CartesianPathOptions cartesian;
-  ShortcutOptions shortcut;  ///< seed is replaced by each query's seed
-  double lift_distance = 0.05;  ///< held object lifted / lowered this far along its z axis [m]
-  double default_velocity = 1.0;             ///< for joints without a URDF limit [rad/s]
-  double acceleration_per_velocity = 2.0;    ///< acceleration limit = this × velocity limit [1/s]
+  ShortcutOptions shortcut;       ///< seed is replaced by each query's seed
+  double lift_distance = 0.05;    ///< held object lifted / lowered this far along its z axis [m]
+  double default_velocity = 1.0;  ///< for joints without a URDF limit [rad/s]
+  double acceleration_per_velocity = 2.0;  ///< acceleration limit = this × velocity limit [1/s]
 };
 
 /// One planner per scene. Not thread-safe for concurrent queries: calls serialise on an internal
@@ -90,9 +90,12 @@ class MotionPlanner {
                 const std::vector<DynamicFactor*>& factors,
                 const std::optional<Attachment>& attachment);
   Attachment held_attachment(const WorldState& state) const;
+  /// Work units (configuration evaluations) used since the query began.
+  std::uint64_t work_used(const QueryContext& ctx) const;
   std::vector<DynamicFactor*> main_factors(const WorldState& state, const Attachment* attachment);
   void finish(QueryContext& ctx, const Eigen::VectorXd& start,
-              const std::vector<Eigen::VectorXd>& head, const std::vector<GoalCandidate>& candidates,
+              const std::vector<Eigen::VectorXd>& head,
+              const std::vector<GoalCandidate>& candidates,
               const std::vector<DynamicFactor*>& factors);
   /// "link_3 and table are 4.2 mm apart (safety distance 10.0 mm)": the closest pair at q.
   std::string closest_pair(const Eigen::VectorXd& q, const std::vector<DynamicFactor*>& factors,

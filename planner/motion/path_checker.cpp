@@ -11,6 +11,22 @@ bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out) {
   return true;
 }
 
+bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out,
+                            const Eigen::VectorXd& abs_dq) {
+  out.eta.resize(factors_.size() + 1);
+  if (include_static_ &&
+      !roadmap_.static_clearance(q, out.eta[0], roadmap_.certifier().max_motion_bound(abs_dq))) {
+    return false;
+  }
+  for (std::size_t f = 0; f < factors_.size(); ++f) {
+    DynamicFactor& factor = *factors_[f];
+    if (!factor.clearance(q, out.eta[f + 1], factor.certifier().max_motion_bound(abs_dq))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool PathChecker::certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a,
                           const Eigen::VectorXd& q_b, const GroupClearance& c_b) {
   ++segments_;
@@ -30,10 +46,17 @@ bool PathChecker::certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a,
 
 bool PathChecker::certify_path(const std::vector<Eigen::VectorXd>& path) {
   if (path.empty()) return true;
+  // Each vertex's bounds are resolved as far as its two adjacent segments need.
+  const auto reach = [&path](std::size_t i) {
+    Eigen::VectorXd abs_dq = Eigen::VectorXd::Zero(path[i].size());
+    if (i > 0) abs_dq = abs_dq.cwiseMax((path[i] - path[i - 1]).cwiseAbs());
+    if (i + 1 < path.size()) abs_dq = abs_dq.cwiseMax((path[i + 1] - path[i]).cwiseAbs());
+    return abs_dq;
+  };
   GroupClearance prev, next;
-  if (!clearance(path[0], prev)) return false;
+  if (!clearance(path[0], prev, reach(0))) return false;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    if (!clearance(path[i], next)) return false;
+    if (!clearance(path[i], next, reach(i))) return false;
     if (!certify(path[i - 1], prev, path[i], next)) return false;
     std::swap(prev, next);
   }

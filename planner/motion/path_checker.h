@@ -22,8 +22,13 @@ class PathChecker {
   PathChecker(Roadmap& roadmap, std::vector<DynamicFactor*> factors, bool include_static = true)
       : roadmap_(roadmap), factors_(std::move(factors)), include_static_(include_static) {}
 
-  /// Certified valid in every group; fills `out` for later segment checks.
+  /// Certified valid in every group; fills `out` for later segment checks (bounds resolved to
+  /// each group's default margin, enough for roadmap-length edges).
   bool clearance(const Eigen::VectorXd& q, GroupClearance& out);
+  /// The same, resolving bounds only as far as straight motions from q of at most |Δq| = abs_dq
+  /// (per joint) need: per group up to s + max_P λ_P(abs_dq). A zero abs_dq checks validity only
+  /// (every pair > s), which is far cheaper near obstacles than resolving a 0.25 m margin.
+  bool clearance(const Eigen::VectorXd& q, GroupClearance& out, const Eigen::VectorXd& abs_dq);
   /// Certifies the straight segment in every group (clearances from clearance()).
   bool certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a, const Eigen::VectorXd& q_b,
                const GroupClearance& c_b);

@@ -11,7 +11,9 @@ namespace {
 constexpr double kMinRelativeGain = 1e-3;
 
 /// Uniform in [0, 1) from 53 random bits (portable, unlike std::uniform_real_distribution).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 struct PathPoint {
   std::size_t segment;  ///< index of the segment's first vertex
@@ -65,7 +67,9 @@ ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& che
       ++failures;
       continue;
     }
-    if (!checker.clearance(p1, c1) || !checker.clearance(p2, c2) ||
+    // Bounds only as far as this one segment needs.
+    const Eigen::VectorXd abs_dq = (p2 - p1).cwiseAbs();
+    if (!checker.clearance(p1, c1, abs_dq) || !checker.clearance(p2, c2, abs_dq) ||
         !checker.certify(p1, c1, p2, c2)) {
       ++failures;
       continue;

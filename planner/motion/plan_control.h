@@ -21,10 +21,15 @@ struct PlanControl {
   /// phase: short name ("roadmap", "search", ...); fraction in [0, 1] of that phase, or < 0 when
   /// the amount of work is not known in advance.
   std::function<void(std::string_view phase, double fraction)> progress;
+  /// Deterministic limit: true once the call has used up its work budget (set by the planner
+  /// from QueryOptions::work_budget). It is evaluated only between units of work whose count
+  /// does not depend on timing, so a call cut by it ends at the same point on every run.
+  std::function<bool()> out_of_work;
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   bool expired() const { return deadline != Clock::time_point::max() && Clock::now() >= deadline; }
-  bool should_stop() const { return cancelled() || expired(); }
+  bool work_exhausted() const { return out_of_work && out_of_work(); }
+  bool should_stop() const { return cancelled() || work_exhausted() || expired(); }
   void report(std::string_view phase, double fraction) const {
     if (progress) progress(phase, fraction);
   }

@@ -173,6 +173,10 @@ class ProximityQuery : public ClearanceQuery {
     return true;
   }
 
+  void reset_warm_start() override {
+    std::fill(coherence_.begin(), coherence_.end(), px::PairCoherence{});
+  }
+
   double tolerance() const override {
     return ProximityClearanceWorld::kTolerance + ProximityClearanceWorld::kRoundingSlack;
   }

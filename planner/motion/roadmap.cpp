@@ -104,12 +104,15 @@ int Roadmap::grow(int count, const PlanControl& control) {
     parallel_for(
         batch, workers,
         [&](std::size_t i, unsigned w) {
+          query(w).reset_warm_start();
           valid[i] = certifier_->clearance(query(w), candidates[i], options_.clearance_margin,
                                            eta[i], worker_stats[w]);
           done[i] = 1;
         },
         [&control] { return control.should_stop(); });
     for (const auto& s : worker_stats) stats_.certifier.add(s);
+    // Slot 0 serves the sequential checks next: start them from the same state on every run.
+    query(0).reset_warm_start();
     // Only the uninterrupted prefix counts, so a stopped batch never depends on scheduling.
     for (int i = 0; i < batch && added < count && done[i]; ++i) {
       ++stats_.samples;
@@ -168,6 +171,7 @@ bool Roadmap::certify_all(const PlanControl& control) {
   parallel_for(
       unknown_edges.size(), workers,
       [&](std::size_t i, unsigned w) {
+        query(w).reset_warm_start();
         const RoadmapEdge& e = edges_[unknown_edges[i]];
         result[i] = certifier_->certify(query(w), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
                                         nodes_[e.b].eta, worker_stats[w]);
@@ -179,6 +183,7 @@ bool Roadmap::certify_all(const PlanControl& control) {
       },
       [&control] { return control.should_stop(); });
   for (const auto& s : worker_stats) stats_.certifier.add(s);
+  query(0).reset_warm_start();
   bool complete = true;
   for (std::size_t i = 0; i < unknown_edges.size(); ++i) {
     if (!done[i]) {
@@ -219,7 +224,11 @@ EdgeState Roadmap::certify_edge(int id) {
 }
 
 bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {
-  return certifier_->clearance(query(0), q, options_.clearance_margin, eta, stats_.certifier);
+  return static_clearance(q, eta, options_.clearance_margin);
+}
+
+bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin) {
+  return certifier_->clearance(query(0), q, margin, eta, stats_.certifier);
 }
 
 EdgeStatus Roadmap::certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,

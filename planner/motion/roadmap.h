@@ -27,9 +27,9 @@
 namespace attache::motion {
 
 struct RoadmapOptions {
-  int neighbours = 10;          ///< k of the k-nearest connection strategy
-  unsigned threads = 0;         ///< 0 = all hardware threads
-  std::uint64_t seed = 1;       ///< sampler seed
+  int neighbours = 10;     ///< k of the k-nearest connection strategy
+  unsigned threads = 0;    ///< 0 = all hardware threads
+  std::uint64_t seed = 1;  ///< sampler seed
   /// Clearance above the safety distance worth resolving at nodes [m]: bounds beyond
   /// s + margin may stay loose (edges needing more bisect a little more).
   double clearance_margin = 0.25;
@@ -83,8 +83,10 @@ class Roadmap {
   /// calling thread's query slot 0 (call from one thread at a time).
   EdgeState certify_edge(int e);
 
-  /// Static clearance of q (valid iff the return is true); eta receives the bounds.
+  /// Static clearance of q (valid iff the return is true); eta receives the bounds, resolved up
+  /// to s + margin (default: RoadmapOptions::clearance_margin, what roadmap nodes keep).
   bool static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta);
+  bool static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin);
   /// Certifies a segment between arbitrary configurations against the static geometry.
   EdgeStatus certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
                              const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);

@@ -18,10 +18,6 @@ int edge_between(const Roadmap& roadmap, int a, int b) {
   return -1;
 }
 
-PlanStatus stop_status(const PlanControl& control) {
-  return control.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
-}
-
 /// Checks the candidate path's nodes and edges in every group, cheapest and most decisive first:
 /// nodes (cached per factor), then edges alternately from both ends (blocked edges cluster near
 /// the objects at the start and the goal). Returns false at the first failure, which is cached.
@@ -33,7 +29,8 @@ bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
     }
   }
   std::vector<int> edges;
-  for (std::size_t i = 1; i < nodes.size(); ++i) edges.push_back(edge_between(roadmap, nodes[i - 1], nodes[i]));
+  for (std::size_t i = 1; i < nodes.size(); ++i)
+    edges.push_back(edge_between(roadmap, nodes[i - 1], nodes[i]));
   std::vector<int> order;
   for (std::size_t lo = 0, hi = edges.size(); lo < hi;) {
     order.push_back(edges[lo++]);
@@ -148,7 +145,8 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     result.goal = goal_of_node[static_cast<std::size_t>(it - goal_nodes.begin())];
     result.path.reserve(nodes.size());
     result.path.push_back(start);
-    for (std::size_t i = 1; i + 1 < nodes.size(); ++i) result.path.push_back(roadmap.node(nodes[i]).q);
+    for (std::size_t i = 1; i + 1 < nodes.size(); ++i)
+      result.path.push_back(roadmap.node(nodes[i]).q);
     result.path.push_back(goals[result.goal]);
     result.status = PlanStatus::Success;
     return result;

@@ -15,7 +15,7 @@
 namespace attache::motion {
 
 struct ConnectorOptions {
-  int growth_batch = 200;    ///< nodes per growth step
+  int growth_batch = 200;  ///< nodes per growth step
   /// Certify every new static edge right after growing (all cores). Off (default): edges are
   /// certified lazily, only when a search puts them on a candidate path — in cluttered scenes
   /// most roadmap edges are never used, and certifying all of them costs ~20x the sampling.

@@ -34,7 +34,8 @@ std::vector<BodyPair> movable_pairs(const Scene& scene, int m,
 
 /// The attached object vs. the statics (except `exempt_statics`, e.g. the support it is lifted
 /// from or lowered onto) and vs. collision links that are not gripper links.
-std::vector<BodyPair> attached_pairs(const Scene& scene, const std::vector<int>& exempt_statics = {});
+std::vector<BodyPair> attached_pairs(const Scene& scene,
+                                     const std::vector<int>& exempt_statics = {});
 
 /// The pairs whose bodies can move relative to each other (non-zero motion weights). Pairs of
 /// bodies that are rigidly fixed to each other (e.g. the robot base vs. the floor it stands on)
