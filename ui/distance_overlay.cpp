@@ -12,7 +12,8 @@ const Rgba kRed(0.90f, 0.12f, 0.10f, 1.0f);
 const Rgba kOrange(0.98f, 0.55f, 0.08f, 1.0f);
 const Rgba kYellow(0.95f, 0.85f, 0.15f, 1.0f);
 const Rgba kGreen(0.15f, 0.80f, 0.25f, 1.0f);
-constexpr float kDotScale = 2.2f;  // end dots relative to the line width
+constexpr float kDotScale = 2.2f;           // end dots relative to the line width
+constexpr int kDistanceLabelPriority = 10;  // above scene labels (priority 0)
 }  // namespace
 
 Rgba distance_color(double distance, const DistanceStyle& style) {
@@ -53,6 +54,7 @@ void add_distance_overlay(const std::vector<DistanceSegment>& segments, const Di
       order.begin(), order.end(),
       [](const DistanceSegment* x, const DistanceSegment* y) { return x->distance < y->distance; });
   if (style.max_lines > 0 && order.size() > style.max_lines) order.resize(style.max_lines);
+  std::size_t labelled = 0;
   for (const DistanceSegment* s : order) {
     const Rgba c = distance_color(s->distance, style);
     LineSegment line;
@@ -68,12 +70,19 @@ void add_distance_overlay(const std::vector<DistanceSegment>& segments, const Di
       dot.width_px = style.width_px * kDotScale;
       out.lines.push_back(dot);
     }
-    if (style.labels) {
+    const bool closest = s == order.front();
+    if (style.labels && labelled < style.max_labels &&
+        (closest || s->distance < style.warning_distance)) {
       TextLabel label;
       label.anchor_W = 0.5 * (s->p_W_a + s->p_W_b);
       label.text = format_distance(s->distance);
       label.text_rgba = c;
+      // Above object and place names; the closest pair first. Only the closest one insists on
+      // being shown when the view is crowded.
+      label.priority = kDistanceLabelPriority + int(style.max_labels - labelled);
+      label.optional = !closest;
       out.labels.push_back(label);
+      ++labelled;
     }
   }
 }

@@ -22,6 +22,10 @@ struct DistanceStyle {
   double safety_distance = 0.01;   ///< [m] below: red
   double warning_distance = 0.10;  ///< [m] above: green; in between: yellow to orange
   bool labels = false;
+  /// Labels go to the pairs nearer than the warning distance, closest first, at most this many
+  /// (the closest pair is always labelled); where labels would overlap, the farther pair's is
+  /// left out. Keeps crowded views (the dexterity scene's boxes) readable.
+  std::size_t max_labels = 4;
   /// Show only the n closest pairs (0 = all).
   std::size_t max_lines = 0;
   float width_px = 2.5f;
@@ -34,7 +38,8 @@ Rgba distance_color(double distance, const DistanceStyle& style);
 /// "0 mm", "7.4 mm", "3.25 cm", "1.207 m": three significant digits in a readable unit.
 std::string format_distance(double metres);
 
-/// Appends one line (with end dots) per segment, closest first when max_lines cuts the list.
+/// Appends one line (with end dots) per segment, closest first when max_lines cuts the list,
+/// and the labels `style` asks for (see DistanceStyle::max_labels).
 void add_distance_overlay(const std::vector<DistanceSegment>& segments, const DistanceStyle& style,
                           FrameContent& out);
 

@@ -48,6 +48,11 @@ struct TextLabel {
   Rgba text_rgba = Rgba(1, 1, 1, 1);
   Rgba background_rgba = Rgba(0.08f, 0.09f, 0.11f, 0.75f);
   Eigen::Vector2f offset_px = Eigen::Vector2f::Zero();
+  /// Labels are placed in decreasing priority (equal: in order); a label that would cover one
+  /// placed before moves a few rows up or down or to the side.
+  int priority = 0;
+  /// Left out, instead of drawn on top of another label, when no nearby spot is free.
+  bool optional = false;
 };
 
 struct FrameContent {

@@ -28,8 +28,8 @@ constexpr float kOccludedLineAlpha = 0.28f;
 constexpr int kLabelPadding = 3;
 // Labels sit this far above their anchor point, in screen pixels.
 constexpr int kLabelLift = 6;
-// Stacking attempts per label before it is drawn where it is, overlapping.
-constexpr int kMaxLabelShifts = 6;
+// Rows a crowded label may move up or down (each way) before trying the sides.
+constexpr int kMaxLabelShifts = 2;
 // The floor extends this many times the scene's horizontal size (plus a margin) around it.
 constexpr double kFloorScale = 1.6;
 constexpr double kFloorMargin = 1.5;  // [m]
@@ -556,33 +556,56 @@ void Renderer::Impl::draw_labels(const FrameContent& frame, const Eigen::Matrix4
     }
   };
   const int s = std::max(scale, 1);
-  // Labels are stacked upwards when they would cover one placed before (close distance lines
-  // otherwise print on top of each other). Boxes in window pixels, y up.
+  const int h = BitmapFont::kGlyphHeight * s;
+  const float row = float(h + 2 * kLabelPadding + 1);
+  // Placement in decreasing priority. A label that would cover one placed before tries a few
+  // rows above and below, then either side; if all are taken an optional label is left out
+  // and any other drawn where it was meant to be. Boxes in window pixels, y up.
+  std::vector<std::size_t> order(frame.labels.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return frame.labels[a].priority > frame.labels[b].priority;
+  });
   std::vector<Eigen::Vector4f> placed;
-  for (const auto& label : frame.labels) {
+  auto overlaps = [&](const Eigen::Vector4f& b) {
+    for (const auto& p : placed)
+      if (b[0] < p[2] && p[0] < b[2] && b[1] < p[3] && p[1] < b[3]) return true;
+    return false;
+  };
+  for (const std::size_t index : order) {
+    const TextLabel& label = frame.labels[index];
     const int w = BitmapFont::text_width(label.text) * s;
-    const int h = BitmapFont::kGlyphHeight * s;
-    const float x0 = std::floor(label.offset_px.x() - 0.5f * w);
+    float x0 = std::floor(label.offset_px.x() - 0.5f * w);
     float y0 = std::floor(label.offset_px.y() + kLabelLift);
     const Eigen::Vector4f clip =
         VP * Eigen::Vector4f(float(label.anchor_W.x()), float(label.anchor_W.y()),
                              float(label.anchor_W.z()), 1.0f);
-    if (clip.w() > 0) {
-      const float sx = (clip.x() / clip.w() * 0.5f + 0.5f) * float(target.width);
-      const float sy = (clip.y() / clip.w() * 0.5f + 0.5f) * float(target.height);
-      auto box = [&] {
-        return Eigen::Vector4f(sx + x0 - kLabelPadding, sy + y0 - kLabelPadding,
-                               sx + x0 + w + kLabelPadding, sy + y0 + h + kLabelPadding);
-      };
-      auto overlaps = [&](const Eigen::Vector4f& b) {
-        for (const auto& p : placed)
-          if (b[0] < p[2] && p[0] < b[2] && b[1] < p[3] && p[1] < b[3]) return true;
-        return false;
-      };
-      for (int shift = 0; shift < kMaxLabelShifts && overlaps(box()); ++shift)
-        y0 += float(h + 2 * kLabelPadding + 1);
-      placed.push_back(box());
+    if (clip.w() <= 0) continue;  // behind the camera
+    const float sx = (clip.x() / clip.w() * 0.5f + 0.5f) * float(target.width);
+    const float sy = (clip.y() / clip.w() * 0.5f + 0.5f) * float(target.height);
+    auto box = [&](float dx, float dy) {
+      return Eigen::Vector4f(sx + x0 + dx - kLabelPadding, sy + y0 + dy - kLabelPadding,
+                             sx + x0 + dx + w + kLabelPadding, sy + y0 + dy + h + kLabelPadding);
+    };
+    const float side = 0.5f * float(w) + float(2 * kLabelPadding + 1);
+    std::vector<Eigen::Vector2f> candidates{{0.f, 0.f}};
+    for (int k = 1; k <= kMaxLabelShifts; ++k) {
+      candidates.emplace_back(0.f, k * row);
+      candidates.emplace_back(0.f, -k * row);
     }
+    candidates.emplace_back(side, 0.f);
+    candidates.emplace_back(-side, 0.f);
+    bool found = false;
+    for (const auto& c : candidates) {
+      if (!overlaps(box(c.x(), c.y()))) {
+        x0 += c.x();
+        y0 += c.y();
+        found = true;
+        break;
+      }
+    }
+    if (!found && label.optional) continue;
+    placed.push_back(box(0.f, 0.f));
     if (label.background_rgba.w() > 0) {
       quad(label.anchor_W, x0 - kLabelPadding, y0 - kLabelPadding, x0 + w + kLabelPadding,
            y0 + h + kLabelPadding, -1, -1, -1, -1, label.background_rgba);
@@ -599,6 +622,7 @@ void Renderer::Impl::draw_labels(const FrameContent& frame, const Eigen::Matrix4
       x += BitmapFont::kAdvance * s;
     }
   }
+  if (vertices.empty()) return;
   gl.BindVertexArray(text_vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, text_vbo);
   gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(TextVertex)),

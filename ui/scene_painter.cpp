@@ -19,6 +19,9 @@ constexpr double kMoveProbe = 0.05;  // [rad or m]
 const Rgba kPlaceColor(0.25f, 0.45f, 0.75f, 0.55f);
 const Rgba kHighlightPlaceColor(0.10f, 0.85f, 0.95f, 0.95f);
 const Eigen::Vector3f kHighlightGlow(0.18f, 0.16f, 0.05f);
+// Label priorities (TextLabel::priority): distance labels (distance_overlay.cpp) come first.
+constexpr int kGoalPlaceLabelPriority = 3;
+constexpr int kObjectLabelPriority = 2;
 
 // A flat ring (annulus) of the given outer radius lying on z = 0, closed and outward-facing.
 TriangleMesh make_ring(double outer, double inner, double height, int segments) {
@@ -138,6 +141,7 @@ void ScenePainter::paint(const WorldState& state, const SceneStyle& style, Frame
       TextLabel label;
       label.anchor_W = top_center(s.movables[i].mesh_O.aabb().transformed(m.X_WM));
       label.text = s.movables[i].name;
+      label.priority = kObjectLabelPriority;
       out.labels.push_back(label);
     }
   }
@@ -156,6 +160,9 @@ void ScenePainter::paint(const WorldState& state, const SceneStyle& style, Frame
       label.anchor_W = place.X_WP.translation();
       label.text = place.name;
       label.text_rgba = highlighted ? Rgba(0.6f, 1.0f, 1.0f, 1.0f) : Rgba(0.85f, 0.9f, 1.0f, 1.0f);
+      // Goal places matter most; of the others, names that find no free spot are left out.
+      label.priority = highlighted ? kGoalPlaceLabelPriority : 0;
+      label.optional = !highlighted;
       out.labels.push_back(label);
     }
   }

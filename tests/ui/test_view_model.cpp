@@ -9,11 +9,58 @@
 #include "core/error.h"
 #include "tests/ui/screenshot_fixtures.h"
 #include "ui/distance_backend.h"
+#include "ui/distance_overlay.h"
 #include "ui/goal.h"
 #include "ui/plan_preview.h"
 
 namespace attache::ui {
 namespace {
+
+std::vector<DistanceSegment> segments_at(const std::vector<double>& distances) {
+  std::vector<DistanceSegment> out;
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    DistanceSegment s;
+    s.a = "link_" + std::to_string(i);
+    s.b = "wall";
+    s.p_W_a = Vec3(0.1 * double(i), 0, 1);
+    s.p_W_b = s.p_W_a + Vec3(distances[i], 0, 0);
+    s.distance = distances[i];
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(DistanceOverlay, LabelsOnlyTheClosestPairsWithinTheWarningDistance) {
+  // Unsorted on purpose: the overlay orders by distance.
+  const auto segments = segments_at({0.30, 0.04, 0.005, 0.06, 0.02, 0.20, 0.05, 0.03});
+  DistanceStyle style;
+  style.labels = true;
+  style.max_labels = 4;
+  FrameContent frame;
+  add_distance_overlay(segments, style, frame);
+  EXPECT_EQ(frame.lines.size(), 3 * segments.size());  // every line, with its two end dots
+  ASSERT_EQ(frame.labels.size(), 4u);
+  const std::vector<std::string> expected{"5.0 mm", "2.00 cm", "3.00 cm", "4.00 cm"};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(frame.labels[i].text, expected[i]);
+    EXPECT_GT(frame.labels[i].priority, 0) << "above scene labels";
+    if (i > 0) EXPECT_LT(frame.labels[i].priority, frame.labels[i - 1].priority);
+    // Only the closest pair's label insists on being drawn in a crowded view.
+    EXPECT_EQ(frame.labels[i].optional, i > 0);
+  }
+
+  // Far from everything: the closest pair alone is labelled.
+  FrameContent far;
+  add_distance_overlay(segments_at({0.5, 0.25, 0.4}), style, far);
+  ASSERT_EQ(far.labels.size(), 1u);
+  EXPECT_EQ(far.labels[0].text, "25.0 cm");
+  EXPECT_FALSE(far.labels[0].optional);
+
+  style.labels = false;
+  FrameContent none;
+  add_distance_overlay(segments, style, none);
+  EXPECT_TRUE(none.labels.empty());
+}
 
 TEST(Goals, OnePlacePerObjectAndNewGoalReplacesOld) {
   std::vector<Goal> goals;
