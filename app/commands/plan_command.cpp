@@ -135,7 +135,8 @@ int run_plan_task(const Domain& domain, const Problem& problem,
                   const std::vector<Warning>& warnings, const PlanCommandOptions& o,
                   std::ostream& out, std::ostream& err) {
   PlannerOptions po;
-  parse_search_algorithm(o.search, po);
+  parse_search_algorithm(o.search.empty() ? kDefaultSearch : o.search, po);
+  if (o.restart_after >= 0) po.restart_after_expansions = o.restart_after;
   po.limits.time_limit_seconds = o.time_limit;
   po.limits.node_limit = o.node_limit;
   po.module_path.dirs = o.module_path;
@@ -182,7 +183,8 @@ int run_plan(const PlanCommandOptions& o, std::ostream& out, std::ostream& err) 
   if (o.time_limit < 0) throw UsageError("plan: --time-limit must not be negative");
   if (o.node_limit < 0) throw UsageError("plan: --node-limit must not be negative");
   PlannerOptions check;
-  parse_search_algorithm(o.search, check);  // reject a bad flag before reading files
+  parse_search_algorithm(o.search.empty() ? kDefaultSearch : o.search,
+                         check);  // reject a bad flag before reading files
   std::vector<Warning> warnings;
   const Domain domain = parse_domain_file(o.domain, warnings);
   const Problem problem = parse_problem_file(o.problem, domain, warnings);
@@ -198,8 +200,18 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
   sub->add_option("domain", opts->domain, "PDDL/M domain file");
   sub->add_option("problem", opts->problem, "PDDL/M problem file");
   sub->add_option("--search", opts->search,
-                  "lazy-gbfs (default: lazy greedy, FF + preferred operators), gbfs (eager "
-                  "greedy) or wastar:W (weighted A*, weight W)");
+                  "portfolio (default for DOMAIN PROBLEM: lazy greedy alternating FF and goal "
+                  "count, restarting without preferred operators), lazy-gbfs (lazy greedy, FF + "
+                  "preferred operators; default for --scene), gbfs (eager greedy) or wastar:W "
+                  "(weighted A*, weight W); the last three take (ff,goalcount) to add the goal "
+                  "count, e.g. 'gbfs(ff,goalcount)'");
+  sub->add_option("--restart-after", opts->restart_after,
+                  "DOMAIN PROBLEM: expansions after which the portfolio's first search gives up "
+                  "and restarts (0: never; default 20000)")
+      ->check([](const std::string& v) {
+        return v.empty() || v[0] == '-' ? "must be a number of expansions >= 0, got " + v
+                                        : std::string();
+      });
   sub->add_option("--time-limit", opts->time_limit, "Seconds for grounding and search (0: none)");
   sub->add_option("--node-limit", opts->node_limit, "Maximum expansions (0: none)");
   sub->add_option("--module-path", opts->module_path,
@@ -223,8 +235,9 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
         throw UsageError("plan: DOMAIN PROBLEM and --scene/--problem exclude each other");
       scene->memory_limit_mb = opts->memory_limit_mb;
       scene->reproducible = opts->reproducible;
-      ctx.exit_code = run_scene_plan(*scene, opts->search, opts->time_limit, opts->node_limit,
-                                     opts->module_path, opts->json, ctx.out, ctx.err);
+      ctx.exit_code = run_scene_plan(*scene, opts->search.empty() ? "lazy-gbfs" : opts->search,
+                                     opts->time_limit, opts->node_limit, opts->module_path,
+                                     opts->json, ctx.out, ctx.err);
       return;
     }
     ctx.exit_code = run_plan(*opts, ctx.out, ctx.err);

@@ -1,6 +1,7 @@
 #pragma once
-// `attache-cli plan DOMAIN PROBLEM [--search lazy-gbfs|gbfs|wastar:W] [--time-limit S]
-//  [--node-limit N] [--module-path DIR]... [--no-module-cache] [--json]`
+// `attache-cli plan DOMAIN PROBLEM [--search portfolio|lazy-gbfs|gbfs|wastar:W[(ff,goalcount)]]
+//  [--restart-after N] [--time-limit S] [--node-limit N] [--module-path DIR]... [--no-module-cache]
+//  [--json]`
 //
 // Solves a PDDL/M task with the symbolic planner (planner/symbolic/planner.h). Output: the plan
 // in IPC format on stdout (pipe it to `attache-cli validate DOMAIN PROBLEM -`), statistics on
@@ -21,12 +22,16 @@
 
 namespace attache::cli {
 
+/// The DOMAIN PROBLEM mode's search configuration (planner/symbolic/planner.h).
+inline constexpr const char* kDefaultSearch = "portfolio";
+
 struct PlanCommandOptions {
   std::string domain;   ///< DOMAIN positional (optional so other modes can replace it)
   std::string problem;  ///< PROBLEM positional
-  std::string search = "lazy-gbfs";
-  double time_limit = 0.0;      ///< seconds, <= 0: none
-  std::int64_t node_limit = 0;  ///< expansions, <= 0: none
+  std::string search;   ///< empty: the mode's default, kDefaultSearch here, lazy-gbfs for --scene
+  std::int64_t restart_after = -1;  ///< --restart-after; < 0: the configuration's own
+  double time_limit = 0.0;          ///< seconds, <= 0: none
+  std::int64_t node_limit = 0;      ///< expansions, <= 0: none
   std::vector<std::string> module_path;
   bool no_module_cache = false;
   bool json = false;
