@@ -78,17 +78,21 @@ def main():
     ap.add_argument("--validate", action="store_true", help="check every plan with the independent validator")
     args = ap.parse_args()
 
+    load_before = os.getloadavg()
     wanted = set(d for d in args.domains.split(",") if d)
     rows = [r for r in reference_rows(args.ipc) if not wanted or r["domain"] in wanted]
     print("| domain | problem | ref length | ref expanded | ref total s | our length | our expanded "
           "| our wall s | our CPU s | ratio wall | ratio CPU | peak MB | valid |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     cpu_ratios, ratios, solved, ref_solved, we_only, ref_only, invalid = [], [], 0, 0, [], [], []
+    restarted = []
     for r in rows:
         folder = os.path.join(args.ipc, r["domain"])
         res = run_instance(args, os.path.join(folder, "domain.pddl"), os.path.join(folder, r["problem"]))
         ref_total = parse_float(r["total"])
         ok = res.get("status") == "solved"
+        if res.get("restarts"):
+            restarted.append(r["domain"] + "/" + r["problem"] + (" (solved)" if ok else ""))
         solved += ok
         ref_solved += ref_total is not None
         if ok and ref_total is None:
@@ -129,6 +133,9 @@ def main():
                                                        len(values)))
     print("Solved by us only: %s." % (", ".join(we_only) or "none"))
     print("Solved by the reference only: %s." % (", ".join(ref_only) or "none"))
+    print("Restarted after the first search's expansion budget: %s." % (", ".join(restarted) or "none"))
+    print("Load average (1/5/15 min) at the start: %.2f %.2f %.2f; at the end: %.2f %.2f %.2f." %
+          (load_before + os.getloadavg()))
     if args.validate:
         print("Plans rejected by the validator: %s." % (", ".join(invalid) or "none"))
 

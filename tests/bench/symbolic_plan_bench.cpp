@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
                      {"cost", r.cost},
                      {"expanded", r.search.expanded},
                      {"algorithm", r.algorithm},
+                     {"restarts", r.search.restarts},
                      {"evaluated", r.search.evaluated},
                      {"grounding_seconds", r.grounding_seconds},
                      {"search_seconds", r.search_seconds},
