@@ -15,8 +15,8 @@ double seconds_since(Clock::time_point t0) {
 }
 
 void append_pose(std::string& key, const Isometry3& X) {
-  const auto& m = X.matrix();
-  key.append(reinterpret_cast<const char*>(m.data()), sizeof(double) * 12);
+  const auto& m = X.matrix();  // column-major 4x4: the translation is the last column
+  key.append(reinterpret_cast<const char*>(m.data()), sizeof(double) * 16);
 }
 
 }  // namespace

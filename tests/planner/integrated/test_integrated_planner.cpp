@@ -60,6 +60,22 @@ TEST(IntegratedPlanner, DefaultTablesGoalIsSolvedAndValid) {
   EXPECT_FALSE(nlohmann::json::parse(plan_json(r, -1, false)).contains("steps"));
 }
 
+TEST(IntegratedPlanner, ClassTwoMovesTheBlockerFirstWithKnowledge) {
+  // class2-01: red_box onto table2_p2, where blue_box stands. With geometric knowledge the
+  // heuristic sees the blocker (free places from the scene) and the search moves it first.
+  IntegratedOptions o = fast_options();
+  o.informed = true;
+  const IntegratedResult r = plan_problem_file(kRoot + "/scenes/tables/class2-01.pddl", o);
+  ASSERT_TRUE(r.solved) << symbolic::to_string(r.status);
+  EXPECT_TRUE(r.valid) << r.invalid_reason;
+  ASSERT_EQ(r.plan.size(), 4u);
+  EXPECT_EQ(r.plan[0].rfind("(pick-up blue_box table2_p2", 0), 0u) << r.plan[0];
+  EXPECT_EQ(r.plan[3].rfind("(put-down red_box table2_p2", 0), 0u) << r.plan[3];
+  // Few geometric calls: at most a handful fail (a grasp the search could not know about).
+  EXPECT_LE(r.stats.failed_checks, 4);
+  EXPECT_LE(r.stats.geometric_checks, 20);
+}
+
 TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
   // Nine objects on twelve places: exactly the three empty ones are free.
   const Scene scene = load_scene(kRoot + "/scenes/tables.yaml");

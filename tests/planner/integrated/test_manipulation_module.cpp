@@ -146,6 +146,8 @@ TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   ASSERT_EQ(lib.check_transfer(put, fake_predicates, fake_fluents, 0), 0.0);
   ASSERT_EQ(lib.apply_transfer(put, fake_predicates, fake_fluents, 0, written), 1);
   const Place& p = *scene.find_place("table2_p1");
+  // The put-down ends back home (home=1 is the default), so hand-empty states repeat.
+  for (int j = 0; j < 7; ++j) EXPECT_EQ(written[j], scene.q_initial[j]) << "joint " << j;
   EXPECT_NEAR(written[7 + 3], p.X_WP.translation().x(), 1e-9);
   EXPECT_NEAR(written[7 + 7], p.X_WP.translation().y(), 1e-9);
   EXPECT_NEAR(written[7 + 11], p.X_WP.translation().z(), 1e-9);
@@ -169,7 +171,55 @@ TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   EXPECT_NEAR(report["steps"][1]["poses_after"]["red_box"][3].get<double>(),
               p.X_WP.translation().x(), 1e-9);
   EXPECT_GE(report["stats"]["cache_hits"].get<long>(), 4);  // two applies + two replayed steps
+  // The occupied place was refused by the occupancy check, without a motion query.
+  EXPECT_EQ(report["stats"]["occupancy_rejects"].get<long>(), 1);
+  EXPECT_EQ(report["stats"]["home_returns"].get<long>(), 1);
   EXPECT_GT(report["stats"]["roadmap_nodes"].get<int>(), 0);
+  current_state() = nullptr;
+}
+
+TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
+  init({"scene=scenes/tables.yaml", "seed=3", "budget=20", "nodes=200", "knowledge=1"});
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc.find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = enc.places()[enc.initial_place(red)].name;
+  // Before any exact call every grasp is possible to the heuristic.
+  for (int g : enc.grasp_ids(red))
+    EXPECT_EQ(lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+                                fake_fluents, 1),
+              0.0);
+  std::vector<std::string> failed, worked;
+  for (int g : enc.grasp_ids(red)) {
+    const auto c = call("red_box", place, enc.grasps()[g]);
+    (lib.check_transit(c, fake_predicates, fake_fluents, 0) == 0.0 ? worked : failed)
+        .push_back(enc.grasps()[g]);
+  }
+  ASSERT_FALSE(worked.empty()) << "no grasp of red_box reachable";
+  if (failed.empty()) GTEST_SKIP() << "every grasp of red_box works in this scene";
+  // Failed grasps are refused by the relaxed check while others remain; those still answer yes.
+  for (const std::string& g : failed)
+    EXPECT_EQ(lib.check_transit(call("red_box", place, g), fake_predicates, fake_fluents, 1),
+              modules::INFINITE_COST)
+        << g;
+  for (const std::string& g : worked)
+    EXPECT_EQ(lib.check_transit(call("red_box", place, g), fake_predicates, fake_fluents, 1), 0.0)
+        << g;
+  // The same call from another arm configuration (same object poses) is refused from what was
+  // learnt, without motion planning.
+  state.fluents["(q0)"] += 1e-3;
+  EXPECT_EQ(lib.check_transit(call("red_box", place, failed.front()), fake_predicates,
+                              fake_fluents, 0),
+            modules::INFINITE_COST);
+  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), 1);
+  EXPECT_GE(report["stats"]["relaxed_rejects"].get<long>(), static_cast<long>(failed.size()));
   current_state() = nullptr;
 }
 
