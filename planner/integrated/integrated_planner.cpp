@@ -159,7 +159,7 @@ symbolic::ModuleOption& prepare_module_options(symbolic::Problem& problem,
   if (o.threads) args.push_back("threads=" + std::to_string(*o.threads));
   if (o.safety_distance) args.push_back("safety=" + number(*o.safety_distance));
   // Geometric knowledge in the heuristic: occupancy as (free ?p) facts (add_free_facts) and the
-  // modules' relaxed answers from what they learn about static reachability.
+  // modules' relaxed answers from the grasps that failed (docs/integration.md).
   if (o.informed) args.push_back("knowledge=1");
   init->args = std::move(args);
   return *init;
