@@ -37,6 +37,7 @@ constexpr int kDefaultEdges = 50;    // CI sample: the dense FCL referee costs 1
 constexpr double kDenseStep = 1e-3;  ///< [m] most any robot point moves between dense checks
 /// FCL's reference distances are lowered by kSlack (rounding); the referee allows for it.
 constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
+constexpr int kProgressEvery = 500;  ///< edges per thread between progress lines (stderr)
 constexpr double kMinEdge = 0.03, kMaxEdge = 0.15;  ///< [rad] near-obstacle offset
 
 std::string scene_path(const char* name) {
@@ -109,6 +110,7 @@ class EdgeExperiment {
       return fcl_q->all_at_least(s - kRefereeSlack);
     };
     CertifierStats stats;
+    int done = 0, free = 0, free_colliding = 0, dmv = 0, dmv_colliding = 0;
     for (int i = begin; i < end; ++i) {
       std::mt19937_64 rng(static_cast<std::uint64_t>(i) * 7919 + 17);
       Eigen::VectorXd q_a(dof), q_b(dof);
@@ -151,6 +153,18 @@ class EdgeExperiment {
         for (int k = 0; k <= o.dense_steps && !o.collides; ++k) {
           o.collides = !dense_clear(q_a + (static_cast<double>(k) / o.dense_steps) * dq);
         }
+      }
+      // Partial counts of long runs survive an interrupted run.
+      ++done;
+      free += o.ours == EdgeStatus::Free;
+      free_colliding += o.ours == EdgeStatus::Free && o.collides;
+      dmv += o.dmv_accepts;
+      dmv_colliding += o.dmv_accepts && o.collides;
+      if (done % kProgressEvery == 0) {
+        std::fprintf(stderr,
+                     "[edges %d..%d] %d done: certified free %d (colliding %d); "
+                     "DiscreteMotionValidator accepted %d (colliding %d)\n",
+                     begin, end, done, free, free_colliding, dmv, dmv_colliding);
       }
     }
     si->freeState(sa);

@@ -164,6 +164,86 @@ TEST(MotionPlanner, SameSeedSamePath) {
   }
 }
 
+/// Runs a pick and a place in a fresh planner with a work budget; with `busy`, a thread spins
+/// on another core meanwhile, so wall-clock-dependent code would see a different machine.
+std::vector<MotionResult> budgeted_pick_and_place(const std::shared_ptr<const Scene>& scene,
+                                                  std::uint64_t work, bool busy) {
+  std::atomic<bool> stop{false};
+  std::thread spinner;
+  if (busy) {
+    spinner = std::thread([&stop] {
+      volatile double x = 0;
+      while (!stop.load(std::memory_order_relaxed)) x = x + 1.0;
+    });
+  }
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+  QueryOptions q;
+  q.seed = 7;
+  q.work_budget = work;
+  q.time_budget = 600;  // outer safety limit only: never what ends these queries
+  std::vector<MotionResult> out;
+  WorldState state = planner.initial_state();
+  // Grasps in scene order until one picks (a budget too small for any gives one failure each).
+  for (const Grasp& g : scene->find_movable("red_box")->grasps) {
+    out.push_back(planner.plan_transit(state, "red_box", g.name, q));
+    if (!out.back().ok()) continue;
+    state.q = out.back().q_final;
+    state.held = static_cast<int>(scene->find_movable("red_box") - scene->movables.data());
+    state.held_grasp = g.name;
+    out.push_back(planner.plan_transfer(state, "table2_p1", q));
+    break;
+  }
+  stop = true;
+  if (spinner.joinable()) spinner.join();
+  return out;
+}
+
+void expect_identical(const std::vector<MotionResult>& a, const std::vector<MotionResult>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].status, b[i].status) << a[i].message << " / " << b[i].message;
+    EXPECT_EQ(a[i].message, b[i].message);
+    EXPECT_EQ(a[i].stats.work, b[i].stats.work);
+    EXPECT_EQ(a[i].stats.pair_queries, b[i].stats.pair_queries);
+    ASSERT_EQ(a[i].trajectory.waypoints().size(), b[i].trajectory.waypoints().size());
+    for (std::size_t k = 0; k < a[i].trajectory.waypoints().size(); ++k) {
+      // Bit-for-bit: the same seed must give the same doubles, not merely close ones.
+      EXPECT_EQ(a[i].trajectory.waypoints()[k].t, b[i].trajectory.waypoints()[k].t);
+      EXPECT_EQ(a[i].trajectory.waypoints()[k].q, b[i].trajectory.waypoints()[k].q);
+    }
+  }
+}
+
+TEST(MotionPlanner, WorkBudgetMakesResultsIdenticalUnderLoad) {
+  const auto scene = load("tables");
+  constexpr std::uint64_t kBudget = 20000;
+  const auto quiet = budgeted_pick_and_place(scene, kBudget, false);
+  const auto loaded = budgeted_pick_and_place(scene, kBudget, true);
+  ASSERT_GE(quiet.size(), 2u);
+  EXPECT_TRUE(quiet[quiet.size() - 2].ok()) << "no grasp of red_box picks within the budget";
+  for (const MotionResult& r : quiet) EXPECT_NE(r.status, PlanStatus::TimedOut) << r.message;
+  expect_identical(quiet, loaded);
+}
+
+TEST(MotionPlanner, ExhaustedWorkBudgetIsADeterministicNoPath) {
+  const auto scene = load("tables");
+  // Far below what the pick needs (IK candidates and approach checks alone use more).
+  constexpr std::uint64_t kTiny = 30;
+  const auto a = budgeted_pick_and_place(scene, kTiny, false);
+  const auto b = budgeted_pick_and_place(scene, kTiny, true);
+  ASSERT_FALSE(a.empty());
+  int cut = 0;
+  for (const MotionResult& r : a) {
+    EXPECT_NE(r.status, PlanStatus::TimedOut) << r.message;
+    if (r.message.find("work budget") == std::string::npos) continue;
+    ++cut;
+    EXPECT_EQ(r.status, PlanStatus::NoPath);
+    EXPECT_GE(r.stats.work, kTiny);
+  }
+  EXPECT_GT(cut, 0) << "no query was cut by the work budget";
+  expect_identical(a, b);
+}
+
 TEST(MotionPlanner, ReportsProgressAndHonoursCancellation) {
   const auto scene = load("tables");
   {

@@ -107,10 +107,21 @@ class FclQuery : public ClearanceQuery {
   double bounded(std::size_t i, double bound) const;
   bool contained(std::size_t i) const;
 
+  /// A body's pose and world box at the current configuration; bodies appear in many pairs, so
+  /// each is placed once per configuration (statics and movables once per query object).
+  struct BodyFrame {
+    Isometry3 X = Isometry3::Identity();
+    Aabb box;
+    long stamp = -1;
+  };
+  const BodyFrame& frame(const BodyId& b);
+
   const FclModel& model_;
   KinematicsData kin_;
   std::vector<Isometry3> X_a_, X_b_;
   std::vector<Aabb> box_a_, box_b_;
+  std::vector<BodyFrame> frames_[4];  ///< per BodyKind, by index
+  long generation_ = 0;
 };
 
 class FclModel : public ClearanceModel {
@@ -137,17 +148,37 @@ FclQuery::FclQuery(const FclModel& model)
       X_a_(model.num_pairs()),
       X_b_(model.num_pairs()),
       box_a_(model.num_pairs()),
-      box_b_(model.num_pairs()) {}
+      box_b_(model.num_pairs()) {
+  const Scene& scene = *model.world().scene;
+  frames_[static_cast<int>(BodyKind::Link)].resize(scene.robot->links().size());
+  frames_[static_cast<int>(BodyKind::Static)].resize(scene.statics.size());
+  frames_[static_cast<int>(BodyKind::Movable)].resize(scene.movables.size());
+  frames_[static_cast<int>(BodyKind::Attached)].resize(1);
+}
+
+const FclQuery::BodyFrame& FclQuery::frame(const BodyId& b) {
+  const bool moves = b.kind == BodyKind::Link || b.kind == BodyKind::Attached;
+  BodyFrame& f = frames_[static_cast<int>(b.kind)][b.kind == BodyKind::Attached ? 0 : b.index];
+  if (f.stamp == (moves ? generation_ : 0)) return f;
+  const Scene& scene = *model_.world().scene;
+  f.X = body_pose(scene, model_.state(), kin_, b);
+  f.box = model_.world().geometry(b, model_.state()).box_M.transformed(f.X);
+  f.stamp = moves ? generation_ : 0;
+  return f;
+}
 
 void FclQuery::set_configuration(const Eigen::VectorXd& q) {
   const Scene& scene = *model_.world().scene;
   forward_kinematics(*scene.robot, scene.X_WR, q, kin_);
+  ++generation_;  // starts at 1, so stamp 0 marks the bodies q does not move
   for (std::size_t i = 0; i < model_.num_pairs(); ++i) {
     const BodyPair& p = model_.pair(i);
-    X_a_[i] = body_pose(scene, model_.state(), kin_, p.a);
-    X_b_[i] = body_pose(scene, model_.state(), kin_, p.b);
-    box_a_[i] = model_.world().geometry(p.a, model_.state()).box_M.transformed(X_a_[i]);
-    box_b_[i] = model_.world().geometry(p.b, model_.state()).box_M.transformed(X_b_[i]);
+    const BodyFrame& a = frame(p.a);
+    X_a_[i] = a.X;
+    box_a_[i] = a.box;
+    const BodyFrame& b = frame(p.b);
+    X_b_[i] = b.X;
+    box_b_[i] = b.box;
   }
 }
 
