@@ -15,7 +15,10 @@
 ;    the scene files, so several objects can stand on one table;
 ;  * `(graspable ?x ?g)` is a static fact listing the grasps a scene defines for each object, so
 ;    grounding never builds pick-ups with grasps the object does not have;
-;  * the put-down module pair, which the excerpt only mentions, mirrors the pick-up pair.
+;  * the put-down module pair, which the excerpt only mentions, mirrors the pick-up pair;
+;  * `(lifted_from ?x ?y)`: an object is not put straight back where it was just lifted from.
+;    That step only undoes the pick-up (the arm returns home after every put-down, so the state
+;    is the one before it), and ruling it out saves the search a motion query per pick-up.
 ;
 ; State the modules read through the callbacks: the arm configuration (q0)..(q6) [rad], every
 ; movable's pose (p0 ?o)..(p11 ?o) — the first three rows of its 4x4 world transform X_WO,
@@ -32,6 +35,7 @@
     (graspable ?x - movable ?g - grasp)
     (handempty)
     (arm_moving)
+    (lifted_from ?x - movable ?y - place)
     (free ?y - place))
   (:functions
     (q0) (q1) (q2) (q3) (q4) (q5) (q6)
@@ -73,6 +77,7 @@
       (at end (free ?y))
       (at end (not (handempty)))
       (at end (holding ?x ?g))
+      (at end (lifted_from ?x ?y))
       (at end ([applyTransit ?x ?y ?g]))))
 
   ; Transfer path: carry the held ?x to ?y and release it there.
@@ -82,6 +87,7 @@
     :condition (and
       (at start (not (arm_moving)))
       (at start (holding ?x ?g))
+      (at start (not (lifted_from ?x ?y)))
       (at start (free ?y))
       (at start ([checkTransfer ?x ?y ?g])))
     :effect (and
@@ -91,4 +97,5 @@
       (at end (not (free ?y)))
       (at end (handempty))
       (at end (not (holding ?x ?g)))
+      (at end (forall (?z - place) (not (lifted_from ?x ?z))))
       (at end ([applyTransfer ?x ?y ?g])))))
