@@ -201,16 +201,14 @@ void FFHeuristic::build() {
   op_cost_.assign(num_ops, 0.0);
   prop_cost_.assign(num_props_, kInfinity);
   reached_by_.assign(num_props_, -1);
-  unary_cost_.assign(unary_.size(), 0.0);
-  unsatisfied_.assign(unary_.size(), 0);
-  initial_unsatisfied_.resize(unary_.size());
-  initial_unary_cost_.resize(unary_.size());
+  unary_state_.assign(unary_.size(), {0.0, 0});
+  initial_unary_.resize(unary_.size());
   for (std::int32_t k = 0; k < static_cast<std::int32_t>(unary_.size()); ++k) {
-    initial_unsatisfied_[k] = unary_[k].pre_end - unary_[k].pre_begin;
     const double c = static_cost_[unary_[k].op];
-    initial_unary_cost_[k] = c;
+    initial_unary_[k] = {c, unary_[k].pre_end - unary_[k].pre_begin};
     if (std::isnan(c)) dynamic_unary_.push_back(k);
   }
+  for (char r : relaxed_check_) any_relaxed_check_ = any_relaxed_check_ || r != 0;
   marked_.assign(num_props_, 0);
   in_plan_.assign(num_ops, 0);
   relaxed_ok_.assign(num_ops, 0);
@@ -275,9 +273,8 @@ void FFHeuristic::explore(const StateView& state) {
   heap_.clear();
   for (OperatorId o : dynamic_ops_) op_cost_[o] = operator_cost(o, state);
   // Copies of precomputed arrays: this runs once per evaluated state over every unary operator.
-  std::copy(initial_unsatisfied_.begin(), initial_unsatisfied_.end(), unsatisfied_.begin());
-  std::copy(initial_unary_cost_.begin(), initial_unary_cost_.end(), unary_cost_.begin());
-  for (std::int32_t k : dynamic_unary_) unary_cost_[k] = op_cost_[unary_[k].op];
+  std::copy(initial_unary_.begin(), initial_unary_.end(), unary_state_.begin());
+  for (std::int32_t k : dynamic_unary_) unary_state_[k].cost = op_cost_[unary_[k].op];
   // Atoms true in the state, then complements of false atoms.
   const int atom_words = state.layout().atom_words;
   for (int w = 0; w < atom_words; ++w) {
@@ -293,7 +290,7 @@ void FFHeuristic::explore(const StateView& state) {
   }
   auto fire = [&](std::int32_t k) {
     const OperatorId o = unary_[k].op;
-    if (relaxed_check_[o]) {
+    if (any_relaxed_check_ && relaxed_check_[o]) {
       // Ask relaxed-capable modules once per operator and evaluation.
       if ((relaxed_ok_[o] >> 1) != epoch_) {
         bool ok = true;
@@ -309,7 +306,7 @@ void FFHeuristic::explore(const StateView& state) {
       }
       if (!(relaxed_ok_[o] & 1u)) return;
     }
-    const double c = unary_cost_[k];
+    const double c = unary_state_[k].cost;
     if (!(c < kInfinity)) return;
     for (std::int32_t i = unary_[k].eff_begin; i < unary_[k].eff_end; ++i) push(eff_[i], c, k);
   };
@@ -342,8 +339,9 @@ void FFHeuristic::explore(const StateView& state) {
     }
     for (std::int32_t t = trigger_begin_[prop]; t < trigger_begin_[prop + 1]; ++t) {
       const std::int32_t k = triggers_[t];
-      unary_cost_[k] += cost;
-      if (--unsatisfied_[k] == 0) fire(k);
+      UnaryScratch& u = unary_state_[k];
+      u.cost += cost;
+      if (--u.unsatisfied == 0) fire(k);
     }
   }
   // Leftover bucket entries must not leak into the next evaluation.

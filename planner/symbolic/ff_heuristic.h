@@ -76,17 +76,22 @@ class FFHeuristic final : public Heuristic {
   std::vector<double> static_cost_;  ///< per operator, after the cost transform; NaN = dynamic
   std::vector<char> relaxed_check_;  ///< per operator: has module conditions to ask relaxed
   std::vector<OperatorId> dynamic_ops_;
-  std::vector<std::int32_t> dynamic_unary_;        ///< unary operators of dynamic_ops_
-  std::vector<std::int32_t> initial_unsatisfied_;  ///< per unary: number of preconditions
-  std::vector<double> initial_unary_cost_;         ///< per unary: static cost, NaN = dynamic
+  std::vector<std::int32_t> dynamic_unary_;  ///< unary operators of dynamic_ops_
+  /// Per unary operator during an evaluation: h_add cost so far and preconditions not yet
+  /// reached. One array of pairs, as the trigger loop touches both for the same operator.
+  struct UnaryScratch {
+    double cost;
+    std::int32_t unsatisfied;
+  };
+  std::vector<UnaryScratch> initial_unary_;  ///< static cost (NaN = dynamic), #preconditions
+  bool any_relaxed_check_ = false;
   bool integral_costs_ = true;
 
   // Scratch for one evaluation.
   std::vector<double> op_cost_;
   std::vector<double> prop_cost_;
   std::vector<std::int32_t> reached_by_;
-  std::vector<double> unary_cost_;
-  std::vector<std::int32_t> unsatisfied_;
+  std::vector<UnaryScratch> unary_state_;
   std::vector<std::uint32_t> marked_;
   std::vector<std::uint32_t> in_plan_;
   std::vector<std::uint32_t> relaxed_ok_;  ///< (epoch << 1) | ok, per operator
