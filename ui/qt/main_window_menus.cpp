@@ -10,6 +10,7 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStandardPaths>
 #include <limits>
 
@@ -183,23 +184,40 @@ void MainWindow::openSceneDialog() {
   if (!path.isEmpty()) openScene(path);
 }
 
+namespace {
+const char* const kExportDirKey = "exportDirectory";
+
+/// Where exports go: the folder of the last export, else Documents (else home), never the
+/// scene's folder (usually the source or install tree).
+QString export_directory() {
+  const QString last = QSettings().value(kExportDirKey).toString();
+  if (!last.isEmpty() && QFileInfo(last).isDir()) return last;
+  const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  return !docs.isEmpty() && QFileInfo(docs).isDir() ? docs : QDir::homePath();
+}
+
+void remember_export_directory(const QString& file) {
+  QSettings().setValue(kExportDirKey, QFileInfo(file).absolutePath());
+}
+}  // namespace
+
 void MainWindow::exportScreenshotDialog() {
   const QString base = scene_ ? QString::fromStdString(scene_->name) : QStringLiteral("attache");
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export screenshot"), QDir(dir).filePath(base + ".png"),
-                                   tr("PNG images (*.png);;JPEG images (*.jpg)"));
-  if (!path.isEmpty()) exportScreenshot(path);
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export screenshot"), QDir(export_directory()).filePath(base + ".png"),
+      tr("PNG images (*.png);;JPEG images (*.jpg)"));
+  if (!path.isEmpty() && exportScreenshot(path)) remember_export_directory(path);
 }
 
 void MainWindow::exportPlanDialog(PlanFileFormat format) {
   const bool json = format == PlanFileFormat::Json;
+  const QString base = scene_ ? QString::fromStdString(scene_->name) : QStringLiteral("attache");
   const QString suggested =
-      QFileInfo(scene_path_).absoluteDir().filePath(json ? "plan.json" : "plan.ipc");
+      QDir(export_directory()).filePath(base + (json ? "-plan.json" : "-plan.ipc"));
   const QString path =
       QFileDialog::getSaveFileName(this, tr("Export plan"), suggested,
                                    json ? tr("JSON (*.json)") : tr("IPC text (*.ipc *.txt)"));
-  if (!path.isEmpty()) exportPlan(path, format);
+  if (!path.isEmpty() && exportPlan(path, format)) remember_export_directory(path);
 }
 
 void MainWindow::editPlanningOptions() {
