@@ -18,20 +18,21 @@ parameters:
   cube_size:             0.60  # outer edge of the apparatus cubes (paper: 60 cm); baked: edit scenes/generate_scenes.py
   cube_wall:             0.018  # wall thickness (18 mm plywood); baked: edit scenes/generate_scenes.py
   hole_diameter:         0.15  # one hole through the middle of every side (paper: 15 cm); baked: edit scenes/generate_scenes.py
-  hole_segments:         44  # polygon approximating each hole; chosen for about 8000 environment triangles; baked: edit scenes/generate_scenes.py
-  hole_rest_depth:       0.066123  # hole centre to the bottom of a small cube resting on the polygonal rim; computed from hole_diameter, hole_segments and small_cube; baked: edit scenes/generate_scenes.py
+  hole_segments:         80  # polygon approximating each hole; chosen for about 8000 environment triangles; baked: edit scenes/generate_scenes.py
+  hole_rest_depth:       0.066293  # hole centre to the bottom of a small cube resting on the polygonal rim; computed from hole_diameter, hole_segments and small_cube; baked: edit scenes/generate_scenes.py
   small_cube:            0.07  # movable cubes (paper: about 8 cm; 7 cm leaves 1 cm per side in the 9 cm gripper)
   frame_bar:             0.04  # square steel section of the compartment frames
   frame_clearance:       0.02  # gap between a cube and its frame's posts
-  frame_height:          1.50  # front/left/right frames: top bars above the two-cube stacks
+  frame_height:          1.20  # front/left/right frames: top bars 0.6 m above the cubes, out of the arm's way
   rear_frame_height:     1.20  # rear frame: its upper compartment spans 0.6-1.2 m
   panel_thickness:       0.02  # walls, ceilings and the board
-  front_gap:             0.90  # base centre to the front stack's robot-facing side; far enough that the gripper can enter the upper cube's hole horizontally (the elbow bends at most 120 deg)
-  side_gap:              0.70  # base centre to the left/right stacks' robot-facing sides
-  side_x:                0.20  # centre of the left/right compartments along x (the arm is at x = 0.2)
-  rear_gap:              0.45  # base centre to the rear compartment's robot-facing side
-  top_place_inset:       0.12  # top places: from a stack's robot-facing edge
-  top_place_spread:      0.16  # top places: either side of the stack's centre line
+  front_gap:             0.80  # base centre to the front cube's robot-facing side: the gripper reaches its top from above and its hole horizontally, and retreats from the hole (elbow bends at most 120 deg)
+  side_gap:              0.56  # base centre to the left/right cubes' robot-facing sides
+  side_x:                0.40  # centre of the left/right compartments along x: ahead of the arm (x = 0.2), so that the forearm clears the base when the gripper is in their holes
+  rear_gap:              0.42  # base centre to the rear compartment's robot-facing side
+  top_place_inset:       0.08  # top places: from a cube's robot-facing edge
+  top_place_spread:      0.10  # top places: either side of the cube's centre line
+  hole_insert_depth:     0.044  # an inserted cube's far face beyond the hole's outer rim (its centre over the wall's middle)
   rear_board_gap:        0.20  # board variant: opening between the rear cube's top and the board's lower edge
   frame_half:            cube_size / 2 + frame_clearance + frame_bar / 2  # derived: frame post axes from the compartment centre
   front_x:               front_gap + cube_size / 2  # derived: compartment centres
@@ -66,10 +67,6 @@ statics:
     geometry: {mesh: meshes/dexterity_cube.obj}
     pose: {xyz: [front_x, 0, cube_size / 2], rpy: [0, 0, 0]}
     color: [0.80, 0.68, 0.48, 1]
-  - name: front_upper
-    geometry: {mesh: meshes/dexterity_cube.obj}
-    pose: {xyz: [front_x, 0, 3 * cube_size / 2], rpy: [0, 0, 0]}
-    color: [0.80, 0.68, 0.48, 1]
   - name: front_frame
     pose: {xyz: [front_x, 0, 0], rpy: [0, 0, 0]}
     color: [0.35, 0.37, 0.40, 1]
@@ -93,10 +90,6 @@ statics:
   - name: left_lower
     geometry: {mesh: meshes/dexterity_cube.obj}
     pose: {xyz: [side_x, side_y, cube_size / 2], rpy: [0, 0, pi/2]}
-    color: [0.80, 0.68, 0.48, 1]
-  - name: left_upper
-    geometry: {mesh: meshes/dexterity_cube.obj}
-    pose: {xyz: [side_x, side_y, 3 * cube_size / 2], rpy: [0, 0, pi/2]}
     color: [0.80, 0.68, 0.48, 1]
   - name: left_frame
     pose: {xyz: [side_x, side_y, 0], rpy: [0, 0, pi/2]}
@@ -133,10 +126,6 @@ statics:
   - name: right_lower
     geometry: {mesh: meshes/dexterity_cube.obj}
     pose: {xyz: [side_x, -side_y, cube_size / 2], rpy: [0, 0, -pi/2]}
-    color: [0.80, 0.68, 0.48, 1]
-  - name: right_upper
-    geometry: {mesh: meshes/dexterity_cube.obj}
-    pose: {xyz: [side_x, -side_y, 3 * cube_size / 2], rpy: [0, 0, -pi/2]}
     color: [0.80, 0.68, 0.48, 1]
   - name: right_frame
     pose: {xyz: [side_x, -side_y, 0], rpy: [0, 0, -pi/2]}
@@ -196,15 +185,15 @@ statics:
         pose: {xyz: [-frame_half, 0, rear_frame_height - frame_bar / 2]}
 
 places:
-  - {name: front_top1, support: front_upper, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
-  - {name: front_top2, support: front_upper, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
-  - {name: front_hole, support: front_upper, xyz: [-cube_size / 2 + cube_wall / 2, 0, -hole_rest_depth]}
-  - {name: left_top1, support: left_upper, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
-  - {name: left_top2, support: left_upper, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
-  - {name: left_hole, support: left_upper, xyz: [-cube_size / 2 + cube_wall / 2, 0, -hole_rest_depth]}
-  - {name: right_top1, support: right_upper, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
-  - {name: right_top2, support: right_upper, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
-  - {name: right_hole, support: right_upper, xyz: [-cube_size / 2 + cube_wall / 2, 0, -hole_rest_depth]}
+  - {name: front_top1, support: front_lower, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
+  - {name: front_top2, support: front_lower, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
+  - {name: front_hole, support: front_lower, xyz: [-cube_size / 2 + hole_insert_depth, 0, 0], rpy: [0, -pi/2, 0]}
+  - {name: left_top1, support: left_lower, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
+  - {name: left_top2, support: left_lower, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
+  - {name: left_hole, support: left_lower, xyz: [-cube_size / 2 + hole_insert_depth, 0, 0], rpy: [0, -pi/2, 0]}
+  - {name: right_top1, support: right_lower, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
+  - {name: right_top2, support: right_lower, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
+  - {name: right_hole, support: right_lower, xyz: [-cube_size / 2 + hole_insert_depth, 0, 0], rpy: [0, -pi/2, 0]}
   - {name: rear_top1, support: rear_lower, xyz: [-cube_size / 2 + top_place_inset, top_place_spread, cube_size / 2]}
   - {name: rear_top2, support: rear_lower, xyz: [-cube_size / 2 + top_place_inset, -top_place_spread, cube_size / 2]}
 

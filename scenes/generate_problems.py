@@ -18,9 +18,11 @@ picked from its start and put down on each of the three free places, and each in
 state of the class II/III problems below admits the next pick and put-down.
 Dexterity scene (scenes/dexterity.yaml, and the same problems against dexterity_board.yaml):
 small cubes into the holes of the front, left and right compartments; 03-05, 10 and 11 involve
-the rear cubes, 11 puts both rear cubes into the left and right holes. NOT geometrically
-solvable yet in either dexterity scene (no put-down into a hole, no rear cube onto a top):
-see docs/scenes.md, "Known limits of the dexterity scene".
+the rear cubes, 11 puts both rear cubes into the left and right holes. Checked with
+scene_reach_survey: without the board every problem's picks and put-downs are reachable (top
+grasps; a cube goes into a hole along its axis); with the board the rear cubes are picked only
+by the horizontal side_0 grasp, which cannot go into a hole, so 05, 10 and 11 need a regrasp on
+a free top, and 03/04 depend on side_0 put-downs on the tops (docs/scenes.md).
 """
 
 import os

@@ -84,7 +84,7 @@ DEXTERITY = COMMON + [
     ("cube_size", "0.60", "outer edge of the apparatus cubes (paper: 60 cm)", True),
     ("cube_wall", "0.018", "wall thickness (18 mm plywood)", True),
     ("hole_diameter", "0.15", "one hole through the middle of every side (paper: 15 cm)", True),
-    ("hole_segments", "44",
+    ("hole_segments", "80",
      "polygon approximating each hole; chosen for about 8000 environment triangles", True),
     ("hole_rest_depth", None,
      "hole centre to the bottom of a small cube resting on the polygonal rim; computed from "
@@ -93,19 +93,25 @@ DEXTERITY = COMMON + [
      "movable cubes (paper: about 8 cm; 7 cm leaves 1 cm per side in the 9 cm gripper)", False),
     ("frame_bar", "0.04", "square steel section of the compartment frames", False),
     ("frame_clearance", "0.02", "gap between a cube and its frame's posts", False),
-    ("frame_height", "1.50", "front/left/right frames: top bars above the two-cube stacks",
-     False),
+    ("frame_height", "1.20",
+     "front/left/right frames: top bars 0.6 m above the cubes, out of the arm's way", False),
     ("rear_frame_height", "1.20", "rear frame: its upper compartment spans 0.6-1.2 m", False),
     ("panel_thickness", "0.02", "walls, ceilings and the board", False),
-    ("front_gap", "0.90",
-     "base centre to the front stack's robot-facing side; far enough that the gripper can "
-     "enter the upper cube's hole horizontally (the elbow bends at most 120 deg)", False),
-    ("side_gap", "0.70", "base centre to the left/right stacks' robot-facing sides", False),
-    ("side_x", "0.20", "centre of the left/right compartments along x (the arm is at x = 0.2)",
+    ("front_gap", "0.80",
+     "base centre to the front cube's robot-facing side: the gripper reaches its top from "
+     "above and its hole horizontally, and retreats from the hole (elbow bends at most 120 deg)",
      False),
-    ("rear_gap", "0.45", "base centre to the rear compartment's robot-facing side", False),
-    ("top_place_inset", "0.12", "top places: from a stack's robot-facing edge", False),
-    ("top_place_spread", "0.16", "top places: either side of the stack's centre line", False),
+    ("side_gap", "0.56",
+     "base centre to the left/right cubes' robot-facing sides", False),
+    ("side_x", "0.40",
+     "centre of the left/right compartments along x: ahead of the arm (x = 0.2), so that the "
+     "forearm clears the base when the gripper is in their holes", False),
+    ("rear_gap", "0.42", "base centre to the rear compartment's robot-facing side", False),
+    ("top_place_inset", "0.08", "top places: from a cube's robot-facing edge", False),
+    ("top_place_spread", "0.10", "top places: either side of the cube's centre line", False),
+    ("hole_insert_depth", "0.044",
+     "an inserted cube's far face beyond the hole's outer rim (its centre over the wall's "
+     "middle)", False),
     ("rear_board_gap", "0.20",
      "board variant: opening between the rear cube's top and the board's lower edge", False),
     ("frame_half", "cube_size / 2 + frame_clearance + frame_bar / 2",
@@ -455,8 +461,7 @@ def dexterity_yaml(values):
              ("rear", "[rear_x, 0, %s]", "pi", "rear_frame_height")]
     statics = [FLOOR]
     for name, xyz, yaw, height in comps:
-        levels = [("lower", "cube_size / 2")] + ([] if name == "rear" else
-                                                [("upper", "3 * cube_size / 2")])
+        levels = [("lower", "cube_size / 2")]
         for level, z in levels:
             statics.append("  - name: %s_%s\n    geometry: {mesh: meshes/dexterity_cube.obj}\n"
                            "    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
@@ -477,14 +482,18 @@ def dexterity_yaml(values):
                 % (name, xyz % "0", yaw, panel, name, xyz % "0", yaw, panel))
     places = []
     for name, _, _, _ in comps:
-        top = "upper" if name != "rear" else "lower"
         for i, side in enumerate(("", "-")):
-            places.append("  - {name: %s_top%d, support: %s_%s, xyz: [-cube_size / 2 + "
+            places.append("  - {name: %s_top%d, support: %s_lower, xyz: [-cube_size / 2 + "
                           "top_place_inset, %stop_place_spread, cube_size / 2]}\n"
-                          % (name, i + 1, name, top, side))
+                          % (name, i + 1, name, side))
         if name != "rear":
-            places.append("  - {name: %s_hole, support: %s_upper, xyz: [-cube_size / 2 + "
-                          "cube_wall / 2, 0, -hole_rest_depth]}\n" % (name, name))
+            # A cube in a hole lies with z_O along the hole's axis, out of it, and its origin
+            # (the centre of its "bottom" face) hole_insert_depth inside the rim: a put-down
+            # lowers along -z_O, i.e. pushes the cube in along the axis, and a top grasp of the
+            # upright cube becomes a horizontal grasp whose fingers pass through the hole. It
+            # is released centred on the axis and drops onto the rim.
+            places.append("  - {name: %s_hole, support: %s_lower, xyz: [-cube_size / 2 + "
+                          "hole_insert_depth, 0, 0], rpy: [0, -pi/2, 0]}\n" % (name, name))
     movables = []
     for cube, place in (("cube_front", "front_top1"), ("cube_left", "left_top1"),
                         ("cube_right", "right_top1"), ("cube_rear1", "rear_top1"),
