@@ -70,8 +70,16 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   }
   if (!prepared_) {
     const auto t0 = Clock::now();
-    planner_->prepare();
+    // The initial roadmap takes seconds on a loaded machine: a cancel must stop it too.
+    motion::PlanControl control;
+    control.cancel = cancel_;
+    const bool built = planner_->prepare(control);
     stats_.prepare_seconds += seconds_since(t0);
+    if (!built) {
+      r.status = motion::PlanStatus::Cancelled;
+      r.message = "cancelled while building the roadmap";
+      return r;
+    }
     if (trace_)
       std::fprintf(stderr, "[manipulation] roadmap: %d nodes, %d edges in %.3f s\n",
                    planner_->roadmap().num_nodes(), planner_->roadmap().num_edges(),
