@@ -77,7 +77,7 @@ TABLES = COMMON + [
     ("bottle_neck_radius", "0.0145", "", True),
     ("bottle_segments", "24", "tessellation around", True),
     ("bottle_grasp_height", "0.10",
-     "side grasps around the body, high enough that the wrist clears the table top", False),
+     "for side grasps around the body (the bundled grasp sets use top grasps only)", False),
 ]
 
 DEXTERITY = COMMON + [
@@ -401,26 +401,22 @@ def tables_yaml(values):
     grasps: [cereal]
 """
     grasp_sets = """grasp_sets:
-  # Boxes: the fingers fit across either side, from above or from the side (high on the box,
-  # so the wrist clears the table top).
+  # Top grasps only: in this layout they reach every object at every place, while side grasps
+  # (horizontal, the wrist 25 cm behind the tool and level with the table top) found a
+  # collision-free configuration at only 0-2 of 4 directions per place for boxes, 1-2 of 8 for
+  # bottles (scene_reach_survey --matrix); each such grasp costs the planner failed geometric
+  # calls in every state. Boxes: the fingers fit across either side.
   box:
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-    - {generate: side, count: 4, height_fraction: 0.75, max_width: grasp_max_width,
-       approach_distance: grasp_approach}
-  # Bottles: around the body in eight directions, or from above by the neck.
+  # Bottles: from above by the neck.
   bottle:
-    - {generate: side, count: 8, height: bottle_grasp_height, max_width: grasp_max_width,
-       approach_distance: grasp_approach}
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-  # Cereal boxes: only across the thin side (max_width drops the other directions); from the
-  # side the palm stops short of the deep box.
+  # Cereal boxes: only across the thin side (max_width drops the other directions).
   cereal:
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-    - {generate: side, count: 4, height_fraction: 0.6, depth: grasp_side_depth,
-       max_width: grasp_max_width, approach_distance: grasp_approach}
 """
     return (header("Tables scene (paper, Sec. V and Fig. 4): the robot between three tables with "
                    "boxes, bottles and\n# cereal boxes on them, four places per table.") +

@@ -41,7 +41,7 @@ parameters:
   bottle_height:         0.20  # a 0.5 l bottle; low enough for top grasps at every place; baked: edit scenes/generate_scenes.py
   bottle_neck_radius:    0.0145  # baked: edit scenes/generate_scenes.py
   bottle_segments:       24  # tessellation around; baked: edit scenes/generate_scenes.py
-  bottle_grasp_height:   0.10  # side grasps around the body, high enough that the wrist clears the table top
+  bottle_grasp_height:   0.10  # for side grasps around the body (the bundled grasp sets use top grasps only)
 
 robot:
   urdf: robot/attache_arm.urdf          # resolved against resources/ (docs/formats.md)
@@ -54,26 +54,22 @@ options:
   default_goal: "(on red_box table2_p1)"
 
 grasp_sets:
-  # Boxes: the fingers fit across either side, from above or from the side (high on the box,
-  # so the wrist clears the table top).
+  # Top grasps only: in this layout they reach every object at every place, while side grasps
+  # (horizontal, the wrist 25 cm behind the tool and level with the table top) found a
+  # collision-free configuration at only 0-2 of 4 directions per place for boxes, 1-2 of 8 for
+  # bottles (scene_reach_survey --matrix); each such grasp costs the planner failed geometric
+  # calls in every state. Boxes: the fingers fit across either side.
   box:
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-    - {generate: side, count: 4, height_fraction: 0.75, max_width: grasp_max_width,
-       approach_distance: grasp_approach}
-  # Bottles: around the body in eight directions, or from above by the neck.
+  # Bottles: from above by the neck.
   bottle:
-    - {generate: side, count: 8, height: bottle_grasp_height, max_width: grasp_max_width,
-       approach_distance: grasp_approach}
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-  # Cereal boxes: only across the thin side (max_width drops the other directions); from the
-  # side the palm stops short of the deep box.
+  # Cereal boxes: only across the thin side (max_width drops the other directions).
   cereal:
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-    - {generate: side, count: 4, height_fraction: 0.6, depth: grasp_side_depth,
-       max_width: grasp_max_width, approach_distance: grasp_approach}
 
 statics:
   - name: floor
