@@ -235,6 +235,7 @@ inline void FFHeuristic::push(std::int32_t prop, double cost, std::int32_t unary
     const std::size_t b = static_cast<std::size_t>(cost);
     if (b < buckets_.size()) {
       buckets_[b].push_back(prop);
+      if (b >= bucket_end_) bucket_end_ = b + 1;
       ++queued_;
       return;
     }
@@ -248,12 +249,13 @@ void FFHeuristic::push_slow(std::int32_t prop, double cost) {
     if (b < kMaxBuckets) {
       buckets_.resize(b + 1);
       buckets_[b].push_back(prop);
+      bucket_end_ = b + 1;
       ++queued_;
       return;
     }
     // Switch this evaluation to the heap, keeping the queued entries.
     use_buckets_ = false;
-    for (std::size_t i = bucket_pos_; i < buckets_.size(); ++i) {
+    for (std::size_t i = bucket_pos_; i < bucket_end_; ++i) {
       for (std::int32_t p : buckets_[i]) heap_.emplace_back(static_cast<double>(i), p);
       buckets_[i].clear();
     }
@@ -269,6 +271,7 @@ void FFHeuristic::explore(const StateView& state) {
   std::fill(prop_cost_.begin(), prop_cost_.end(), kInfinity);
   use_buckets_ = integral_costs_;
   bucket_pos_ = 0;
+  bucket_end_ = 0;
   queued_ = 0;
   heap_.clear();
   for (OperatorId o : dynamic_ops_) op_cost_[o] = operator_cost(o, state);
@@ -346,7 +349,10 @@ void FFHeuristic::explore(const StateView& state) {
   }
   // Leftover bucket entries must not leak into the next evaluation.
   if (use_buckets_) {
-    for (std::size_t i = bucket_pos_; i < buckets_.size(); ++i) buckets_[i].clear();
+    // Only up to the highest bucket this evaluation used: buckets_ keeps the size of the
+    // largest h_add value ever seen (up to kMaxBuckets), and clearing all of it every time cost
+    // more than the exploration itself on tasks with large action costs.
+    for (std::size_t i = bucket_pos_; i < bucket_end_; ++i) buckets_[i].clear();
   }
 }
 

@@ -99,6 +99,7 @@ class FFHeuristic final : public Heuristic {
   std::uint32_t epoch_ = 0;
   std::vector<std::vector<std::int32_t>> buckets_;  ///< integral costs: Dial's bucket queue
   std::size_t bucket_pos_ = 0;
+  std::size_t bucket_end_ = 0;  ///< one past the highest bucket used in this evaluation
   std::size_t queued_ = 0;
   std::vector<std::pair<double, std::int32_t>> heap_;  ///< non-integral costs: binary heap
   std::vector<std::int32_t> stack_;
