@@ -88,6 +88,9 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   }
   motion::QueryOptions q;
   q.seed = call_seed(options_.seed, key);
+  // The work budget bounds the call deterministically (same seed, same result under any load);
+  // the wall clock is only an outer safety limit.
+  q.work_budget = options_.call_work > 0 ? options_.call_work : kDefaultCallWork;
   q.time_budget =
       options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget;
   q.control.cancel = cancel_;

@@ -45,6 +45,8 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       o.safety_distance = parse_double(key, value);
     } else if (key == "budget") {
       o.call_budget_seconds = parse_double(key, value);
+    } else if (key == "work") {
+      o.call_work = parse_unsigned(key, value);
     } else if (key == "threads") {
       o.threads = static_cast<unsigned>(parse_unsigned(key, value));
     } else if (key == "nodes") {
@@ -56,9 +58,10 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
     } else if (key == "dir") {
       o.base_dir = value;
     } else {
-      throw std::invalid_argument("module option '" + key +
-                                  "' is unknown (known: scene, seed, safety, budget, threads, "
-                                  "nodes, knowledge, home, dir)");
+      throw std::invalid_argument(
+          "module option '" + key +
+          "' is unknown (known: scene, seed, safety, budget, work, threads, "
+          "nodes, knowledge, home, dir)");
     }
   }
   if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");

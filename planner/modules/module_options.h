@@ -1,7 +1,7 @@
 #pragma once
 // The manipulation module library's init options, as a problem's (:moduleoptions) writes them:
 //   (initManipulation@libattache_manipulation.so scene=scenes/tables.yaml seed=7 safety=0.01
-//                                                budget=2 threads=1 nodes=600 knowledge=1)
+//                                                budget=30 work=20000 nodes=600 knowledge=1)
 
 #include <cstdint>
 #include <optional>
@@ -15,7 +15,10 @@ struct ModuleOptions {
   std::uint64_t seed = 1;                 ///< roadmap and per-call seeds derive from it
   std::optional<double> safety_distance;  ///< [m]; unset: the scene's own
   double call_budget_seconds = 0;         ///< per geometric call; <= 0: kDefaultCallBudget
-  unsigned threads = 0;                   ///< roadmap construction threads; 0 = all cores
+  /// Deterministic per-call limit (work=N): configuration evaluations (motion::QueryOptions::
+  /// work_budget); 0: kDefaultCallWork.
+  std::uint64_t call_work = 0;
+  unsigned threads = 0;   ///< roadmap construction threads; 0 = all cores
   int initial_nodes = 0;  ///< roadmap size before the first query; <= 0: planner default
   std::string base_dir;   ///< folder relative scene paths are tried against first
   /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
@@ -30,8 +33,14 @@ struct ModuleOptions {
 /// tables and dexterity scenes' open space; queries grow it where it does not connect.
 inline constexpr int kDefaultInitialNodes = 250;
 
-/// Wall-clock budget of one geometric call when the problem sets none [s].
-inline constexpr double kDefaultCallBudget = 3.0;
+/// Work budget of one geometric call when the problem sets none (configuration evaluations):
+/// what ends a hopeless call, identically on every run whatever the machine's load.
+inline constexpr std::uint64_t kDefaultCallWork = 20000;
+
+/// Wall-clock safety limit of one geometric call when the problem sets none [s]. Only an outer
+/// limit: a call it cuts (timed_out) depends on the load, so it sits well above what
+/// kDefaultCallWork takes.
+inline constexpr double kDefaultCallBudget = 30.0;
 
 /// Parses `key=value` arguments (argv[0] is the function@library and is skipped). Unknown keys,
 /// malformed numbers and a missing scene throw std::invalid_argument naming the argument; the
