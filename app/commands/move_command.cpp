@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/commands/command.h"
+#include "app/commands/option_checks.h"
 #include "core/error.h"
 #include "core/scene_loader.h"
 #include "planner/motion/motion_planner.h"
@@ -36,7 +37,7 @@ void print_text(const std::string& what, const motion::MotionResult& r, std::ost
       << ", search " << s.search_seconds << ", shortcut " << s.shortcut_seconds << ")\n"
       << "  roadmap: " << s.roadmap_nodes << " nodes, " << s.roadmap_edges << " edges, "
       << s.nodes_added << " added; " << s.searches << " searches, " << s.pair_queries
-      << " distance queries\n";
+      << " distance queries, work " << s.work << "\n";
   if (r.ok()) {
     for (const motion::TimedWaypoint& w : r.trajectory.waypoints()) {
       out << "  t=" << std::setw(7) << w.t << "  q=[";
@@ -98,6 +99,7 @@ nlohmann::ordered_json motion_result_json(const motion::MotionResult& r) {
                 {"ik_solutions", s.ik_solutions},
                 {"goal_candidates", s.goal_candidates},
                 {"pair_queries", s.pair_queries},
+                {"work", s.work},
                 {"path_length_raw", s.path_length_raw}};
   return j;
 }
@@ -109,6 +111,7 @@ void add_move_command(CLI::App& app, CommandContext& ctx) {
     std::vector<double> to;
     std::uint64_t seed = 1;
     double time_limit = kDefaultTimeLimit;
+    std::uint64_t work_budget = 0;
     bool json = false;
   };
   auto opts = std::make_shared<Options>();
@@ -131,7 +134,11 @@ void add_move_command(CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   sub->add_option("--time-limit", opts->time_limit, "Wall-clock limit per query [s], 0 = none")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
+  sub->add_option("--work-budget", opts->work_budget,
+                  "Deterministic limit per query: configuration evaluations (0 = none); "
+                  "exhausting it gives no_path, the same on every run")
+      ->capture_default_str();
   sub->add_flag("--json", opts->json, "Print one JSON object instead of text");
   sub->callback([opts, &ctx] {
     if (opts->pick.empty() && opts->place.empty() && opts->to.empty()) {
@@ -146,6 +153,7 @@ void add_move_command(CLI::App& app, CommandContext& ctx) {
     motion::QueryOptions query;
     query.seed = opts->seed;
     query.time_budget = opts->time_limit;
+    query.work_budget = opts->work_budget;
     motion::WorldState state = planner.initial_state();
 
     std::vector<std::pair<std::string, motion::MotionResult>> results;

@@ -14,8 +14,10 @@
 namespace attache::motion {
 
 struct ShortcutOptions {
-  int max_attempts = 60;         ///< random shortcut trials
-  int max_failures_in_row = 20;  ///< stop early when the path stopped improving
+  /// Random shortcut trials. Each costs two clearance evaluations and a segment certification,
+  /// as much as a short query: 30 keep paths short (bench_motion) at half the former cost.
+  int max_attempts = 30;
+  int max_failures_in_row = 10;  ///< stop early when the path stopped improving
   std::uint64_t seed = 1;
 };
 

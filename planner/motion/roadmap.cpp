@@ -212,6 +212,17 @@ int Roadmap::add_configuration(const Eigen::VectorXd& q) {
   return n;
 }
 
+int Roadmap::add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta) {
+  assert(eta.size() == model_->num_pairs());
+  if (impl_->nn.size() > 0) {
+    const int nearest_node = nearest(q, 1).front();
+    if ((nodes_[nearest_node].q - q).norm() == 0.0) return nearest_node;
+  }
+  const int n = insert_node(q, eta);
+  connect(n);
+  return n;
+}
+
 EdgeState Roadmap::certify_edge(int id) {
   RoadmapEdge& e = edges_[id];
   if (e.state != EdgeState::Unknown) return e.state;

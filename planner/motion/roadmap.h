@@ -79,6 +79,8 @@ class Roadmap {
   /// Adds a configuration (not necessarily sampled) as a node linked to its k nearest, if it is
   /// statically valid; returns its index or -1. An existing node at exactly q is reused.
   int add_configuration(const Eigen::VectorXd& q);
+  /// The same with q's static bounds already computed by static_clearance(q, eta) (valid q).
+  int add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta);
   /// Certifies edge e against the static geometry if still Unknown; returns its state. Uses the
   /// calling thread's query slot 0 (call from one thread at a time).
   EdgeState certify_edge(int e);

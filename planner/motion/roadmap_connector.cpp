@@ -88,11 +88,12 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     return result;
   }
 
-  const int start_node = roadmap.add_configuration(start);
+  // The static bounds just computed (group 0, the roadmap's margin) are what a node keeps.
+  const int start_node = roadmap.add_configuration(start, c_start.eta[0]);
   std::vector<int> goal_nodes;
   std::vector<int> goal_of_node;  // parallel to goal_nodes
   for (int g : valid) {
-    const int n = roadmap.add_configuration(goals[g]);
+    const int n = roadmap.add_configuration(goals[g], c_goal[g].eta[0]);
     if (n < 0) continue;
     goal_nodes.push_back(n);
     goal_of_node.push_back(g);
