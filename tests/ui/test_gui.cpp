@@ -18,6 +18,7 @@
 #include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -219,6 +220,11 @@ class GuiTest : public QObject {
              qPrintable(QString::number(r->min_clearance * 1000.0) + " mm"));
     QVERIFY(w.goalPanel()->statistics()->isVisible());
     QVERIFY(w.goalPanel()->statistics()->toPlainText().contains("Safety distance: 15 mm"));
+    // The whole text shows without scrolling (it used to be cut off under the buttons).
+    QTextEdit* stats = w.goalPanel()->statistics();
+    QTRY_VERIFY(stats->document()->size().height() <= stats->viewport()->height() + 1);
+    QVERIFY(!stats->verticalScrollBar()->isVisible());
+    QVERIFY(!stats->horizontalScrollBar()->isVisible());
     w.grab().save(out_dir() + "/gui_window_safety15.png");
     // A new scene brings its own safety distance back.
     QVERIFY(w.openScene(default_scene_path()));
