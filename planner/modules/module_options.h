@@ -1,7 +1,7 @@
 #pragma once
 // The manipulation module library's init options, as a problem's (:moduleoptions) writes them:
 //   (initManipulation@libattache_manipulation.so scene=scenes/tables.yaml seed=7 safety=0.01
-//                                                budget=30 work=20000 nodes=600 knowledge=1)
+//                                                budget=30 work=8000 nodes=600 knowledge=1)
 
 #include <cstdint>
 #include <optional>
@@ -34,8 +34,9 @@ struct ModuleOptions {
 inline constexpr int kDefaultInitialNodes = 250;
 
 /// Work budget of one geometric call when the problem sets none (configuration evaluations):
-/// what ends a hopeless call, identically on every run whatever the machine's load.
-inline constexpr std::uint64_t kDefaultCallWork = 20000;
+/// what ends a hopeless call, identically on every run whatever the machine's load. Successful
+/// picks and places measured 300–5100 (docs/motion.md); a cut shortcut keeps its certified path.
+inline constexpr std::uint64_t kDefaultCallWork = 8000;
 
 /// Wall-clock safety limit of one geometric call when the problem sets none [s]. Only an outer
 /// limit: a call it cuts (timed_out) depends on the load, so it sits well above what

@@ -20,12 +20,15 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -49,9 +52,27 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDenseStep = 1e-3;  ///< [m]
 constexpr double kLift = 0.05;       ///< [m] above the support for transfer ends
 constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
+/// The manipulation section's per-query limits: the module's defaults (planner/modules).
+constexpr std::uint64_t kManipulationWork = 8000;
+constexpr double kManipulationTimeLimit = 30.0;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// CPU time of the whole process (all threads) [s]: wall time is meaningless on a loaded
+/// machine, and every planner here may use more than one thread (OMPL's PRM does).
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
 }
 
 struct Query {
@@ -63,6 +84,7 @@ struct Query {
 struct Run {
   bool ok = false;
   double seconds = 0, length = 0;
+  double cpu = 0;  ///< process CPU seconds
   int colliding_edges = 0;
 };
 
@@ -223,11 +245,13 @@ Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclC
     ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
   }
   const auto t0 = Clock::now();
+  const double c0 = cpu_now();
   const ob::PlannerStatus status = ss.solve(time_limit);
   Run r;
   r.ok = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (r.ok) ss.simplifySolution();  // OMPL's usual post-processing, timed like our shortcutting
   r.seconds = since(t0);
+  r.cpu = cpu_now() - c0;
   if (!r.ok) return r;
   std::vector<Eigen::VectorXd> path;
   for (const ob::State* st : ss.getSolutionPath().getStates()) {
@@ -250,9 +274,11 @@ Run run_ours(MotionPlanner& planner, const Scene& scene, const testing::FclClear
   WorldState s = q.state;
   s.q = q.start;
   const auto t0 = Clock::now();
+  const double c0 = cpu_now();
   const MotionResult m = planner.plan_to(s, q.goal, o);
   Run r;
   r.seconds = since(t0);
+  r.cpu = cpu_now() - c0;
   r.ok = m.ok();
   if (!r.ok) return r;
   r.length = m.stats.path_length;
@@ -269,21 +295,86 @@ double median(std::vector<double> v) {
 
 void report(const std::string& scene, const std::string& kind, const std::string& planner,
             const std::vector<Run>& runs) {
-  std::vector<double> times, lengths;
+  std::vector<double> times, cpus, lengths;
   int ok = 0, colliding = 0;
-  double worst = 0;
+  double worst = 0, worst_cpu = 0;
   for (const Run& r : runs) {
     times.push_back(r.seconds);
+    cpus.push_back(r.cpu);
     worst = std::max(worst, r.seconds);
+    worst_cpu = std::max(worst_cpu, r.cpu);
     if (r.ok) {
       ++ok;
       lengths.push_back(r.length);
       colliding += r.colliding_edges;
     }
   }
-  std::printf("| %s | %s | %s | %d/%zu | %.3f | %.3f | %.2f | %d |\n", scene.c_str(), kind.c_str(),
-              planner.c_str(), ok, runs.size(), median(times), worst, median(lengths), colliding);
+  std::printf("| %s | %s | %s | %d/%zu | %.3f | %.3f | %.3f | %.3f | %.2f | %d |\n", scene.c_str(),
+              kind.c_str(), planner.c_str(), ok, runs.size(), median(cpus), worst_cpu,
+              median(times), worst, median(lengths), colliding);
   std::fflush(stdout);
+}
+
+struct Timed {
+  MotionResult result;
+  double cpu = 0, wall = 0;
+};
+
+Timed timed(const std::function<MotionResult()>& f) {
+  Timed t;
+  const auto t0 = Clock::now();
+  const double c0 = cpu_now();
+  t.result = f();
+  t.cpu = cpu_now() - c0;
+  t.wall = since(t0);
+  return t;
+}
+
+/// Real transit/transfer queries (IK, certified approach and lift, roadmap search, shortcut) as
+/// the manipulation modules issue them, with the module's deterministic work budget.
+std::string manipulation_queries(MotionPlanner& planner, const std::string& scene_name) {
+  const Scene& scene = planner.scene();
+  std::map<std::string, std::vector<Timed>> runs;
+  for (int m = 0; m < static_cast<int>(scene.movables.size()); ++m) {
+    const MovableObject& obj = scene.movables[m];
+    for (const Grasp& g : obj.grasps) {
+      QueryOptions o;
+      o.work_budget = kManipulationWork;
+      o.time_budget = kManipulationTimeLimit;
+      WorldState state = planner.initial_state();
+      Timed pick = timed([&] { return planner.plan_transit(state, obj.name, g.name, o); });
+      runs["transit"].push_back(pick);
+      if (!pick.result.ok()) continue;
+      state.q = pick.result.q_final;
+      state.held = m;
+      state.held_grasp = g.name;
+      for (const Place& p : scene.places) {
+        if (p.name == obj.initial_place) continue;
+        Timed put = timed([&] { return planner.plan_transfer(state, p.name, o); });
+        runs["transfer"].push_back(put);
+        if (put.result.ok()) break;
+      }
+    }
+  }
+  std::string out;
+  for (const auto& [kind, v] : runs) {
+    std::vector<double> cpu, wall, work;
+    int ok = 0;
+    double worst = 0;
+    for (const Timed& t : v) {
+      cpu.push_back(t.cpu);
+      wall.push_back(t.wall);
+      work.push_back(static_cast<double>(t.result.stats.work));
+      worst = std::max(worst, t.cpu);
+      ok += t.result.ok();
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %s | %d/%zu | %.3f | %.3f | %.3f | %.0f |\n",
+                  scene_name.c_str(), kind.c_str(), ok, v.size(), median(cpu), worst, median(wall),
+                  median(work));
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace
@@ -291,6 +382,7 @@ void report(const std::string& scene, const std::string& kind, const std::string
 int main(int argc, char** argv) {
   double time_limit = 5.0;
   int reuse = 100, objects = 2;
+  bool manipulation = true;
   std::string scenes = "tables,dexterity,dexterity_board";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--time-limit"))
@@ -301,10 +393,12 @@ int main(int argc, char** argv) {
       objects = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--scenes"))
       scenes = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--manipulation"))
+      manipulation = std::atoi(argv[i + 1]) != 0;
     else {
-      std::fprintf(
-          stderr,
-          "usage: bench_motion [--time-limit S] [--reuse N] [--objects K] [--scenes a,b]\n");
+      std::fprintf(stderr,
+                   "usage: bench_motion [--time-limit S] [--reuse N] [--objects K] [--scenes a,b] "
+                   "[--manipulation 0|1]\n");
       return 64;
     }
   }
@@ -314,13 +408,14 @@ int main(int argc, char** argv) {
       "time limit %.1f s per query; colliding = edges of returned paths that collide under "
       "a dense FCL check (1 mm steps)\n\n",
       time_limit);
+  std::printf("load average at start: %s\n\n", load_average().c_str());
   std::printf(
-      "| scene | query | planner | success | median s | max s | median length | colliding edges "
-      "|\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+      "| scene | query | planner | success | median CPU s | max CPU s | median wall s | max wall s "
+      "| median length | colliding edges |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::stringstream list(scenes);
   std::string name;
-  std::vector<std::string> reuse_lines;
+  std::vector<std::string> reuse_lines, manipulation_lines;
   while (std::getline(list, name, ',')) {
     const auto scene = std::make_shared<const Scene>(
         load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
@@ -343,24 +438,39 @@ int main(int argc, char** argv) {
     // Roadmap reuse: a fresh planner; the first query pays for the roadmap.
     if (reuse > 0 && !queries.empty()) {
       MotionPlanner fresh(scene, make_proximity_clearance_world(scene));
-      std::vector<double> later;
-      double first = 0;
+      std::vector<double> later, later_cpu;
+      double first = 0, first_cpu = 0;
       for (int i = 0; i <= reuse; ++i) {
         const Run r = run_ours(fresh, *scene, fcl, queries[i % queries.size()], time_limit, i + 1);
-        if (i == 0)
+        if (i == 0) {
           first = r.seconds;
-        else
+          first_cpu = r.cpu;
+        } else {
           later.push_back(r.seconds);
+          later_cpu.push_back(r.cpu);
+        }
       }
       char line[256];
-      std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.3f | %d |", name.c_str(),
-                    prepare_seconds, first, median(later), reuse);
+      std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f | %.4f | %.4f | %d |",
+                    name.c_str(), prepare_seconds, first_cpu, first, median(later_cpu),
+                    median(later), reuse);
       reuse_lines.push_back(line);
     }
+    if (manipulation) manipulation_lines.push_back(manipulation_queries(planner, name));
   }
   std::printf(
-      "\nRoadmap reuse (ours):\n\n| scene | roadmap build s | 1st query s | median of next N s | N "
-      "|\n|---|---|---|---|---|\n");
+      "\nRoadmap reuse (ours):\n\n| scene | roadmap build wall s | 1st query CPU s | 1st query "
+      "wall s | median of next N CPU s | median of next N wall s | N |\n"
+      "|---|---|---|---|---|---|---|\n");
   for (const auto& l : reuse_lines) std::printf("%s\n", l.c_str());
+  if (manipulation) {
+    std::printf(
+        "\nManipulation queries (ours, IK + approach/lift + roadmap, reused roadmap): every "
+        "object x grasp pick, then a put-down at the first free place that succeeds\n\n"
+        "| scene | query | success | median CPU s | max CPU s | median wall s | median work |\n"
+        "|---|---|---|---|---|---|---|\n");
+    for (const auto& l : manipulation_lines) std::printf("%s", l.c_str());
+  }
+  std::printf("\nload average at end: %s\n", load_average().c_str());
   return 0;
 }
