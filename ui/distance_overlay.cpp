@@ -14,6 +14,7 @@ const Rgba kYellow(0.95f, 0.85f, 0.15f, 1.0f);
 const Rgba kGreen(0.15f, 0.80f, 0.25f, 1.0f);
 constexpr float kDotScale = 2.2f;           // end dots relative to the line width
 constexpr int kDistanceLabelPriority = 10;  // above scene labels (priority 0)
+constexpr double kSameLabelRadius = 0.10;   // [m] equal labels this close are shown once
 }  // namespace
 
 Rgba distance_color(double distance, const DistanceStyle& style) {
@@ -71,10 +72,17 @@ void add_distance_overlay(const std::vector<DistanceSegment>& segments, const Di
       out.lines.push_back(dot);
     }
     const bool closest = s == order.front();
-    if (style.labels && labelled < style.max_labels &&
+    const Vec3 anchor_W = 0.5 * (s->p_W_a + s->p_W_b);
+    // Both fingers to the same wall: one label says it.
+    const bool repeated =
+        std::any_of(out.labels.end() - long(labelled), out.labels.end(), [&](const TextLabel& l) {
+          return l.text == format_distance(s->distance) &&
+                 (l.anchor_W - anchor_W).norm() < kSameLabelRadius;
+        });
+    if (style.labels && labelled < style.max_labels && !repeated &&
         (closest || s->distance < style.warning_distance)) {
       TextLabel label;
-      label.anchor_W = 0.5 * (s->p_W_a + s->p_W_b);
+      label.anchor_W = anchor_W;
       label.text = format_distance(s->distance);
       label.text_rgba = c;
       // Above object and place names; the closest pair first. Only the closest one insists on

@@ -56,6 +56,19 @@ TEST(DistanceOverlay, LabelsOnlyTheClosestPairsWithinTheWarningDistance) {
   EXPECT_EQ(far.labels[0].text, "25.0 cm");
   EXPECT_FALSE(far.labels[0].optional);
 
+  // Two fingers 2 cm apart at the same distance from one wall get one label; the same
+  // distance half a metre away gets its own.
+  auto twins = segments_at({0.03, 0.03, 0.03});
+  twins[1].p_W_a = twins[0].p_W_a + Vec3(0, 0.02, 0);
+  twins[1].p_W_b = twins[1].p_W_a + Vec3(0.03, 0, 0);
+  twins[2].p_W_a = twins[0].p_W_a + Vec3(0, 0.5, 0);
+  twins[2].p_W_b = twins[2].p_W_a + Vec3(0.03, 0, 0);
+  FrameContent pair;
+  add_distance_overlay(twins, style, pair);
+  EXPECT_EQ(pair.lines.size(), 3 * twins.size());
+  ASSERT_EQ(pair.labels.size(), 2u);
+  EXPECT_GT((pair.labels[0].anchor_W - pair.labels[1].anchor_W).norm(), 0.4);
+
   style.labels = false;
   FrameContent none;
   add_distance_overlay(segments, style, none);
