@@ -208,7 +208,10 @@ bool MotionPlanner::begin(QueryContext& ctx) {
     prepared_ = true;
   }
   // The initial roadmap is the scene's, not the query's: the work budget starts after it.
-  ctx.work_before = work_used(ctx);  // temporaries are still empty: an absolute count
+  // temporaries are still empty: an absolute count (work_used subtracts work_before, so reset
+  // it first — else a query on a prepared roadmap measured the session's total work)
+  ctx.work_before = 0;
+  ctx.work_before = work_used(ctx);
   if (ctx.options.work_budget > 0) {
     ctx.control.out_of_work = [this, &ctx] { return work_used(ctx) >= ctx.options.work_budget; };
   }
