@@ -3,9 +3,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+
+#include "core/error.h"
 
 namespace attache::cli {
 
@@ -54,7 +57,22 @@ void MemoryLimit::watch() {
       exceeded_at_.store(rss);
       exceeded_.store(true);
       if (on_exceeded_) on_exceeded_();
-      return;
+      const auto grace = std::chrono::duration<double>(kMemoryGraceSeconds);
+      if (wake_.wait_for(lock, grace, [this] { return stop_; })) return;
+      // Still planning: a phase that does not poll cancellation. Allocation-free from here.
+      char text[256];
+      const int n = std::snprintf(text, sizeof text,
+                                  "attache-cli: memory limit of %g MB reached (resident set %.1f "
+                                  "MB); planning did not stop within %g s of cancellation, "
+                                  "exiting\n",
+                                  megabytes_, static_cast<double>(rss) / kBytesPerMegabyte,
+                                  kMemoryGraceSeconds);
+      if (n > 0) {
+        const ssize_t written =
+            ::write(STDERR_FILENO, text, std::min<std::size_t>(n, sizeof text - 1));
+        static_cast<void>(written);  // nothing left to report a failed write to
+      }
+      std::_Exit(static_cast<int>(ExitCode::ResourceLimit));
     }
     wake_.wait_for(lock, period, [this] { return stop_; });
   }

@@ -9,6 +9,11 @@
 // sanitizer builds, which reserve terabytes of shadow memory. Cancellation is cooperative and
 // already honoured by every planner; the cost is an overshoot of at most what the planner
 // allocates between two polls plus its cancellation latency.
+//
+// Phases that do not poll cancellation (the symbolic planner's grounding, for one) would run on
+// regardless, so if planning has not returned kMemoryGraceSeconds after the limit tripped, the
+// watchdog writes the message to stderr itself and ends the process with exit code 3 (no output
+// file exists yet at that point: outputs are written only after planning).
 
 #include <atomic>
 #include <condition_variable>
@@ -21,6 +26,8 @@
 namespace attache::cli {
 
 constexpr double kMemoryPollSeconds = 0.01;
+/// Longer than the planners' cancellation latency (tens of ms; 1-3 s on a machine at load 20).
+constexpr double kMemoryGraceSeconds = 3.0;
 
 /// Resident set size of this process in bytes (/proc/self/statm); 0 if unavailable.
 /// Allocation-free and async-signal-safe.

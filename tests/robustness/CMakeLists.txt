@@ -9,3 +9,15 @@ attache_test(test_robustness_ply_check SOURCES test_ply_check.cpp DEPS attache_c
   LABELS robustness)
 attache_test(test_robustness_output_file SOURCES test_output_file.cpp DEPS attache_core
   LABELS robustness)
+# End to end through attache-cli: --memory-limit, --reproducible, batch --jobs, the integrated
+# planner's time limit and cancellation.
+attache_test(test_robustness_cli_bounds SOURCES test_cli_bounds.cpp
+  DEPS attache_cli_lib attache_integrated nlohmann_json::nlohmann_json LABELS robustness TIMEOUT 900)
+if(TARGET attache-cli)
+  add_dependencies(test_robustness_cli_bounds attache-cli)
+  target_compile_definitions(test_robustness_cli_bounds PRIVATE
+    ATTACHE_CLI_EXECUTABLE="$<TARGET_FILE:attache-cli>")
+endif()
+if(TARGET attache_manipulation)
+  add_dependencies(test_robustness_cli_bounds attache_manipulation)
+endif()
