@@ -42,8 +42,9 @@ parameters:
 robot:
   urdf: robot/attache_arm.urdf          # resolved against resources/ (docs/formats.md)
   base_pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
-  # Arm folded up over the base, clear of everything around it.
-  initial_configuration: [0, -30*deg, 0, 90*deg, 0, -60*deg, 0]
+  # Arm folded forward over the base, clear of everything (and of the board in
+  # dexterity_board.yaml).
+  initial_configuration: [0, 30*deg, 0, -90*deg, 0, 60*deg, 0]
 
 options:
   safety_distance: safety_distance

@@ -6,11 +6,6 @@
 name: dexterity_board
 extends: dexterity.yaml
 
-robot:
-  # The base scene's arm, folded back over the base, would pass through the board:
-  # fold it forward instead.
-  initial_configuration: [0, 30*deg, 0, -90*deg, 0, 60*deg, 0]
-
 statics:
   - name: rear_board
     pose: {xyz: [rear_x, 0, 0], rpy: [0, 0, pi]}

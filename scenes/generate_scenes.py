@@ -510,7 +510,8 @@ def dexterity_yaml(values):
                    "apparatus reconstructed\n# around the robot. Holed 60 cm cubes in front, "
                    "left and right compartments (two high) and a rear\n# compartment whose upper "
                    "half holds the two rear cubes; dexterity_board.yaml adds the board.") +
-            "name: dexterity\n\n" + parameter_block(DEXTERITY, values) + "\n" + ROBOT + "\n" +
+            "name: dexterity\n\n" + parameter_block(DEXTERITY, values) + "\n" + DEXTERITY_ROBOT +
+            "\n" +
             "options:\n  safety_distance: safety_distance\n"
             "  default_goal: \"(on cube_front front_hole)\"\n\n" + grasp_sets +
             "\nstatics:\n" + "".join(statics) + "\nplaces:\n" + "".join(places) +
@@ -521,15 +522,24 @@ def dexterity_yaml(values):
             "  - {name: rear, eye: [0.9, -1.0, 1.9], target: [-0.7, 0, 0.8], fov: 50}\n")
 
 
+# The problems in scenes/dexterity start the arm where the scene does and run against both
+# scenes, so both start folded forward: folded back over the base, the arm would pass through
+# the rear board.
+DEXTERITY_ROBOT = ROBOT.replace(
+    "  # Arm folded up over the base, clear of everything around it.\n"
+    "  initial_configuration: [0, -30*deg, 0, 90*deg, 0, -60*deg, 0]\n",
+    "  # Arm folded forward over the base, clear of everything (and of the board in\n"
+    "  # dexterity_board.yaml).\n"
+    "  initial_configuration: [0, 30*deg, 0, -90*deg, 0, 60*deg, 0]\n")
+
+
 def dexterity_board_yaml():
     return (header("Manipulator dexterity scene with the vertical board (paper, Fig. 3): the "
                    "board hangs from the\n# rear frame's top bars over the robot-facing side of "
                    "the upper rear compartment, leaving\n# `rear_board_gap` above the rear cube "
                    "to reach the two rear cubes through.") +
             "name: dexterity_board\nextends: dexterity.yaml\n\n"
-            "robot:\n  # The base scene's arm, folded back over the base, would pass through "
-            "the board:\n  # fold it forward instead.\n"
-            "  initial_configuration: [0, 30*deg, 0, -90*deg, 0, 60*deg, 0]\n\nstatics:\n"
+            "statics:\n"
             "  - name: rear_board\n    pose: {xyz: [rear_x, 0, 0], rpy: [0, 0, pi]}\n"
             "    color: [0.78, 0.70, 0.56, 1]\n    parts:\n"
             "      - geometry: {box: [panel_thickness, 2 * frame_half + frame_bar, "
