@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# CI's sanitizer job: the readers of untrusted input and their tests, built with
+# -DATTACHE_SANITIZE=ON (ASan + UBSan, -fno-sanitize-recover) and run. The whole suite under the
+# sanitizers takes hours on the 2-core CI machine (docs/robustness.md, "Sanitizers").
+#   tests/robustness/sanitize_subset.sh     BUILD_DIR (default build-sanitize), JOBS,
+#                                           ATTACHE_SANITIZE_ALL_CORE=1: every core test too
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
+build_dir="${BUILD_DIR:-build-sanitize}"
+jobs="${JOBS:-$(nproc)}"
+# The readers of untrusted files (mesh, PLY, URDF inside the scene loader, scenes) and output
+# files: attache_core only, so the job stays within CI's budget (~8 min on 2 cores).
+targets=(test_core_mesh_io test_core_scene_loader test_robustness_ply_check
+         test_robustness_output_file)
+if [[ "${ATTACHE_SANITIZE_ALL_CORE:-0}" == 1 ]]; then
+  targets+=(test_core_mesh test_core_primitives test_core_robot_model test_core_kinematics
+            test_core_inverse_kinematics test_fuzz_regressions)
+fi
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTACHE_SANITIZE=ON \
+  -DATTACHE_BUILD_GUI=OFF -DATTACHE_BUILD_BENCH=OFF > "$build_dir.configure.log" 2>&1 ||
+  { cat "$build_dir.configure.log"; exit 1; }
+cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}"
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Each executable on its own (CTest would also list the suite's tests this job does not build).
+failed=()
+for t in "${targets[@]}"; do
+  exe="$(find "$build_dir/tests" -type f -name "$t" -perm -u+x | head -n 1)"
+  echo "== $t"
+  if ! (cd "$(dirname "$exe")" && "./$t" --gtest_brief=1); then failed+=("$t"); fi
+done
+if ((${#failed[@]})); then
+  echo "sanitizer subset: FAILED: ${failed[*]}" >&2
+  exit 1
+fi
+echo "sanitizer subset: ${#targets[@]} test executables passed under ASan + UBSan"
