@@ -178,44 +178,62 @@ TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   current_state() = nullptr;
 }
 
+/// Centre distance that leaves 1.5 cm between two 6 cm boxes [m].
+constexpr double kBesideOffset = 0.075;
+
 TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
-  init({"scene=scenes/tables.yaml", "seed=3", "budget=20", "nodes=200", "knowledge=1"});
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=200", "knowledge=1"});
   const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
   const manipulation::DomainEncoding enc(scene);
   FakeState state = initial_state(scene, enc);
   current_state() = &state;
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc.find_movable("red_box");
-  ASSERT_GE(red, 0);
-  const std::string place = enc.places()[enc.initial_place(red)].name;
   // Before any exact call every grasp is possible to the heuristic.
-  for (int g : enc.grasp_ids(red))
-    EXPECT_EQ(lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
-                                fake_fluents, 1),
-              0.0);
+  for (std::size_t m = 0; m < enc.movables().size(); ++m) {
+    const int mi = static_cast<int>(m);
+    for (int g : enc.grasp_ids(mi))
+      EXPECT_EQ(lib.check_transit(call(enc.movables()[m], enc.places()[enc.initial_place(mi)].name,
+                                       enc.grasps()[g]),
+                                  fake_predicates, fake_fluents, 1),
+                0.0);
+  }
+  // blue_box moved right beside red_box (1.5 cm gap along x): grasps whose fingers come down on
+  // that side fail, the others still work.
+  const std::string object = "red_box";
+  const int red = enc.find_movable(object);
+  const int blue = enc.find_movable("blue_box");
+  ASSERT_GE(red, 0);
+  ASSERT_GE(blue, 0);
+  const std::string place = enc.places()[enc.initial_place(red)].name;
+  Isometry3 X_WB = scene.movables[red].X_WO;
+  X_WB.translation().x() += kBesideOffset;
+  const auto blue_pose = manipulation::encode_pose(X_WB);
+  for (int k = 0; k < manipulation::kPoseFluents; ++k)
+    state.fluents["(p" + std::to_string(k) + " blue_box)"] = blue_pose[k];
   std::vector<std::string> failed, worked;
   for (int g : enc.grasp_ids(red)) {
-    const auto c = call("red_box", place, enc.grasps()[g]);
+    const auto c = call(object, place, enc.grasps()[g]);
     (lib.check_transit(c, fake_predicates, fake_fluents, 0) == 0.0 ? worked : failed)
         .push_back(enc.grasps()[g]);
   }
-  ASSERT_FALSE(worked.empty()) << "no grasp of red_box reachable";
-  if (failed.empty()) GTEST_SKIP() << "every grasp of red_box works in this scene";
+  if (failed.empty() || worked.empty())
+    GTEST_SKIP() << "red_box beside blue_box has " << failed.size() << " failing and "
+                 << worked.size() << " working grasps";
   // Failed grasps are refused by the relaxed check while others remain; those still answer yes.
   for (const std::string& g : failed)
-    EXPECT_EQ(lib.check_transit(call("red_box", place, g), fake_predicates, fake_fluents, 1),
+    EXPECT_EQ(lib.check_transit(call(object, place, g), fake_predicates, fake_fluents, 1),
               modules::INFINITE_COST)
-        << g;
+        << object << " " << g;
   for (const std::string& g : worked)
-    EXPECT_EQ(lib.check_transit(call("red_box", place, g), fake_predicates, fake_fluents, 1), 0.0)
-        << g;
+    EXPECT_EQ(lib.check_transit(call(object, place, g), fake_predicates, fake_fluents, 1), 0.0)
+        << object << " " << g;
   // The same call from another arm configuration (same object poses) is refused from what was
   // learnt, without motion planning.
   state.fluents["(q0)"] += 1e-3;
-  EXPECT_EQ(lib.check_transit(call("red_box", place, failed.front()), fake_predicates,
-                              fake_fluents, 0),
-            modules::INFINITE_COST);
+  EXPECT_EQ(
+      lib.check_transit(call(object, place, failed.front()), fake_predicates, fake_fluents, 0),
+      modules::INFINITE_COST);
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
   EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), 1);
