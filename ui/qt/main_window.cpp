@@ -13,6 +13,7 @@
 #include <QSaveFile>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -34,6 +35,8 @@ constexpr int kStatusMessageMs = 8000;
 constexpr int kInitialWidth = 1400, kInitialHeight = 900;  // [px]
 constexpr int kPlanDockMaxHeight = 200;                    // [px]
 constexpr double kMetresToMm = 1000.0;
+// A distance answer later than this marks the status bar's minimum as out of date.
+constexpr int kStaleDistanceMs = 400;
 const char* const kDefaultSceneRelative = "scenes/tables.yaml";
 
 QString status_text(PlanningStatus s) {
@@ -75,6 +78,10 @@ MainWindow::MainWindow(std::unique_ptr<PlanningBackend> backend, QWidget* parent
   connect(worker_, &PlanWorker::progressed, goal_panel_, &GoalPanel::showProgress);
   connect(worker_, &PlanWorker::finished, this, &MainWindow::onPlanningFinished);
   connect(distance_worker_, &DistanceWorker::ready, this, &MainWindow::onDistances);
+  stale_distance_timer_ = new QTimer(this);
+  stale_distance_timer_->setSingleShot(true);
+  stale_distance_timer_->setInterval(kStaleDistanceMs);
+  connect(stale_distance_timer_, &QTimer::timeout, this, &MainWindow::showMinDistance);
   updateActions();
 }
 
@@ -309,6 +316,8 @@ void MainWindow::setWorldState(const WorldState& state) {
   if (distances_action_->isChecked()) {
     distance_serial_ = 0;
     distance_worker_->request(state_);
+    distances_pending_ = true;
+    if (!stale_distance_timer_->isActive()) stale_distance_timer_->start();
   }
   showMinDistance();
   refreshView();
@@ -358,6 +367,8 @@ void MainWindow::onResetJoints() {
 void MainWindow::onDistances(quint64 serial, const std::vector<DistanceSegment>& segments) {
   segments_ = segments;
   distance_serial_ = serial;
+  distances_pending_ = false;
+  stale_distance_timer_->stop();
   min_distance_ = min_distance(segments_);
   showMinDistance();
   refreshView();
@@ -387,8 +398,13 @@ void MainWindow::showMinDistance() {
     }
   }
   const bool unsafe = min_distance_ < options_.safety_distance;
-  min_distance_label_->setText(
-      tr("Min distance: %1%2").arg(QString::fromStdString(format_distance(min_distance_)), pair));
+  // Zero means touching or penetrating: say so rather than leave "0 mm" to interpretation.
+  const QString contact = min_distance_ <= 0 ? tr(" — in contact") : QString();
+  // Slow answers (penetrating meshes need exact distances) leave the previous state's lines up.
+  const bool stale = distances_pending_ && !stale_distance_timer_->isActive();
+  min_distance_label_->setText(tr("Min distance: %1%2%3%4")
+                                   .arg(QString::fromStdString(format_distance(min_distance_)),
+                                        contact, pair, stale ? tr(" — updating…") : QString()));
   min_distance_label_->setToolTip(
       tr("Safety distance %1 mm").arg(options_.safety_distance * kMetresToMm, 0, 'f', 1));
   min_distance_label_->setStyleSheet(

@@ -134,6 +134,9 @@ class MainWindow : public QMainWindow {
   int preview_step_ = -1;
   std::vector<DistanceSegment> segments_;
   quint64 distance_serial_ = 0;
+  /// A distance query for the shown state is still running (its lines are the previous state's).
+  bool distances_pending_ = false;
+  class QTimer* stale_distance_timer_ = nullptr;
   double min_distance_;
   QString last_error_;
 
