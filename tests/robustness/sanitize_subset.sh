@@ -16,9 +16,10 @@ if [[ "${ATTACHE_SANITIZE_ALL_CORE:-0}" == 1 ]]; then
   targets+=(test_core_mesh test_core_primitives test_core_robot_model test_core_kinematics
             test_core_inverse_kinematics test_fuzz_regressions)
 fi
+mkdir -p "$build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTACHE_SANITIZE=ON \
-  -DATTACHE_BUILD_GUI=OFF -DATTACHE_BUILD_BENCH=OFF > "$build_dir.configure.log" 2>&1 ||
-  { cat "$build_dir.configure.log"; exit 1; }
+  -DATTACHE_BUILD_GUI=OFF -DATTACHE_BUILD_BENCH=OFF > "$build_dir/configure.log" 2>&1 ||
+  { cat "$build_dir/configure.log"; exit 1; }
 cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}"
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
