@@ -89,6 +89,7 @@ nlohmann::json to_json(const PlanResult& r) {
             {"registered_states", s.registered_states},
             {"rejected_by_conditions", s.rejected_by_conditions},
             {"restarts", s.restarts},
+            {"retired_heuristics", s.retired_heuristics},
             {"initial_h", s.initial_h},
             {"grounding_seconds", r.grounding_seconds},
             {"search_seconds", r.search_seconds},
@@ -118,6 +119,7 @@ void print_statistics(const PlanResult& r, std::ostream& err) {
   err << "search: " << s.expanded << " expanded, " << s.generated << " generated, " << s.evaluated
       << " evaluated, " << s.dead_ends << " dead ends";
   if (s.restarts > 0) err << ", " << s.restarts << " restart";
+  if (s.retired_heuristics > 0) err << ", goal count dropped (many dead ends)";
   err << "\n";
   err << "time: grounding " << fixed(r.grounding_seconds) << " s, search "
       << fixed(r.search_seconds) << " s, modules " << fixed(r.module_seconds) << " s, total "

@@ -15,13 +15,29 @@ LazySearch::LazySearch(const GroundTask& task, const SuccessorGenerator& generat
   h_.assign(options_.heuristics.size(), 0.0);
   best_.assign(options_.heuristics.size(), kInfinity);
   preferred_mark_.assign(task.num_operators(), 0);
+  active_ = options_.heuristics.size();
+  retire_checked_ = active_ < 2 || options_.retire_check_evaluations <= 0;
+}
+
+void LazySearch::maybe_retire_secondary() {
+  if (retire_checked_ || stats_.evaluated < options_.retire_check_evaluations) return;
+  retire_checked_ = true;
+  const double fraction =
+      static_cast<double>(stats_.dead_ends) / static_cast<double>(stats_.evaluated);
+  if (!(fraction > options_.retire_dead_end_fraction)) return;
+  for (std::size_t i = 1; i < active_; ++i) {
+    open_.retire(regular_list_[i]);
+    if (preferred_list_[i] >= 0) open_.retire(preferred_list_[i]);
+  }
+  active_ = 1;
+  stats_.retired_heuristics = static_cast<std::int64_t>(options_.heuristics.size() - 1);
 }
 
 bool LazySearch::evaluate(const StateView& state) {
   ++stats_.evaluated;
   ++mark_epoch_;
   preferred_.clear();
-  for (std::size_t i = 0; i < options_.heuristics.size(); ++i) {
+  for (std::size_t i = 0; i < active_; ++i) {
     ++stats_.heuristic_calls;
     h_[i] = options_.heuristics[i]->evaluate(state,
                                              options_.preferred_operators ? &preferred_ : nullptr);
@@ -37,7 +53,7 @@ void LazySearch::expand(StateId id, const StateView& state) {
   for (OperatorId o : ops_) {
     const Entry e{id, o};
     const bool pref = preferred_mark_[o] == mark_epoch_;
-    for (std::size_t i = 0; i < options_.heuristics.size(); ++i) {
+    for (std::size_t i = 0; i < active_; ++i) {
       open_.push(regular_list_[i], {h_[i], 0.0}, e);
       if (pref && preferred_list_[i] >= 0) open_.push(preferred_list_[i], {h_[i], 0.0}, e);
     }
@@ -80,18 +96,20 @@ SearchStatus LazySearch::search() {
     creating_op_[id] = e.op;
     g_[id] = g_[e.parent] + step.cost;
     const StateView s = registry_.view(id);
-    if (!evaluate(s)) {
+    const bool alive = evaluate(s);
+    if (!alive) {
       status_[id] = NodeStatus::DeadEnd;
       ++stats_.dead_ends;
-      continue;
     }
+    maybe_retire_secondary();
+    if (!alive) continue;
     status_[id] = NodeStatus::Closed;
     if (is_goal(s)) {
       set_solution(id);
       return SearchStatus::Solved;
     }
     bool progress = false;
-    for (std::size_t i = 0; i < h_.size(); ++i) {
+    for (std::size_t i = 0; i < active_; ++i) {
       if (h_[i] < best_[i]) {
         best_[i] = h_[i];
         progress = true;

@@ -18,6 +18,14 @@ struct LazySearchOptions {
   std::vector<Heuristic*> heuristics;
   bool preferred_operators = true;
   int boost = 1000;  ///< Fast Downward's default for lazy_greedy
+  /// With several heuristics: after this many evaluations, if more than
+  /// `retire_dead_end_fraction` of the evaluated states were dead ends (found by the first
+  /// heuristic), the other heuristics' queues are dropped and those heuristics no longer
+  /// evaluated. Their entries are ranked by the parent's value only, so on such tasks they keep
+  /// popping successors that the first heuristic then rejects (crew planning: half of all
+  /// evaluations). 0 never retires.
+  std::int64_t retire_check_evaluations = 2000;
+  double retire_dead_end_fraction = 0.25;
 };
 
 class LazySearch final : public SearchEngine {
@@ -35,6 +43,8 @@ class LazySearch final : public SearchEngine {
   /// Evaluates `state`; false for a dead end. Fills h_ and the preferred mark.
   bool evaluate(const StateView& state);
   void expand(StateId id, const StateView& state);
+  /// Applies the retire rule of LazySearchOptions once, after retire_check_evaluations.
+  void maybe_retire_secondary();
 
   LazySearchOptions options_;
   AlternationOpenList<Entry> open_;
@@ -42,6 +52,8 @@ class LazySearch final : public SearchEngine {
   std::vector<int> preferred_list_;  ///< per heuristic, or -1
   std::vector<double> h_;            ///< per heuristic, of the state being expanded
   std::vector<double> best_;         ///< per heuristic
+  std::size_t active_ = 0;           ///< heuristics [0, active_) are evaluated and queued
+  bool retire_checked_ = false;
   std::vector<OperatorId> preferred_;
   std::vector<std::uint32_t> preferred_mark_;
   std::uint32_t mark_epoch_ = 0;

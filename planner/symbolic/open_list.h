@@ -87,6 +87,8 @@ class AlternationOpenList {
     return static_cast<int>(lists_.size()) - 1;
   }
   void push(int list, const Key& key, const Entry& e) { lists_[list].push(key, e); }
+  /// Empties a sub-list for good: pop() never picks an empty list, and the caller stops pushing.
+  void retire(int list) { lists_[list].clear(); }
   bool preferred_only(int list) const { return preferred_only_[list]; }
   int num_lists() const { return static_cast<int>(lists_.size()); }
 

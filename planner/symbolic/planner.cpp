@@ -80,6 +80,7 @@ void add(SearchStatistics& a, const SearchStatistics& b) {
   a.reopened += b.reopened;
   a.registered_states += b.registered_states;
   a.rejected_by_conditions += b.rejected_by_conditions;
+  a.retired_heuristics += b.retired_heuristics;
   a.search_seconds += b.search_seconds;
 }
 
@@ -214,12 +215,16 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
       (options.limits.node_limit <= 0 || run.stats.expanded < options.limits.node_limit)) {
     // The first configuration stalled: search again without the preferred-operator queues,
     // which are what holds greedy search in a deep local minimum, with the rest of the budget.
+    // If the first search dropped the goal count because most states were dead ends (crew
+    // planning), the preferred operators are what steers around them: keep them, search with
+    // FF alone and without a further restart.
+    const bool dead_end_heavy = run.stats.retired_heuristics > 0;
     SearchLimits second = options.limits;
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
     const SearchRun again =
         run_search(task, generator, oracle.get(), second, SearchAlgorithm::LazyGreedy,
-                   options.weight, false, options.goal_count);
+                   options.weight, dead_end_heavy, options.goal_count && !dead_end_heavy);
     add(r.search, again.stats);
     r.search.restarts = 1;
     run.status = again.status;

@@ -60,6 +60,8 @@ struct SearchStatistics {
   std::int64_t registered_states = 0;
   std::int64_t rejected_by_conditions = 0;  ///< runtime (numeric/module) conditions that failed
   std::int64_t restarts = 0;
+  /// Lazy GBFS: heuristics whose queues were dropped because of many dead ends.
+  std::int64_t retired_heuristics = 0;
   double initial_h = 0.0;
   double search_seconds = 0.0;
 };
