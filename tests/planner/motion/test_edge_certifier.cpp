@@ -33,7 +33,7 @@ namespace {
 
 namespace ob = ompl::base;
 
-constexpr int kDefaultEdges = 50;    // CI sample: the dense FCL referee costs 1-3 s CPU per edge
+constexpr int kDefaultEdges = 50;    // CI sample: ~0.2-0.3 s CPU per edge (sampling + referee)
 constexpr double kDenseStep = 1e-3;  ///< [m] most any robot point moves between dense checks
 /// FCL's reference distances are lowered by kSlack (rounding); the referee allows for it.
 constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
