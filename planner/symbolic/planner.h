@@ -45,7 +45,9 @@ struct PlannerOptions {
   /// Lazy GBFS only: when the first search has expanded this many states without a solution,
   /// start again with the same heuristics but without preferred operators (the helpful actions
   /// are what keeps greedy search in a deep local minimum, e.g. depot p05), with what is left of
-  /// the limits. 0 disables.
+  /// the limits. If the first search dropped the goal count for dead ends
+  /// (LazySearchOptions::retire_dead_end_fraction), the restart keeps the preferred operators
+  /// and uses FF alone instead. 0 disables.
   std::int64_t restart_after_expansions = kDefaultRestartAfterExpansions;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
   ModuleSearchPath module_path;

@@ -133,6 +133,24 @@ TEST(TfdModularAll, EveryPlanFoundIsValid) {
   EXPECT_GT(solved, 0);
 }
 
+TEST(TfdModularPortfolio, DeadEndHeavyCrewPlanningDropsTheGoalCount) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // Half of crew planning's states are FF dead ends: the portfolio must drop the goal count and
+  // restart with FF and preferred operators, which solves p06 (~49 000 expansions, ~1 s); the
+  // goal-count alternation and the restart without preferred operators do not within 30 s.
+  const Solved crew =
+      solve_and_validate(dir, {"crewplanning-modules", "domain-modules.pddl", "p06.pddl"});
+  ASSERT_EQ(crew.result.status, SearchStatus::Solved) << to_string(crew.result.status);
+  EXPECT_TRUE(crew.validation.valid) << crew.validation.reason;
+  EXPECT_EQ(crew.result.search.retired_heuristics, 1);
+  EXPECT_GT(crew.result.search.dead_ends, crew.result.search.evaluated / 4);
+  // Transport has no dead ends: both heuristics stay.
+  const Solved transport =
+      solve_and_validate(dir, {"transport-modules", "domain.pddl", "p03.pddl"});
+  ASSERT_EQ(transport.result.status, SearchStatus::Solved);
+  EXPECT_EQ(transport.result.search.retired_heuristics, 0);
+}
+
 TEST(TfdModularModules, EffectModulesCountWhatTheyDid) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   // Peg solitaire: countIt adds 1 to (stepped-on ?to) for every jump onto ?to, so the counts
