@@ -7,6 +7,7 @@ attache_library(attache_integrated
           plan_json.cpp
           batch_runner.cpp
           occupancy.cpp
+          module_stopper.cpp
   PUBLIC_DEPS attache_manipulation_domain attache_symbolic attache_core
   PRIVATE_DEPS attache_proximity attache_motion nlohmann_json::nlohmann_json yaml-cpp
                ${CMAKE_DL_LIBS})

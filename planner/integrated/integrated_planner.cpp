@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/scene_loader.h"
+#include "planner/integrated/module_stopper.h"
 #include "planner/integrated/occupancy.h"
 #include "planner/integrated/problem_generator.h"
 #include "planner/modules/data_paths.h"
@@ -228,7 +229,6 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   po.limits.node_limit = o.node_limit;
   po.module_path = search_path(o);
   LibraryHandle library(library_path(domain, init, po.module_path));
-  library.set_cancel(o.cancel);
   symbolic::CancellationToken token;
   po.limits.cancel = &token;
   constexpr double kProgressInterval = 0.25;
@@ -239,7 +239,15 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   };
   if (o.cancel != nullptr && o.cancel->load()) token.cancel();
 
-  const symbolic::PlanResult r = symbolic::plan(domain, problem, po);
+  const symbolic::PlanResult r = [&] {
+    // Geometric calls stop at the deadline or on cancel; validation below keeps only the
+    // caller's flag, so a plan found just before the deadline is still checked in full.
+    const ModuleStopper stopper(o.cancel, o.time_limit_seconds, t0);
+    library.set_cancel(stopper.flag());
+    symbolic::PlanResult result = symbolic::plan(domain, problem, po);
+    library.set_cancel(o.cancel);
+    return result;
+  }();
   out.status = r.status;
   out.solved = r.status == symbolic::SearchStatus::Solved;
   out.algorithm = r.algorithm;
