@@ -26,6 +26,7 @@
 #include "planner/integrated/batch_runner.h"
 #include "planner/integrated/integrated_planner.h"
 #include "tests/app/cli_runner.h"
+#include "tests/robustness/counter_task.h"
 
 namespace attache {
 namespace {
@@ -55,33 +56,8 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// The n-bit counter (tests/robustness/test_search_bounds.cpp): 2^n states, one plan of
-/// 2^n - 1 steps; for large n the search fills memory until stopped.
-std::string counter_domain(int bits) {
-  std::ostringstream d;
-  d << "(define (domain counter) (:requirements :strips)\n  (:predicates";
-  for (int i = 0; i < bits; ++i) d << " (on" << i << ") (off" << i << ")";
-  d << ")\n";
-  for (int i = 0; i < bits; ++i) {
-    d << "  (:action set" << i << " :parameters () :precondition (and (off" << i << ")";
-    for (int j = 0; j < i; ++j) d << " (on" << j << ")";
-    d << ")\n    :effect (and (on" << i << ") (not (off" << i << "))";
-    for (int j = 0; j < i; ++j) d << " (off" << j << ") (not (on" << j << "))";
-    d << "))\n";
-  }
-  d << ")\n";
-  return d.str();
-}
-
-std::string counter_problem(int bits) {
-  std::ostringstream p;
-  p << "(define (problem count) (:domain counter) (:init";
-  for (int i = 0; i < bits; ++i) p << " (off" << i << ")";
-  p << ") (:goal (and";
-  for (int i = 0; i < bits; ++i) p << " (on" << i << ")";
-  p << ")))\n";
-  return p.str();
-}
+using test::counter_domain;
+using test::counter_problem;
 
 /// The counter plus `noise` independent toggles the goal does not care about: every expansion
 /// queues many new states, so the search's memory grows steadily.

@@ -16,6 +16,7 @@
 
 #include "planner/symbolic/pddl_parser.h"
 #include "planner/symbolic/planner.h"
+#include "tests/robustness/counter_task.h"
 
 namespace attache::symbolic {
 namespace {
@@ -24,31 +25,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kTimeLimitTolerance = 0.05;  // the bound: within 5 %
 
-std::string counter_domain(int bits) {
-  std::ostringstream d;
-  d << "(define (domain counter) (:requirements :strips)\n  (:predicates";
-  for (int i = 0; i < bits; ++i) d << " (on" << i << ") (off" << i << ")";
-  d << ")\n";
-  for (int i = 0; i < bits; ++i) {
-    d << "  (:action set" << i << " :parameters () :precondition (and (off" << i << ")";
-    for (int j = 0; j < i; ++j) d << " (on" << j << ")";
-    d << ")\n    :effect (and (on" << i << ") (not (off" << i << "))";
-    for (int j = 0; j < i; ++j) d << " (off" << j << ") (not (on" << j << "))";
-    d << "))\n";
-  }
-  d << ")\n";
-  return d.str();
-}
-
-std::string counter_problem(int bits) {
-  std::ostringstream p;
-  p << "(define (problem count) (:domain counter) (:init";
-  for (int i = 0; i < bits; ++i) p << " (off" << i << ")";
-  p << ") (:goal (and";
-  for (int i = 0; i < bits; ++i) p << " (on" << i << ")";
-  p << ")))\n";
-  return p.str();
-}
+using test::counter_domain;
+using test::counter_problem;
 
 struct Task {
   explicit Task(int bits)
