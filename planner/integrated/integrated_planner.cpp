@@ -246,6 +246,14 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     library.set_cancel(stopper.flag());
     symbolic::PlanResult result = symbolic::plan(domain, problem, po);
     library.set_cancel(o.cancel);
+    // Once the flag is up every geometric check fails, so the search can run out of states
+    // before it polls its own limits: that is no proof of unsolvability.
+    if (result.status == symbolic::SearchStatus::Unsolvable) {
+      if (o.cancel != nullptr && o.cancel->load())
+        result.status = symbolic::SearchStatus::Cancelled;
+      else if (stopper.deadline_passed())
+        result.status = symbolic::SearchStatus::TimedOut;
+    }
     return result;
   }();
   out.status = r.status;
