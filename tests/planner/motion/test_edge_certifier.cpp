@@ -8,6 +8,8 @@
 // CI checks kDefaultEdges edges; the documented full run (docs/benchmarks.md, "Motion") is
 //   ATTACHE_MOTION_EDGES=10000 build/tests/planner/motion/test_motion_edge_certifier \
 //     --gtest_filter='*DenseReferee*'
+// Edge i is drawn from its own seed, so the run can be split into shards that add up to exactly
+// the full run: ATTACHE_MOTION_EDGE_FIRST=k runs edges [k, ATTACHE_MOTION_EDGES) only.
 
 #include <gtest/gtest.h>
 #include <ompl/base/SpaceInformation.h>
@@ -44,9 +46,16 @@ std::string scene_path(const char* name) {
   return std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + name + ".yaml";
 }
 
+/// End of the edge range: the run covers edges [first_edge(), edge_count()).
 int edge_count() {
   const char* env = std::getenv("ATTACHE_MOTION_EDGES");
   return env ? std::max(1, std::atoi(env)) : kDefaultEdges;
+}
+
+/// First edge of this shard (0 unless ATTACHE_MOTION_EDGE_FIRST is set).
+int first_edge() {
+  const char* env = std::getenv("ATTACHE_MOTION_EDGE_FIRST");
+  return env ? std::max(0, std::atoi(env)) : 0;
 }
 
 struct EdgeOutcome {
@@ -184,16 +193,18 @@ class EdgeExperiment {
 TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard) {
   const Scene scene = load_scene(scene_path("dexterity_board"));
   const EdgeExperiment experiment(scene);
-  const int n = edge_count();
-  std::vector<EdgeOutcome> out(n);
+  const int last = edge_count();
+  const int first = std::min(first_edge(), last - 1);
+  const int n = last - first;
+  std::vector<EdgeOutcome> out(last);
   const std::clock_t cpu0 = std::clock();
   const auto wall0 = std::chrono::steady_clock::now();
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t) {
     pool.emplace_back([&, t] {
-      const int begin = static_cast<int>(static_cast<long>(n) * t / threads);
-      const int end = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+      const int begin = first + static_cast<int>(static_cast<long>(n) * t / threads);
+      const int end = first + static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
       experiment.run(begin, end, out);
     });
   }
@@ -202,7 +213,8 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   Totals t;
-  for (const EdgeOutcome& o : out) {
+  for (int i = first; i < last; ++i) {
+    const EdgeOutcome& o = out[i];
     ++t.edges;
     t.free += o.ours == EdgeStatus::Free;
     t.blocked += o.ours == EdgeStatus::Blocked;
@@ -214,10 +226,11 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
     t.dense_steps += o.dense_steps;
   }
   std::printf(
-      "edges %d: certified free %d, blocked %d, unproven %d; dense referee (%ld steps of <= 1 mm): "
+      "edges [%d, %d) = %d: certified free %d, blocked %d, unproven %d; dense referee (%ld steps "
+      "of <= 1 mm): "
       "%d accepted edges collide, of them certified free %d; OMPL DiscreteMotionValidator "
       "(default resolution) accepts %d, of them colliding %d\n",
-      t.edges, t.free, t.blocked, t.unproven, t.dense_steps, t.colliding_checked,
+      first, last, t.edges, t.free, t.blocked, t.unproven, t.dense_steps, t.colliding_checked,
       t.ours_free_colliding, t.dmv_accepted, t.dmv_accepted_colliding);
   std::printf("%u threads: %.1f s CPU, %.1f s wall (%.3f s CPU per edge)\n", threads, cpu, wall,
               cpu / n);
