@@ -33,13 +33,16 @@ Dnf and_dnf(const Dnf& a, const Dnf& b) {
 
 }  // namespace
 
-Grounder::Grounder(const Domain& d, const Problem& p, std::vector<Warning>& warnings)
+Grounder::Grounder(const Domain& d, const Problem& p, std::vector<Warning>& warnings,
+                   const GroundingLimits& limits)
     : domain_(d),
       problem_(p),
       warnings_(warnings),
       ctx_(d, p),
       inst_(ctx_, status_),
-      metric_(ctx_, warnings) {}
+      metric_(ctx_, warnings) {
+  ctx_.interrupt = GroundingInterrupt(limits);
+}
 
 GroundTask Grounder::run(GroundingStats* stats) {
   reach_ = std::make_unique<RelaxedReachability>(ctx_);
@@ -73,7 +76,10 @@ void Grounder::instantiate_all() {
   raw_.clear();
   pruned_ = 0;
   const TupleInterner& cands = reach_->candidates();
-  for (int c : candidate_order_) instantiate(c, cands.tuple(c), cands.length(c));
+  for (int c : candidate_order_) {
+    ctx_.interrupt.poll();
+    instantiate(c, cands.tuple(c), cands.length(c));
+  }
 }
 
 NumericExpression Grounder::duration(const Action& a, std::vector<int>& binding) {
@@ -182,6 +188,7 @@ void Grounder::effects(const Effect& e, std::vector<int>& binding, const Dnf& co
           return;
         }
         for (int o : ctx_.objects_of(e.variables[i].types)) {
+          ctx_.interrupt.poll();
           binding[e.var_slots[i]] = o;
           rec(i + 1);
         }
@@ -274,14 +281,52 @@ bool Grounder::update_status() {
 
 namespace attache::symbolic {
 
-GroundTask ground(const Domain& domain, const Problem& problem, std::vector<Warning>& warnings,
-                  GroundingStats* stats) {
+const char* to_string(GroundingStatus s) {
+  switch (s) {
+    case GroundingStatus::Complete:
+      return "complete";
+    case GroundingStatus::TimedOut:
+      return "timed out";
+    case GroundingStatus::Cancelled:
+      return "cancelled";
+  }
+  return "?";
+}
+
+GroundingLimits GroundingLimits::from_now(double seconds, const CancellationToken* cancel) {
+  GroundingLimits l;
+  l.cancel = cancel;
+  if (seconds > 0) {
+    l.deadline = std::chrono::steady_clock::now() +
+                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(seconds));
+  }
+  return l;
+}
+
+GroundingStatus ground(const Domain& domain, const Problem& problem, std::vector<Warning>& warnings,
+                       const GroundingLimits& limits, GroundTask& task, GroundingStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  detail::Grounder g(domain, problem, warnings);
-  GroundTask task = g.run(stats);
+  GroundingStatus status = GroundingStatus::Complete;
+  try {
+    // A token set before the call stops it at once, however small the task.
+    GroundingInterrupt(limits).check();
+    detail::Grounder g(domain, problem, warnings, limits);
+    task = g.run(stats);
+  } catch (const GroundingStopped& stop) {
+    status = stop.status;
+    task = GroundTask{};
+  }
   if (stats != nullptr) {
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+  return status;
+}
+
+GroundTask ground(const Domain& domain, const Problem& problem, std::vector<Warning>& warnings,
+                  GroundingStats* stats) {
+  GroundTask task;
+  ground(domain, problem, warnings, GroundingLimits{}, task, stats);  // cannot stop: no limits
   return task;
 }
 

@@ -17,6 +17,7 @@
 
 #include <vector>
 
+#include "planner/symbolic/grounding_interrupt.h"
 #include "planner/symbolic/pddl_ast.h"
 #include "planner/symbolic/task.h"
 
@@ -28,5 +29,14 @@ namespace attache::symbolic {
 /// state. `stats` may be null.
 GroundTask ground(const Domain& domain, const Problem& problem, std::vector<Warning>& warnings,
                   GroundingStats* stats = nullptr);
+
+/// Same, stopping early when `limits.deadline` passes or `limits.cancel` is set: the grounding
+/// loops poll both about every GroundingInterrupt::kPollStride units of work (well under a
+/// millisecond apart), so the overrun is the time to unwind and free what was built. Returns
+/// Complete and fills `task`, or TimedOut/Cancelled and leaves `task` empty (`warnings` may
+/// hold findings of the part that ran; `stats->seconds` is still set).
+GroundingStatus ground(const Domain& domain, const Problem& problem, std::vector<Warning>& warnings,
+                       const GroundingLimits& limits, GroundTask& task,
+                       GroundingStats* stats = nullptr);
 
 }  // namespace attache::symbolic

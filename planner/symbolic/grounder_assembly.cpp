@@ -308,6 +308,7 @@ GroundTask Grounder::assemble(GroundingStats* stats) {
 
   int pruned = pruned_;
   for (const RawOperator& raw : raw_) {
+    ctx_.interrupt.poll();
     GroundOperator op;
     if (!build_operator(raw, op)) {
       ++pruned;

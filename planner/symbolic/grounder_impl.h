@@ -38,7 +38,8 @@ struct RawOperator {
 
 class Grounder {
  public:
-  Grounder(const Domain& d, const Problem& p, std::vector<Warning>& warnings);
+  Grounder(const Domain& d, const Problem& p, std::vector<Warning>& warnings,
+           const GroundingLimits& limits = {});
 
   GroundTask run(GroundingStats* stats);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/symbolic/grounding_interrupt.h"
 #include "planner/symbolic/pddl_ast.h"
 #include "planner/symbolic/tuple_interner.h"
 
@@ -19,6 +20,8 @@ class GroundingContext {
   const Domain& domain;
   const Problem& problem;
   int num_objects = 0;
+  /// Polled by every grounding loop (time limit, cancellation); set before grounding starts.
+  GroundingInterrupt interrupt;
 
   /// Objects that may fill a variable of the (either-)types `types`, ascending.
   const std::vector<int>& objects_of(const std::vector<int>& types);

@@ -67,6 +67,7 @@ void for_each_binding(GroundingContext& ctx, const std::vector<TypedName>& vars,
     return;
   }
   for (int o : ctx.objects_of(vars[i].types)) {
+    ctx.interrupt.poll();
     binding[slots[i]] = o;
     for_each_binding(ctx, vars, slots, binding, i + 1, body);
   }

@@ -270,8 +270,27 @@ PlanResult plan(const Domain& domain, const Problem& problem, const PlannerOptio
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Warning> warnings;
   GroundingStats gstats;
-  const GroundTask task = ground(domain, problem, warnings, &gstats);
+  GroundTask task;
+  const GroundingStatus grounded =
+      ground(domain, problem, warnings,
+             GroundingLimits::from_now(options.limits.time_limit_seconds, options.limits.cancel),
+             task, &gstats);
   const double grounding = seconds_since(t0);
+  if (grounded != GroundingStatus::Complete) {
+    // No search, no module init/exit: the task was never complete enough to plan on.
+    PlanResult r;
+    r.status =
+        grounded == GroundingStatus::Cancelled ? SearchStatus::Cancelled : SearchStatus::TimedOut;
+    r.algorithm = "grounding";
+    r.grounding = gstats;
+    r.grounding_seconds = grounding;
+    r.total_seconds = grounding;
+    r.peak_memory_bytes = peak_memory_bytes();
+    for (const Warning& w : warnings) r.warnings.push_back(w.str());
+    r.warnings.push_back(std::string("grounding ") + to_string(grounded) + " after " +
+                         std::to_string(grounding) + " s; no search was run");
+    return r;
+  }
   PlannerOptions rest = options;
   if (options.limits.time_limit_seconds > 0) {
     rest.limits.time_limit_seconds = std::max(options.limits.time_limit_seconds - grounding, 1e-3);

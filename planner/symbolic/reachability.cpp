@@ -26,6 +26,7 @@ bool for_each_binding(GroundingContext& ctx, const std::vector<TypedName>& vars,
                       const std::function<bool()>& body) {
   if (i == vars.size()) return body();
   for (int o : ctx.objects_of(vars[i].types)) {
+    ctx.interrupt.poll();
     binding[slots[i]] = o;
     if (!for_each_binding(ctx, vars, slots, binding, i + 1, body)) return false;
   }
@@ -356,6 +357,7 @@ void RelaxedReachability::join(const Rule& r, const std::vector<int>& order, std
   }
   std::vector<int> newly;
   auto try_tuple = [&](int idx) {
+    ctx_.interrupt.poll();
     newly.clear();
     if (bind_pattern(r, p, &t.flat[std::size_t(idx) * t.arity], binding, newly)) {
       join(r, order, depth + 1, binding);
@@ -378,6 +380,7 @@ void RelaxedReachability::enumerate_free(const Rule& r, int param, std::vector<i
     return;
   }
   for (int o : *r.param_domain[param]) {
+    ctx_.interrupt.poll();
     binding[param] = o;
     enumerate_free(r, param + 1, binding);
   }
@@ -467,6 +470,7 @@ void RelaxedReachability::run() {
     join(r, r.full_order, 0, binding);
   }
   while (queue_head_ < queue_.size()) {
+    ctx_.interrupt.poll();
     const int f = queue_[queue_head_++];
     const int p = ctx_.fact_predicate(f);
     // Copy the arguments: interning during the joins may reallocate the fact pool.
