@@ -9,8 +9,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <new>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
+#include "core/output_file.h"
 
 namespace attache::ui {
 
@@ -40,9 +44,23 @@ void on_png_warning(png_structp, png_const_charp) {}
 
 namespace {
 
-void write_png_file(const Image& image, const std::string& path, const std::string& file_path) {
-  File file(std::fopen(file_path.c_str(), "wb"));
-  if (!file) throw OutputError(path, std::strerror(errno));
+// libpng write callbacks: the encoded bytes go to a string, so the file itself is written once,
+// complete, by write_file_atomically. Nothing may throw through libpng's C frames.
+void append_to_string(png_structp png, png_bytep data, png_size_t length) {
+  auto* bytes = static_cast<std::string*>(png_get_io_ptr(png));
+  bool out_of_memory = false;
+  try {
+    bytes->append(reinterpret_cast<const char*>(data), length);
+  } catch (const std::bad_alloc&) {
+    out_of_memory = true;  // png_error longjmps: not from inside the handler
+  }
+  if (out_of_memory) png_error(png, "out of memory");
+}
+
+void flush_nothing(png_structp) {}
+
+/// The PNG file of `image`, encoded in memory. Throws OutputError naming `path` on failure.
+std::string encode_png(const Image& image, const std::string& path) {
   PngErrorState state;
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
@@ -51,12 +69,13 @@ void write_png_file(const Image& image, const std::string& path, const std::stri
     png_destroy_write_struct(&png, nullptr);
     throw OutputError(path, "out of memory in libpng");
   }
+  std::string bytes;
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     throw OutputError(path, state.message);
   }
-  png_init_io(png, file.get());
+  png_set_write_fn(png, &bytes, append_to_string, flush_nothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -65,28 +84,16 @@ void write_png_file(const Image& image, const std::string& path, const std::stri
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(file.get()) != 0) throw OutputError(path, std::strerror(errno));
-  if (std::fclose(file.release()) != 0) throw OutputError(path, std::strerror(errno));
+  return bytes;
 }
 
 }  // namespace
 
 void write_png(const Image& image, const std::string& path) {
   if (image.empty()) throw OutputError(path, "empty image");
-  // Written beside the target and renamed into place, so a failure never leaves a truncated
-  // image under the requested name.
-  const std::string partial = path + ".partial";
-  try {
-    write_png_file(image, path, partial);
-  } catch (...) {
-    std::remove(partial.c_str());
-    throw;
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(partial.c_str());
-    throw OutputError(path, why);
-  }
+  // Like every other output: a temporary file beside the target (a unique name, so concurrent
+  // writers of one path cannot clobber each other's half-written file) renamed into place.
+  write_file_atomically(path, encode_png(image, path));
 }
 
 Image read_png(const std::string& path) {

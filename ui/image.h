@@ -22,8 +22,10 @@ struct Image {
   }
 };
 
-/// Writes an 8-bit RGBA PNG atomically (a temporary file renamed into place). Throws
-/// OutputError when the file cannot be written; then no file (and no partial one) is left.
+/// Writes an 8-bit RGBA PNG atomically: encoded in memory, then write_file_atomically
+/// (core/output_file.h) puts it in place through a uniquely named temporary file and a rename.
+/// Throws OutputError (exit 73) when the file cannot be written; then an existing file keeps its
+/// content, and no file (partial or temporary) is left. Thread-safe, also for the same path.
 void write_png(const Image& image, const std::string& path);
 /// Reads any PNG libpng understands, converted to RGBA8. Throws FileNotFoundError for a
 /// missing file and ParseError for one that is not a readable PNG.

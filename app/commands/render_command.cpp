@@ -11,6 +11,7 @@
 
 #include "app/commands/command.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "core/scene_loader.h"
 #include "ui/camera.h"
 #include "ui/distance_backend.h"
@@ -76,6 +77,8 @@ int run_render(const RenderArgs& args, CommandContext& ctx) {
   if (!(args.fov_deg > 1.0 && args.fov_deg < 170.0))
     throw UsageError("--fov: expected degrees in (1, 170)");
   if (args.plan.empty() && (args.step || args.time)) throw UsageError("--step/--time need --plan");
+  // A typo'd folder is reported before the scene is loaded and rendered, as plan and batch do.
+  check_output_writable(args.out);
   auto scene = std::make_shared<const Scene>(load_scene(args.scene));
   ui::ViewContent view;
   view.state = ui::initial_world_state(*scene);

@@ -249,7 +249,8 @@ TEST_F(BadInput, FailedRunLeavesAnExistingOutputFileUntouched) {
 TEST_F(BadInput, UnwritableOutputPathForRender) {
   const std::string out = path("no/such/folder/x.png");
   expect_failure(run_cli({"render", source("scenes/tables.yaml"), "--size", "64x48", "--out", out}),
-                 ExitCode::CantCreate, {out + ": cannot write: No such file or directory"});
+                 ExitCode::CantCreate,
+                 {out + ": cannot write: folder '" + path("no/such/folder") + "' does not exist"});
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -9,6 +9,9 @@ attache_test(test_robustness_ply_check SOURCES test_ply_check.cpp DEPS attache_c
   LABELS robustness)
 attache_test(test_robustness_output_file SOURCES test_output_file.cpp DEPS attache_core
   LABELS robustness)
+# render --out: PNGs written atomically (ui::write_png through write_file_atomically).
+attache_test(test_robustness_render_output SOURCES test_render_output.cpp
+  DEPS attache_cli_lib attache_ui LABELS robustness TIMEOUT 300)
 # End to end through attache-cli: --memory-limit, --reproducible, batch --jobs, the integrated
 # planner's time limit and cancellation.
 attache_test(test_robustness_cli_bounds SOURCES test_cli_bounds.cpp

@@ -1,0 +1,175 @@
+// `render --out` PNGs are complete or absent, like every other output (core/output_file.h): the
+// image is encoded in memory and lands through a uniquely named temporary file and a rename, so
+// a failed write, a failed render or two writers of one path never leave a truncated or mixed
+// image, a temporary file, or a changed old image behind.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/cli.h"
+#include "core/error.h"
+#include "ui/image.h"
+
+namespace attache {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+Outcome run_cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "attache-cli");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = cli::run(int(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+/// Noise does not compress: its PNG is about as large as its pixels.
+ui::Image noise_image(int size, unsigned seed) {
+  ui::Image image(size, size);
+  std::mt19937 rng(seed);
+  for (auto& byte : image.rgba) byte = static_cast<std::uint8_t>(rng());
+  return image;
+}
+
+class RenderOutputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("attache_render_output_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::size_t files_in_dir() const {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+  static std::string read(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  static std::string tables() { return std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml"; }
+
+  fs::path dir_;
+};
+
+TEST_F(RenderOutputTest, AWriteFailingHalfWayLeavesTheOldImageAndNoTemporaryFile) {
+  // A file size limit makes write(2) fail with EFBIG after 4 KB, as a full disk would with
+  // ENOSPC; the image's PNG is about 64 KB. The old in-place writer left a 4 KB truncated PNG.
+  constexpr rlim_t kLimitBytes = 4096;
+  const std::string out = path("shot.png");
+  std::ofstream(out) << "previous image\n";
+  const ui::Image image = noise_image(128, 1);
+  struct rlimit saved {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  struct rlimit small = saved;
+  small.rlim_cur = kLimitBytes;
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  try {
+    ui::write_png(image, out);
+  } catch (const OutputError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(message.find("shot.png: cannot write: write failed: File too large"), std::string::npos)
+      << message;
+  EXPECT_EQ(read(out), "previous image\n");
+  EXPECT_EQ(files_in_dir(), 1u) << "a temporary or partial file was left behind";
+}
+
+TEST_F(RenderOutputTest, ConcurrentWritersOfOnePathLeaveOneCompleteImage) {
+  // The old writer used one fixed NAME.partial per target: two writers truncated and interleaved
+  // each other's bytes, and the second rename failed. Unique temporary files make every write
+  // succeed and the last rename win with a whole image.
+  constexpr int kWriters = 4;
+  constexpr int kRounds = 5;
+  const std::string out = path("shared.png");
+  std::vector<ui::Image> images;
+  for (int i = 0; i < kWriters; ++i) images.push_back(noise_image(96, 10 + i));
+  std::vector<int> failures(kWriters, 0);
+  std::vector<std::thread> writers;
+  for (int i = 0; i < kWriters; ++i) {
+    writers.emplace_back([&, i] {
+      for (int round = 0; round < kRounds; ++round) {
+        try {
+          ui::write_png(images[i], out);
+        } catch (const OutputError&) {
+          ++failures[i];
+        }
+      }
+    });
+  }
+  for (auto& w : writers) w.join();
+  for (int i = 0; i < kWriters; ++i) EXPECT_EQ(failures[i], 0) << "writer " << i;
+  const ui::Image result = ui::read_png(out);
+  int matches = 0;
+  for (const auto& image : images) matches += result.rgba == image.rgba ? 1 : 0;
+  EXPECT_EQ(matches, 1) << "the file is not exactly one writer's image";
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+TEST_F(RenderOutputTest, RenderReplacesAnExistingImageWithThePermissionsOfAPlainCreate) {
+  const std::string out = path("tables.png");
+  std::ofstream(out) << "an older, unrelated file\n";
+  const mode_t mask = ::umask(022);
+  const Outcome r = run_cli({"render", tables(), "--size", "64x48", "--out", out});
+  ::umask(mask);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const ui::Image image = ui::read_png(out);
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 48);
+  struct stat st {};
+  ASSERT_EQ(::stat(out.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0644u);  // mkstemp alone would give 0600
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+TEST_F(RenderOutputTest, AFailedRenderLeavesTheExistingImageUntouched) {
+  const std::string out = path("tables.png");
+  ASSERT_EQ(run_cli({"render", tables(), "--size", "64x48", "--out", out}).code, 0);
+  const std::string before = read(out);
+  // Fails after the scene is loaded (the place is checked against it).
+  const Outcome r = run_cli(
+      {"render", tables(), "--size", "200x150", "--highlight", "no_such_place", "--out", out});
+  EXPECT_EQ(r.code, static_cast<int>(ExitCode::Usage)) << r.err;
+  EXPECT_EQ(read(out), before);
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+TEST_F(RenderOutputTest, AnUnusableDestinationIsReportedBeforeTheSceneIsLoaded) {
+  fs::create_directories(path("folder"));
+  // The scene does not exist: the output error coming first shows nothing was loaded or rendered.
+  const Outcome r = run_cli({"render", path("no_such_scene.yaml"), "--out", path("folder")});
+  EXPECT_EQ(r.code, static_cast<int>(ExitCode::CantCreate)) << r.err;
+  EXPECT_NE(r.err.find(path("folder") + ": cannot write: is a folder"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_directory(path("folder")));
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+}  // namespace
+}  // namespace attache
