@@ -8,6 +8,8 @@
 // plan flow is still exercised), and a separate test checks that the real backend's
 // "unavailable" answer reaches the operator instead of a fake plan.
 
+#include <sys/resource.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -28,6 +30,7 @@
 #include <QtTest>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <thread>
 
 #include "tests/ui/screenshot_fixtures.h"
@@ -312,6 +315,42 @@ class GuiTest : public QObject {
     QCOMPARE(w.scene(), scene);
     QVERIFY(!w.openScene(tmp.filePath("missing.yaml")));
     QCOMPARE(w.scene(), scene);
+  }
+
+  /// A screenshot export failing half-way (a 4 KB file size limit, as a full disk) leaves the
+  /// old file as it was and no partial or temporary file (docs/robustness.md).
+  void failedScreenshotExportLeavesTheOldFile() {
+    constexpr rlim_t kLimitBytes = 4096;
+    MainWindow w(make_planning_backend());
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openScene(default_scene_path()));
+    QTemporaryDir tmp;
+    const QString path = tmp.filePath("view.png");
+    QVERIFY(w.exportScreenshot(path));
+    QVERIFY2(QFileInfo(path).size() > qint64(kLimitBytes), "the view's PNG exceeds the limit");
+    const QByteArray previous("previous screenshot\n");
+    {
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      f.write(previous);
+    }
+    struct rlimit saved {};
+    QVERIFY(::getrlimit(RLIMIT_FSIZE, &saved) == 0);
+    struct rlimit small = saved;
+    small.rlim_cur = kLimitBytes;
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    QVERIFY(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    const bool saved_ok = w.exportScreenshot(path);
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, old_handler);
+    QVERIFY(!saved_ok);
+    QVERIFY(w.lastError().contains("view.png"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), previous);
+    QCOMPARE(QDir(tmp.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot).size(),
+             1);
   }
 
   void jointSlidersDriveDistancesAndTheSafetyColour() {

@@ -269,11 +269,16 @@ void MainWindow::onPlanningFinished(const std::shared_ptr<const PlanningResult>&
 
 bool MainWindow::exportScreenshot(const QString& path) {
   const QImage image = view_->grabFramebuffer();
-  QImageWriter writer(path);
-  if (image.isNull() || !writer.write(image)) {
-    reportError(tr("Screenshot not saved"), image.isNull()
-                                                ? tr("The view has no image yet.")
-                                                : tr("%1: %2").arg(path, writer.errorString()));
+  // Through a temporary file and a rename, like plan export: a failed write leaves no partial
+  // image and an existing file untouched.
+  QSaveFile file(path);
+  QImageWriter writer(&file, QFileInfo(path).suffix().toLower().toLatin1());
+  if (image.isNull() || !file.open(QIODevice::WriteOnly) || !writer.write(image) ||
+      !file.commit()) {
+    const QString why =
+        writer.error() != QImageWriter::UnknownError ? writer.errorString() : file.errorString();
+    reportError(tr("Screenshot not saved"),
+                image.isNull() ? tr("The view has no image yet.") : tr("%1: %2").arg(path, why));
     return false;
   }
   showStatus(tr("Saved %1 (%2×%3)").arg(path).arg(image.width()).arg(image.height()));
