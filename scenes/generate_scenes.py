@@ -86,32 +86,43 @@ DEXTERITY = COMMON + [
     ("hole_diameter", "0.15", "one hole through the middle of every side (paper: 15 cm)", True),
     ("hole_segments", "80",
      "polygon approximating each hole; chosen for about 8000 environment triangles", True),
-    ("hole_rest_depth", None,
-     "hole centre to the bottom of a small cube resting on the polygonal rim; computed from "
-     "hole_diameter, hole_segments and small_cube", True),
     ("small_cube", "0.07",
      "movable cubes (paper: about 8 cm; 7 cm leaves 1 cm per side in the 9 cm gripper)", False),
-    ("frame_bar", "0.04", "square steel section of the compartment frames", False),
-    ("frame_clearance", "0.02", "gap between a cube and its frame's posts", False),
-    ("frame_height", "1.20",
-     "front/left/right frames: top bars 0.6 m above the cubes, out of the arm's way", False),
-    ("rear_frame_height", "1.20", "rear frame: its upper compartment spans 0.6-1.2 m", False),
-    ("panel_thickness", "0.02", "walls, ceilings and the board", False),
-    ("front_gap", "0.80",
-     "base centre to the front cube's robot-facing side: the gripper reaches its top from "
-     "above and its hole horizontally, and retreats from the hole (elbow bends at most 120 deg)",
-     False),
-    ("side_gap", "0.56",
-     "base centre to the left/right cubes' robot-facing sides", False),
-    ("side_x", "0.40",
-     "centre of the left/right compartments along x: ahead of the arm (x = 0.2), so that the "
-     "forearm clears the base when the gripper is in their holes", False),
+    ("frame_bar", "0.04", "square steel section of the rear compartment's frame", False),
+    ("frame_clearance", "0.02", "gap between the rear cube and its frame's posts", False),
+    ("rear_frame_height", "1.20",
+     "rear frame: posts and top bars (the board hangs from them) 0.6 m above the cube", False),
+    ("panel_thickness", "0.02", "the board", False),
+    ("front_gap", "0.55",
+     "base centre to the front cube's robot-facing side: its top hole (at the cube's centre) "
+     "is 0.65 m from the arm's axis, within reach of a vertical top grasp", False),
+    ("side_gap", "0.35",
+     "base centre to the left/right cubes' robot-facing sides (the base ends at y = 0.30): their "
+     "top holes are 0.65 m from the arm's axis", False),
+    ("side_x", "0.20", "centre of the left/right compartments along x: on the arm's axis", False),
     ("rear_gap", "0.42", "base centre to the rear compartment's robot-facing side", False),
     ("top_place_inset", "0.08", "top places: from a cube's robot-facing edge", False),
-    ("top_place_spread", "0.10", "top places: either side of the cube's centre line", False),
-    ("hole_insert_depth", "0.044",
-     "an inserted cube's far face beyond the hole's outer rim (its centre over the wall's "
-     "middle)", False),
+    ("front_place_spread", "0.15", "front top places: either side of the cube's centre line",
+     False),
+    ("side_place_spread", "0.225",
+     "left/right top places: in the robot-facing corners, 7.5 cm from the side edges", False),
+    ("rear_place_spread", "0.10", "rear top places: either side of the cube's centre line", False),
+    ("hole_drop_depth", "0.015",
+     "a cube put into a top hole: its bottom this far below the rim, the fingertips still above "
+     "it; released there it drops into the apparatus cube", False),
+    ("side_grasp_height", "small_cube - 0.005",
+     "rear cubes' side grasp: tool point 5 mm below the top, so the wrist passes 1.5 cm over "
+     "the surface the cube stands on", False),
+    ("side_grasp_approach", "0.15",
+     "rear cubes' side grasp: pre-grasp and withdrawal distance, long enough to bring a rear "
+     "cube out from under the board", False),
+    ("rear_place_turn", "30*deg",
+     "rear top places turned this far, so that side_0 reaches under the board diagonally from "
+     "outside and withdraws without the wrist coming near the shoulder", False),
+    ("staging_turn", "32.5*deg",
+     "left/right top2: their x axis turned this far from the cube's outward direction towards "
+     "the front, so that the side grasp puts a cube down there from behind and inside, with "
+     "the wrist 0.44 m from the shoulder and off the top", False),
     ("rear_board_gap", "0.20",
      "board variant: opening between the rear cube's top and the board's lower edge", False),
     ("frame_half", "cube_size / 2 + frame_clearance + frame_bar / 2",
@@ -270,24 +281,6 @@ def holed_cube_mesh(p):
             m.tri(outer[j], inner[k], inner[j])
             m.tri(outer[j], outer[k], inner[k])
     return m
-
-
-def hole_rest_depth(p):
-    """Depth below the hole centre of the bottom of a small cube resting on the polygonal rim:
-    where the polygon's lower boundary reaches half the cube's width."""
-    r, n, half = p["hole_diameter"] / 2, int(p["hole_segments"]), p["small_cube"] / 2
-    best = None
-    for j in range(n):
-        a0, a1 = 2 * math.pi * j / n, 2 * math.pi * (j + 1) / n
-        (x0, y0), (x1, y1) = (r * math.cos(a0), r * math.sin(a0)), (r * math.cos(a1),
-                                                                     r * math.sin(a1))
-        if y0 > 0 or y1 > 0 or x0 == x1:
-            continue
-        for x in (half, -half):
-            if min(x0, x1) <= x <= max(x0, x1):
-                y = y0 + (y1 - y0) * (x - x0) / (x1 - x0)
-                best = y if best is None else max(best, y)
-    return -best
 
 
 # --- YAML --------------------------------------------------------------------------------------
@@ -450,66 +443,78 @@ def compartment_frame(height):
 
 
 def dexterity_yaml(values):
-    steel, wood, panel = "[0.35, 0.37, 0.40, 1]", "[0.80, 0.68, 0.48, 1]", "[0.70, 0.62, 0.50, 1]"
-    comps = [("front", "[front_x, 0, %s]", "0", "frame_height"),
-             ("left", "[side_x, side_y, %s]", "pi/2", "frame_height"),
-             ("right", "[side_x, -side_y, %s]", "-pi/2", "frame_height"),
-             ("rear", "[rear_x, 0, %s]", "pi", "rear_frame_height")]
+    steel, wood = "[0.35, 0.37, 0.40, 1]", "[0.80, 0.68, 0.48, 1]"
+    # (name, centre, yaw, sign): each compartment's frame has x away from the robot. `sign`
+    # mirrors the top places so that top1 is where a cube starts and top2 the free one; on the
+    # left and right cubes top2 is the corner facing the rear (see the places below).
+    comps = [("front", "[front_x, 0, %s]", "0", "front_place_spread", 1),
+             ("left", "[side_x, side_y, %s]", "pi/2", "side_place_spread", -1),
+             ("right", "[side_x, -side_y, %s]", "-pi/2", "side_place_spread", 1),
+             ("rear", "[rear_x, 0, %s]", "pi", "rear_place_spread", 1)]
     statics = [FLOOR]
-    for name, xyz, yaw, height in comps:
-        levels = [("lower", "cube_size / 2")]
-        for level, z in levels:
-            statics.append("  - name: %s_%s\n    geometry: {mesh: meshes/dexterity_cube.obj}\n"
-                           "    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
-                           % (name, level, xyz % z, yaw, wood))
-        statics.append("  - name: %s_frame\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n"
-                       "    color: %s\n    parts:\n%s"
-                       % (name, xyz % "0", yaw, steel, compartment_frame(height)))
-        if name in ("left", "right"):
-            statics.append(
-                "  - name: %s_wall\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
-                "    parts:\n      - geometry: {box: [panel_thickness, 2 * frame_half + "
-                "frame_bar, frame_height]}\n        pose: {xyz: [frame_half + frame_bar / 2 + "
-                "panel_thickness / 2, 0, frame_height / 2]}\n"
-                "  - name: %s_ceiling\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
-                "    parts:\n      - geometry: {box: [2 * frame_half + frame_bar, 2 * frame_half "
-                "+ frame_bar, panel_thickness]}\n        pose: {xyz: [0, 0, frame_height + "
-                "panel_thickness / 2]}\n"
-                % (name, xyz % "0", yaw, panel, name, xyz % "0", yaw, panel))
+    for name, xyz, yaw, _, _ in comps:
+        statics.append("  - name: %s_lower\n    geometry: {mesh: meshes/dexterity_cube.obj}\n"
+                       "    pose: {xyz: %s, rpy: [0, 0, %s]}\n    color: %s\n"
+                       % (name, xyz % "cube_size / 2", yaw, wood))
+        if name == "rear":
+            # Only the rear compartment has a frame: its top bars carry the board
+            # (dexterity_board.yaml). Frames around the front, left and right cubes would keep
+            # them beyond the reach of a top grasp at their top holes.
+            statics.append("  - name: %s_frame\n    pose: {xyz: %s, rpy: [0, 0, %s]}\n"
+                           "    color: %s\n    parts:\n%s"
+                           % (name, xyz % "0", yaw, steel, compartment_frame("rear_frame_height")))
     places = []
-    for name, _, _, _ in comps:
-        for i, side in enumerate(("", "-")):
+    for name, _, _, spread, sign in comps:
+        for i, side in enumerate((1, -1)):
+            y = ("" if side * sign > 0 else "-") + spread
+            # The left/right top2 (the rear-facing corner) is the staging place for a rear cube
+            # held from the side (with the board only side_0 reaches it): its x axis is turned
+            # towards the front, so side_0 comes in diagonally past the corner, from behind and
+            # from the robot's side, and the wrist stays off the top. In the left frame (yaw
+            # pi/2) the front is -y, in the right one +y.
+            rpy = ""
+            if name in ("left", "right") and i == 1:
+                rpy = ", rpy: [0, 0, %sstaging_turn]" % ("-" if name == "left" else "")
+            if name == "rear":
+                # The rear cubes stand turned so that side_0 comes from the outer side.
+                rpy = ", rpy: [0, 0, %srear_place_turn]" % ("-" if side > 0 else "")
             places.append("  - {name: %s_top%d, support: %s_lower, xyz: [-cube_size / 2 + "
-                          "top_place_inset, %stop_place_spread, cube_size / 2]}\n"
-                          % (name, i + 1, name, side))
+                          "top_place_inset, %s, cube_size / 2]%s}\n"
+                          % (name, i + 1, name, y, rpy))
         if name != "rear":
-            # A cube in a hole lies with z_O along the hole's axis, out of it, and its origin
-            # (the centre of its "bottom" face) hole_insert_depth inside the rim: a put-down
-            # lowers along -z_O, i.e. pushes the cube in along the axis, and a top grasp of the
-            # upright cube becomes a horizontal grasp whose fingers pass through the hole. It
-            # is released centred on the axis and drops onto the rim.
-            places.append("  - {name: %s_hole, support: %s_lower, xyz: [-cube_size / 2 + "
-                          "hole_insert_depth, 0, 0], rpy: [0, -pi/2, 0]}\n" % (name, name))
+            # Into the hole in the cube's top face: the put-down lowers the cube vertically
+            # until its bottom is hole_drop_depth below the rim (a top grasp's fingertips stay
+            # above it); released there, it drops into the apparatus cube.
+            places.append("  - {name: %s_hole, support: %s_lower, xyz: [0, 0, cube_size / 2 - "
+                          "hole_drop_depth]}\n" % (name, name))
     movables = []
-    for cube, place in (("cube_front", "front_top1"), ("cube_left", "left_top1"),
-                        ("cube_right", "right_top1"), ("cube_rear1", "rear_top1"),
-                        ("cube_rear2", "rear_top2")):
+    for cube, place, grasps in (("cube_front", "front_top1", "small_cube"),
+                                ("cube_left", "left_top1", "small_cube"),
+                                ("cube_right", "right_top1", "small_cube"),
+                                ("cube_rear1", "rear_top1", "rear_cube"),
+                                ("cube_rear2", "rear_top2", "rear_cube")):
         movables.append("  - {name: %s, place: %s, geometry: {box: [small_cube, small_cube, "
-                        "small_cube]},\n     color: [0.90, 0.15, 0.12, 1], grasps: [small_cube]}\n"
-                        % (cube, place))
+                        "small_cube]},\n     color: [0.90, 0.15, 0.12, 1], grasps: [%s]}\n"
+                        % (cube, place, grasps))
     grasp_sets = """grasp_sets:
-  # Small cubes: from above, or from the side with the fingers near the top so the palm keeps
-  # clear of the surface the cube stands on (side grasps also insert it into a hole).
+  # Small cubes: from above (the only grasps that put a cube into a top hole). Side grasps of
+  # the front, left and right cubes would only cost the planner failed calls: the palm comes
+  # too close to the surface the cube stands on in most directions.
   small_cube:
     - {generate: top, count: 4, depth: grasp_top_depth, max_width: grasp_max_width,
        approach_distance: grasp_approach}
-    - {generate: side, count: 4, height: small_cube - 0.015, max_width: grasp_max_width,
-       approach_distance: grasp_approach}
+  # Rear cubes: also from the robot's side (side_0), the one grasp that reaches them under
+  # the board; it cannot put a cube into a hole, so with the board a rear cube is put down on
+  # a free top with side_0 and picked again from above (a regrasp).
+  rear_cube:
+    - {use: small_cube}
+    - {generate: side, count: 1, height: side_grasp_height, max_width: grasp_max_width,
+       approach_distance: side_grasp_approach}
 """
     return (header("Manipulator dexterity scene (paper, Sec. V, Fig. 1 and 3): the NIST "
                    "apparatus reconstructed\n# around the robot. Holed 60 cm cubes in front, "
-                   "left and right compartments (two high) and a rear\n# compartment whose upper "
-                   "half holds the two rear cubes; dexterity_board.yaml adds the board.") +
+                   "left and right of the robot and behind it; small\n# cubes on their tops go "
+                   "into the top holes; dexterity_board.yaml adds the board.") +
             "name: dexterity\n\n" + parameter_block(DEXTERITY, values) + "\n" + DEXTERITY_ROBOT +
             "\n" +
             "options:\n  safety_distance: safety_distance\n"
@@ -551,7 +556,6 @@ def dexterity_board_yaml():
 def build():
     t = evaluate(TABLES)
     d = evaluate([p for p in DEXTERITY if p[1] is not None])
-    d["hole_rest_depth"] = hole_rest_depth(d)
     bottle = bottle_mesh(t)
     bottle.check_closed("bottle")
     cube = holed_cube_mesh(d)
