@@ -623,7 +623,22 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
     return end(ctx);
   }
   const auto main = main_factors(state, &att);
-  finish(ctx, lift_path->back(), *lift_path, candidates, main);
+  // Withdraw: after the lift, an object held with a horizontal approach (a side grasp) backs
+  // out the way the hand came in, by the approach distance. An object picked from under an
+  // obstacle (the board of the dexterity scene) then starts the roadmap search in the open;
+  // from under the board the search found no way out even after 3000 new nodes. Kept only
+  // where it is straight and clear; top grasps (vertical approach) are left as they were.
+  std::vector<Eigen::VectorXd> head = *lift_path;
+  constexpr double kHorizontalApproach = 0.5;  // |cos| between approach and the lift direction
+  const Vec3 approach_W = X_WG_start.linear() * grasp.approach_G.normalized();
+  if (std::abs(approach_W.dot(X_WO_start.linear().col(2))) < kHorizontalApproach) {
+    const Isometry3 X_WG_out =
+        Eigen::Translation3d(-grasp.approach_distance * approach_W) * X_WG_lifted;
+    const auto out = cartesian_path(robot, scene_->X_WR, head.back(), X_WG_out, options_.cartesian);
+    if (out && PathChecker(*roadmap_, main).certify_path(*out))
+      head.insert(head.end(), out->begin() + 1, out->end());
+  }
+  finish(ctx, head.back(), head, candidates, main);
   ctx.result.X_WO_final = place->X_WP;
   return end(ctx);
 }
