@@ -56,13 +56,20 @@ void print_summary(const integrated::IntegratedResult& r, bool validated, std::o
       << " + geometry " << fixed(s.geometry_seconds) << " (roadmap " << fixed(s.roadmap_seconds)
       << ") + grounding " << fixed(s.grounding_seconds) << " + validation "
       << fixed(s.validation_seconds) << "\n";
-  err << "modules: " << s.module_calls << " calls (" << s.planner_cache_hits
-      << " answered from the planner's memo), " << s.geometric_checks << " geometric checks, "
-      << s.failed_checks << " failed, trajectory cache " << s.trajectory_cache_hits << " hits / "
-      << s.trajectory_cache_misses << " misses\n";
+  err << "cpu: total " << fixed(s.cpu_seconds) << " s = geometry " << fixed(s.geometry_cpu_seconds)
+      << " (roadmap " << fixed(s.roadmap_cpu_seconds) << ") + validation "
+      << fixed(s.validation_cpu_seconds) << " (FCL " << fixed(s.geometric_validation_cpu_seconds)
+      << ") + the rest\n";
+  err << "geometric checks: " << s.geometric_checks << " (" << s.failed_checks
+      << " failed); trajectory cache " << s.trajectory_cache_hits << " hits / "
+      << s.trajectory_cache_misses << " misses; module calls " << s.module_calls << " ("
+      << s.relaxed_calls << " relaxed heuristic questions, " << s.planner_cache_hits
+      << " answered from the planner's memo)\n";
   err << "search: " << s.expanded << " expanded, " << s.generated << " generated; roadmap "
       << s.roadmap_nodes << " nodes, " << s.roadmap_edges << " edges; peak memory "
-      << fixed(double(s.peak_memory_bytes) / kBytesPerMegabyte, 1) << " MB\n";
+      << fixed(double(s.peak_memory_bytes) / kBytesPerMegabyte, 1) << " MB ("
+      << fixed(double(s.search_peak_memory_bytes) / kBytesPerMegabyte, 1)
+      << " MB before validation)\n";
 }
 
 }  // namespace

@@ -1,13 +1,24 @@
 #pragma once
-// Independent geometric validation of a manipulation plan: every trajectory is sampled densely
-// and checked with the FCL reference engine (proximity/, EngineKind::Fcl — not the distance
-// engine the planner certified its edges with) against the world as the previous steps left it.
+// Independent geometric validation of a manipulation plan: every trajectory is checked densely
+// with FCL (proximity::FclMeshModel, OBBRSS hierarchies — not the distance engine the planner
+// certified its edges with) against the world as the previous steps left it.
 //
-// Rules, per sample (the motion planner's contract, planner/motion/motion_planner.h):
+// Rules, per configuration (the motion planner's contract, planner/motion/motion_planner.h):
 //  * every robot–environment and robot self pair keeps the safety distance (less kTolerance);
 //  * the gripper may come closer to the object it grasps or has just released, but not touch it;
 //  * a held object may touch its support only within kContactZone of where it was lifted from or
 //    is placed; everywhere else it keeps the safety distance too.
+// Pairs are those of proximity::PairSet::Robot: links with geometry against statics and the
+// movables not held, the held object against those, non-adjacent link pairs, and the held object
+// against the links that do not grip it.
+//
+// Sampling: configurations are checked at most kMaxPointStep of point motion apart (the motion
+// bound λ of planner/motion/motion_bounds.h for each pair's relative motion). A pair is measured
+// again only when the motion since its last measurement could have used up its margin: a pair
+// at distance d with limit L cannot get closer than L while its relative motion stays below
+// d − L (its world AABB distance gives such a d without FCL; FCL measures up to kMeasureRange
+// beyond the limit). So the check is never coarser than 1 mm steps; it only leaves out
+// measurements that could not fail.
 
 #include <memory>
 #include <string>
@@ -18,42 +29,63 @@
 #include "planner/modules/domain_encoding.h"
 
 namespace attache::proximity {
-class DistanceEngine;
+class FclMeshModel;
 }
 
 namespace attache::integrated {
 
 struct GeometricValidation {
   bool valid = true;
-  int failed_step = -1;        ///< 0-based; -1 if none
-  std::string reason;          ///< "step 3 (put-down ...) t=1.23 s: link_4 and table2 ..."
-  double min_clearance = 1e9;  ///< smallest distance of a pair held to the safety distance [m]
-  long samples = 0;
-  long pair_distances = 0;
+  int failed_step = -1;  ///< 0-based; -1 if none
+  std::string reason;    ///< "step 3 (put-down ...) t=1.23 s: link_4 and table2 ..."
+  /// Smallest measured distance of a pair held to the safety distance [m]; pairs are measured
+  /// exactly up to kClearanceRange beyond it.
+  double min_clearance = 1e9;
+  long samples = 0;          ///< configurations visited (some pair measured at each)
+  long dense_samples = 0;    ///< configurations plain 1 mm sampling would have checked
+  long pair_distances = 0;   ///< FCL distance queries
+  long pair_aabb_skips = 0;  ///< pair measurements settled by their AABBs
   double seconds = 0;
 };
 
 class GeometricValidator {
  public:
-  /// Largest joint change between two samples [rad].
-  static constexpr double kMaxJointStep = 0.005;
+  /// Largest motion of any point of a checked pair between two samples [m].
+  static constexpr double kMaxPointStep = 1e-3;
+  /// FCL measures a pair exactly up to this much beyond its limit; farther pairs count as this
+  /// far (a certified lower bound) [m].
+  static constexpr double kMeasureRange = 0.05;
+  /// min_clearance covers the pairs up to this much beyond the safety distance [m].
+  static constexpr double kClearanceRange = kMeasureRange;
   /// Slack on the safety distance for sampling and engine differences [m].
   static constexpr double kTolerance = 1e-3;
   /// Held object vs. support: contact allowed this close to the lift-off or placing pose [m].
   static constexpr double kContactZone = 0.08;
-  /// Pairs up to this much beyond the safety distance are measured (for min_clearance) [m].
-  static constexpr double kClearanceRange = 0.005;
 
   /// `scene` (its safety distance is the one the plan was made with) must outlive the validator.
-  GeometricValidator(std::shared_ptr<const Scene> scene);
+  /// Builds an FCL hierarchy per body.
+  explicit GeometricValidator(std::shared_ptr<const Scene> scene);
   ~GeometricValidator();
 
   GeometricValidation validate(const PlanGeometry& plan) const;
 
  private:
+  enum class BodyKind { Link, Static, Movable };
+  struct Body {
+    std::string name;
+    BodyKind kind = BodyKind::Static;
+    int index = -1;  ///< into RobotModel::links(), Scene::statics or Scene::movables
+    Aabb box_local;
+    std::unique_ptr<proximity::FclMeshModel> model;
+  };
+  /// The pairs checked while `held` (movable index, -1: none) is attached: robot side first.
+  std::vector<std::pair<int, int>> pairs(int held) const;
+
   std::shared_ptr<const Scene> scene_;
   manipulation::DomainEncoding encoding_;
-  std::unique_ptr<proximity::DistanceEngine> engine_;
+  std::vector<Body> bodies_;
+  std::vector<int> movable_body_;     ///< per movable: body index or -1
+  std::vector<bool> grips_attached_;  ///< per body: a link the held object may touch
   std::vector<int> gripper_links_;
 };
 

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,13 @@ std::mutex& run_mutex() {
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// CPU time of the whole process (every thread) [s].
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 std::string number(double v) {
@@ -213,6 +221,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
                      const IntegratedOptions& o) {
   std::lock_guard<std::mutex> lock(run_mutex());
   const auto t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
   IntegratedResult out;
   out.problem_name = problem.name;
   out.problem_file = problem.file;
@@ -288,7 +297,11 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     st.roadmap_nodes = ms.value("roadmap_nodes", 0);
     st.roadmap_edges = ms.value("roadmap_edges", 0);
     st.roadmap_seconds = ms.value("prepare_seconds", 0.0);
+    st.roadmap_cpu_seconds = ms.value("prepare_cpu_seconds", 0.0);
+    st.geometry_cpu_seconds = ms.value("geometry_cpu_seconds", 0.0);
+    st.relaxed_calls = ms.value("relaxed_calls", 0L);
   }
+  st.search_peak_memory_bytes = symbolic::peak_memory_bytes();
 
   if (out.solved) {
     if (report.contains("error"))
@@ -300,6 +313,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     out.geometry = geometry_from_report(report, *shared);
     if (o.validate) {
       const auto tv = Clock::now();
+      const double cpu_v = process_cpu_seconds();
       // Symbolic: the independent lifted validator re-checks every condition, module conditions
       // included. Its runtime is not initialised again on purpose: the session of the search
       // (same library instance, kept loaded by `library`) answers from its cache for the states
@@ -325,15 +339,19 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
             (v.failed_step >= 0 ? "step " + std::to_string(v.failed_step + 1) + ": "
                                 : std::string()) +
             v.reason;
+      const double cpu_g = process_cpu_seconds();
       out.geometric = GeometricValidator(shared).validate(out.geometry);
+      st.geometric_validation_cpu_seconds = process_cpu_seconds() - cpu_g;
       out.geometric_valid = out.geometric.valid;
       if (!out.geometric.valid && out.invalid_reason.empty())
         out.invalid_reason = "geometric: " + out.geometric.reason;
       out.valid = out.symbolic_valid && out.geometric_valid;
       st.validation_seconds = seconds_since(tv);
+      st.validation_cpu_seconds = process_cpu_seconds() - cpu_v;
     }
   }
   st.total_seconds = seconds_since(t0);
+  st.cpu_seconds = process_cpu_seconds() - cpu0;
   st.peak_memory_bytes = symbolic::peak_memory_bytes();
   return out;
 }

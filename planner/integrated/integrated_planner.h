@@ -62,15 +62,27 @@ struct IntegratedStats {
   double geometry_seconds = 0;    ///< inside the geometric modules (motion planning)
   double roadmap_seconds = 0;     ///< initial roadmap (part of geometry_seconds)
   double validation_seconds = 0;  ///< symbolic + geometric validation
+  /// Process CPU time (all threads) of the whole call and of its phases: what a run costs on
+  /// one core when wall-clock times are inflated by other load.
+  double cpu_seconds = 0;
+  double roadmap_cpu_seconds = 0;     ///< initial roadmap
+  double geometry_cpu_seconds = 0;    ///< inside the geometric checkers (roadmap included)
+  double validation_cpu_seconds = 0;  ///< symbolic + geometric validation
+  double geometric_validation_cpu_seconds = 0;  ///< the dense FCL check alone
   std::int64_t expanded = 0, generated = 0, evaluated = 0;
-  long module_calls = 0;           ///< calls into modules made by the search (all four)
+  /// Calls into modules made by the search (all four), the heuristic's relaxed questions
+  /// included: relaxed_calls of them are answered without geometry; geometric_checks below are
+  /// the calls that reached the geometric modules.
+  long module_calls = 0;
+  long relaxed_calls = 0;          ///< heuristic (relaxed) checker calls: no motion planning
   long planner_cache_hits = 0;     ///< module answers the search reused (memoization)
   long geometric_checks = 0;       ///< transit + transfer checks that reached the module
   long failed_checks = 0;          ///< ... that found no motion
   long trajectory_cache_hits = 0;  ///< applicator/replay calls served from the checker cache
   long trajectory_cache_misses = 0;
   int roadmap_nodes = 0, roadmap_edges = 0;
-  std::size_t peak_memory_bytes = 0;  ///< process high-water mark
+  std::size_t peak_memory_bytes = 0;         ///< process high-water mark
+  std::size_t search_peak_memory_bytes = 0;  ///< ... when the search ended (before validation)
 };
 
 struct IntegratedResult {

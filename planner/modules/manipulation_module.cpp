@@ -206,6 +206,8 @@ json stats_json(const ManipulationSession& s) {
           {"occupancy_checks", s.knowledge_stats().occupancy_checks},
           {"motion_seconds", st.motion_seconds},
           {"prepare_seconds", st.prepare_seconds},
+          {"prepare_cpu_seconds", st.prepare_cpu_seconds},
+          {"geometry_cpu_seconds", st.geometry_cpu_seconds},
           {"roadmap_nodes", s.roadmap_nodes()},
           {"roadmap_edges", s.roadmap_edges()},
           {"cached_results", s.cached_results()}};

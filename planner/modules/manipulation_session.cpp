@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -19,6 +20,26 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+/// CPU time of the whole process (every thread) [s].
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Adds the CPU time of its scope to `sink`.
+class CpuTimer {
+ public:
+  explicit CpuTimer(double& sink) : sink_(sink), start_(process_cpu_seconds()) {}
+  ~CpuTimer() { sink_ += process_cpu_seconds() - start_; }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+
+ private:
+  double& sink_;
+  double start_;
+};
 
 }  // namespace
 
@@ -68,8 +89,10 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
                    grasp_name.c_str(), r.message.c_str());
     return r;
   }
+  const CpuTimer geometry_cpu(stats_.geometry_cpu_seconds);
   if (!prepared_) {
     const auto t0 = Clock::now();
+    const CpuTimer prepare_cpu(stats_.prepare_cpu_seconds);
     // The initial roadmap takes seconds on a loaded machine: a cancel must stop it too.
     motion::PlanControl control;
     control.cancel = cancel_;

@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/kinematics.h"
 #include "core/scene_loader.h"
 #include "planner/integrated/batch_runner.h"
+#include "planner/integrated/geometric_validator.h"
 #include "planner/integrated/integrated_planner.h"
 #include "planner/integrated/occupancy.h"
 
@@ -74,6 +76,43 @@ TEST(IntegratedPlanner, ClassTwoMovesTheBlockerFirstWithKnowledge) {
   // Few geometric calls: at most a handful fail (a grasp the search could not know about).
   EXPECT_LE(r.stats.failed_checks, 4);
   EXPECT_LE(r.stats.geometric_checks, 20);
+}
+
+TEST(GeometricValidator, CatchesWhatThePlanDoesNotKeep) {
+  // A valid plan, then the same trajectories against a stricter safety distance and with an
+  // obstacle put where the arm passes: the dense check must fail both, naming the step.
+  const IntegratedResult r =
+      plan_scene_goal(kRoot + "/scenes/tables.yaml", "(on red_box table2_p1)", fast_options());
+  ASSERT_TRUE(r.valid) << r.invalid_reason;
+  const GeometricValidation& ok = r.geometric;
+  EXPECT_GT(ok.samples, 0);
+  EXPECT_LE(ok.pair_distances, ok.samples * 200);  // measured only where margins run out
+  auto scene = std::make_shared<Scene>(load_scene(kRoot + "/scenes/tables.yaml"));
+  EXPECT_TRUE(GeometricValidator(scene).validate(r.geometry).valid);
+
+  // The closest pair it measured breaks a safety distance just above that distance.
+  auto strict = std::make_shared<Scene>(*scene);
+  strict->options.safety_distance =
+      ok.min_clearance + GeometricValidator::kTolerance + GeometricValidator::kMaxPointStep;
+  const GeometricValidation tight = GeometricValidator(strict).validate(r.geometry);
+  EXPECT_FALSE(tight.valid);
+  EXPECT_NE(tight.reason.find("apart"), std::string::npos) << tight.reason;
+
+  // After the pick-up, green_box stands where the tool is halfway along the put-down.
+  const StepGeometry& put = r.geometry.steps[1];
+  const Eigen::VectorXd q_mid = put.q[put.q.size() / 2];
+  KinematicsData kin(*scene->robot);
+  forward_kinematics(*scene->robot, scene->X_WR, q_mid, kin);
+  PlanGeometry blocked = r.geometry;
+  const auto green =
+      static_cast<std::size_t>(scene->find_movable("green_box") - &scene->movables[0]);
+  blocked.steps[0].X_WM_after[green].translation() =
+      kin.X_WL[scene->robot->tool_link()].translation();
+  blocked.steps[1].X_WM_after[green] = blocked.steps[0].X_WM_after[green];
+  const GeometricValidation hit = GeometricValidator(scene).validate(blocked);
+  EXPECT_FALSE(hit.valid);
+  EXPECT_EQ(hit.failed_step, 1) << hit.reason;
+  EXPECT_NE(hit.reason.find("green_box"), std::string::npos) << hit.reason;
 }
 
 TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
