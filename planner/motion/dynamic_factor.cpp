@@ -58,6 +58,15 @@ bool DynamicFactor::clearance(const Eigen::VectorXd& q, std::vector<double>& eta
   return certifier_.clearance(*query_, q, margin, eta, stats_);
 }
 
+bool DynamicFactor::clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
+                                         const Eigen::VectorXd& abs_dq) {
+  if (trivial()) {
+    eta.clear();
+    return true;
+  }
+  return certifier_.clearance_for_motion(*query_, q, abs_dq, eta, stats_);
+}
+
 EdgeStatus DynamicFactor::certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
                                   const Eigen::VectorXd& q_b, const std::vector<double>& eta_b) {
   if (trivial()) return EdgeStatus::Free;

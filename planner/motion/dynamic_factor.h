@@ -41,6 +41,9 @@ class DynamicFactor {
   /// resolved up to s + margin (default: the factor's clearance margin).
   bool clearance(const Eigen::VectorXd& q, std::vector<double>& eta);
   bool clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin);
+  /// Per pair only as far as motions of at most abs_dq need (EdgeCertifier::clearance_for_motion).
+  bool clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
+                            const Eigen::VectorXd& abs_dq);
   EdgeStatus certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
                      const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);
 

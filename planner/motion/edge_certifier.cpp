@@ -48,6 +48,23 @@ bool EdgeCertifier::clearance(ClearanceQuery& query, const Eigen::VectorXd& q, d
   return true;
 }
 
+bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& abs_dq, std::vector<double>& eta,
+                                         CertifierStats& stats) const {
+  eta.assign(weights_.size(), 0.0);
+  query.set_configuration(q);
+  ++stats.configurations;
+  // eta >= min(d, want) - tol: asking for tol + slack more than s + λ/2 makes an answer at the
+  // cap pass certify()'s strict test, λ < (η_a - s) + (η_b - s).
+  const double base = safety_ + query.tolerance() + kWantSlack;
+  for (std::size_t p = 0; p < weights_.size(); ++p) {
+    eta[p] = query.lower_bound(p, base + 0.5 * weights_[p].dot(abs_dq));
+    ++stats.pair_queries;
+    if (!(eta[p] > safety_)) return false;
+  }
+  return true;
+}
+
 EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& q_a,
                                   const Eigen::VectorXd& q_b, const std::vector<double>& eta_a,
                                   const std::vector<double>& eta_b, CertifierStats& stats) const {

@@ -60,6 +60,16 @@ class EdgeCertifier {
   bool clearance(ClearanceQuery& query, const Eigen::VectorXd& q, double margin,
                  std::vector<double>& eta, CertifierStats& stats) const;
 
+  /// The same with each pair resolved only as far as straight motions from q of at most
+  /// |Δq| = abs_dq (per joint) need: pair P up to s + λ_P(abs_dq) / 2 (+ tolerance). Two ends
+  /// resolved like this pass certify() for every pair that is that clear at both ends, without
+  /// a midpoint; pairs closer than that get their tight bound (as clearance() does). Far cheaper
+  /// than one margin for all pairs: most pairs move much less than the largest λ, and a bounded
+  /// "≥ want?" answer is cheaper the lower want is. A zero abs_dq checks validity only.
+  bool clearance_for_motion(ClearanceQuery& query, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& abs_dq, std::vector<double>& eta,
+                            CertifierStats& stats) const;
+
   /// Certifies [q_a, q_b] given clearance() results at both ends (same model). Endpoints whose
   /// bounds are at or below s make the segment Blocked/Unproven unless the other end proves them.
   EdgeStatus certify(ClearanceQuery& query, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,

@@ -309,7 +309,9 @@ void MotionPlanner::finish(QueryContext& ctx, const Eigen::VectorXd& start,
     PathChecker checker(*roadmap_, factors);
     ShortcutOptions so = options_.shortcut;
     so.seed = ctx.options.seed;
-    shortcut_path(path, checker, so, ctx.control);
+    const ShortcutStats ss = shortcut_path(path, checker, so, ctx.control);
+    result.stats.shortcut_attempts = ss.attempts;
+    result.stats.shortcuts_accepted = ss.accepted;
     result.stats.shortcut_seconds = seconds_since(t_short);
   }
   // head ends at start, path starts at start: join without repeating it.

@@ -68,6 +68,8 @@ struct MotionStats {
   double ik_seconds = 0;       ///< goal generation (IK and straight approach motions)
   double search_seconds = 0;   ///< graph search with lazy checks
   double shortcut_seconds = 0;
+  int shortcut_attempts = 0;  ///< shortcut trials (ShortcutStats::attempts)
+  int shortcuts_accepted = 0;
   int roadmap_nodes = 0;  ///< after the query
   int roadmap_edges = 0;
   int nodes_added = 0;  ///< by growth during the query

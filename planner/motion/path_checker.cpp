@@ -14,17 +14,11 @@ bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out) {
 bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out,
                             const Eigen::VectorXd& abs_dq) {
   out.eta.resize(factors_.size() + 1);
-  if (include_static_ &&
-      !roadmap_.static_clearance(q, out.eta[0], roadmap_.certifier().max_motion_bound(abs_dq))) {
-    return false;
-  }
+  // Dynamic groups first: few pairs, and near the handled objects they fail most often.
   for (std::size_t f = 0; f < factors_.size(); ++f) {
-    DynamicFactor& factor = *factors_[f];
-    if (!factor.clearance(q, out.eta[f + 1], factor.certifier().max_motion_bound(abs_dq))) {
-      return false;
-    }
+    if (!factors_[f]->clearance_for_motion(q, out.eta[f + 1], abs_dq)) return false;
   }
-  return true;
+  return !include_static_ || roadmap_.static_clearance_for_motion(q, out.eta[0], abs_dq);
 }
 
 bool PathChecker::certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a,

@@ -26,8 +26,9 @@ class PathChecker {
   /// each group's default margin, enough for roadmap-length edges).
   bool clearance(const Eigen::VectorXd& q, GroupClearance& out);
   /// The same, resolving bounds only as far as straight motions from q of at most |Δq| = abs_dq
-  /// (per joint) need: per group up to s + max_P λ_P(abs_dq). A zero abs_dq checks validity only
-  /// (every pair > s), which is far cheaper near obstacles than resolving a 0.25 m margin.
+  /// (per joint) need: pair P up to s + λ_P(abs_dq) / 2 (EdgeCertifier::clearance_for_motion).
+  /// A zero abs_dq checks validity only (every pair > s), which is far cheaper near obstacles
+  /// than resolving a 0.25 m margin.
   bool clearance(const Eigen::VectorXd& q, GroupClearance& out, const Eigen::VectorXd& abs_dq);
   /// Certifies the straight segment in every group (clearances from clearance()).
   bool certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a, const Eigen::VectorXd& q_b,

@@ -9,6 +9,8 @@ namespace {
 
 /// A shortcut must save at least this fraction of the stretch it replaces to be worth a check.
 constexpr double kMinRelativeGain = 1e-3;
+/// Where on a shortcut the quick validity probe goes (fraction from its first end).
+constexpr double kProbeAt = 0.5;
 
 /// Uniform in [0, 1) from 53 random bits (portable, unlike std::uniform_real_distribution).
 double uniform01(std::mt19937_64& rng) {
@@ -44,6 +46,8 @@ ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& che
   std::mt19937_64 rng(options.seed);
   int failures = 0;
   GroupClearance c1, c2;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(path.front().size());
+  Eigen::VectorXd probe(path.front().size());
   for (int attempt = 0; attempt < options.max_attempts && path.size() >= 3; ++attempt) {
     if (failures >= options.max_failures_in_row || control.should_stop()) break;
     std::vector<double> cumulative{0.0};
@@ -65,6 +69,15 @@ ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& che
         path[b.segment] + b.fraction * (path[b.segment + 1] - path[b.segment]);
     if ((p2 - p1).norm() > (1.0 - kMinRelativeGain) * (u2 - u1)) {
       ++failures;
+      continue;
+    }
+    // Quick reject: most failing shortcuts cut through an obstacle near their middle, and a
+    // validity-only check of one configuration is far cheaper than resolving both ends'
+    // bounds for the whole segment. (Acceptance still needs the full certification below.)
+    probe = p1 + kProbeAt * (p2 - p1);
+    if (!checker.clearance(probe, c1, zero)) {
+      ++failures;
+      ++stats.rejected_early;
       continue;
     }
     // Bounds only as far as this one segment needs.

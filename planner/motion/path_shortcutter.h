@@ -14,16 +14,19 @@
 namespace attache::motion {
 
 struct ShortcutOptions {
-  /// Random shortcut trials. Each costs two clearance evaluations and a segment certification,
-  /// as much as a short query: 30 keep paths short (bench_motion) at half the former cost.
-  int max_attempts = 30;
-  int max_failures_in_row = 10;  ///< stop early when the path stopped improving
+  /// Random shortcut trials. Each accepted one costs two clearance evaluations and a long
+  /// segment certification, as much as a short query. On reused tables roadmaps (bench_motion,
+  /// 2026-12-16) 12 / 4 gave paths ~7 % longer than 30 / 10 at a quarter of the query time
+  /// (shortcutting was ~70 % of a reused-roadmap query).
+  int max_attempts = 12;
+  int max_failures_in_row = 4;  ///< stop early when the path stopped improving
   std::uint64_t seed = 1;
 };
 
 struct ShortcutStats {
   int attempts = 0;
   int accepted = 0;
+  int rejected_early = 0;  ///< by the validity probe, before certification
   double length_before = 0, length_after = 0;
 };
 

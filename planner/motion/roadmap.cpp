@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <cmath>
+#include <random>
 
 #include "planner/motion/parallel_for.h"
 #include "planner/motion/scene_bodies.h"
@@ -18,6 +20,9 @@ namespace {
 
 /// Smallest candidate batch: keeps the threads busy even when few nodes are requested.
 constexpr int kMinBatch = 16;
+/// grow_near gives up after this many candidate batches (a centre deep in an obstacle region
+/// yields almost no valid samples).
+constexpr int kMaxLocalRounds = 4;
 
 std::uint32_t mix_seed(std::uint64_t x) {
   // splitmix64 finaliser: spreads nearby user seeds over the 32-bit OMPL seed space.
@@ -87,7 +92,6 @@ ClearanceQuery& Roadmap::query(unsigned worker) {
 
 int Roadmap::grow(int count, const PlanControl& control) {
   const auto t0 = std::chrono::steady_clock::now();
-  const unsigned workers = static_cast<unsigned>(queries_.size());
   ob::State* state = impl_->space->allocState();
   int added = 0;
   while (added < count && !control.should_stop()) {
@@ -98,35 +102,70 @@ int Roadmap::grow(int count, const PlanControl& control) {
       const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
       q = Eigen::Map<const Eigen::VectorXd>(v, dof_);
     }
-    std::vector<char> valid(batch, 0), done(batch, 0);
-    std::vector<std::vector<double>> eta(batch);
-    std::vector<CertifierStats> worker_stats(workers);
-    parallel_for(
-        batch, workers,
-        [&](std::size_t i, unsigned w) {
-          query(w).reset_warm_start();
-          valid[i] = certifier_->clearance(query(w), candidates[i], options_.clearance_margin,
-                                           eta[i], worker_stats[w]);
-          done[i] = 1;
-        },
-        [&control] { return control.should_stop(); });
-    for (const auto& s : worker_stats) stats_.certifier.add(s);
-    // Slot 0 serves the sequential checks next: start them from the same state on every run.
-    query(0).reset_warm_start();
-    // Only the uninterrupted prefix counts, so a stopped batch never depends on scheduling.
-    for (int i = 0; i < batch && added < count && done[i]; ++i) {
-      ++stats_.samples;
-      if (!valid[i]) continue;
-      ++stats_.valid_samples;
-      const int n = insert_node(std::move(candidates[i]), std::move(eta[i]));
-      connect(n);
-      ++added;
-    }
+    added += add_samples(candidates, count - added, control);
     control.report("roadmap", static_cast<double>(added) / count);
   }
   impl_->space->freeState(state);
   stats_.build_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return added;
+}
+
+int Roadmap::grow_near(const Eigen::VectorXd& center, double sigma, int count, std::uint64_t seed,
+                       const PlanControl& control) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mt19937_64 rng(seed);
+  const Eigen::VectorXd& lo = scene_.robot->lower_limits();
+  const Eigen::VectorXd& hi = scene_.robot->upper_limits();
+  // Box-Muller from 53-bit uniforms: std::normal_distribution differs between libraries.
+  const auto uniform01 = [&rng] { return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53; };
+  const auto normal = [&] {
+    constexpr double kTwoPi = 6.283185307179586;
+    return std::sqrt(-2.0 * std::log(uniform01())) * std::cos(kTwoPi * uniform01());
+  };
+  int added = 0;
+  for (int round = 0; round < kMaxLocalRounds && added < count && !control.should_stop(); ++round) {
+    const int batch = std::max(kMinBatch, (count - added) * std::max(1, options_.oversampling));
+    std::vector<Eigen::VectorXd> candidates(batch, Eigen::VectorXd(dof_));
+    for (auto& q : candidates) {
+      for (int j = 0; j < dof_; ++j) q[j] = std::clamp(center[j] + sigma * normal(), lo[j], hi[j]);
+    }
+    added += add_samples(candidates, count - added, control);
+  }
+  stats_.build_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return added;
+}
+
+int Roadmap::add_samples(std::vector<Eigen::VectorXd>& candidates, int count,
+                         const PlanControl& control) {
+  const unsigned workers = static_cast<unsigned>(queries_.size());
+  const int batch = static_cast<int>(candidates.size());
+  std::vector<char> valid(batch, 0), done(batch, 0);
+  std::vector<std::vector<double>> eta(batch);
+  std::vector<CertifierStats> worker_stats(workers);
+  parallel_for(
+      batch, workers,
+      [&](std::size_t i, unsigned w) {
+        query(w).reset_warm_start();
+        valid[i] = certifier_->clearance(query(w), candidates[i], options_.clearance_margin, eta[i],
+                                         worker_stats[w]);
+        done[i] = 1;
+      },
+      [&control] { return control.should_stop(); });
+  for (const auto& s : worker_stats) stats_.certifier.add(s);
+  // Slot 0 serves the sequential checks next: start them from the same state on every run.
+  query(0).reset_warm_start();
+  // Only the uninterrupted prefix counts, so a stopped batch never depends on scheduling.
+  int added = 0;
+  for (int i = 0; i < batch && added < count && done[i]; ++i) {
+    ++stats_.samples;
+    if (!valid[i]) continue;
+    ++stats_.valid_samples;
+    const int n = insert_node(std::move(candidates[i]), std::move(eta[i]));
+    connect(n, options_.neighbours);
+    ++added;
+  }
   return added;
 }
 
@@ -138,9 +177,9 @@ int Roadmap::insert_node(Eigen::VectorXd q, std::vector<double> eta) {
   return static_cast<int>(nodes_.size()) - 1;
 }
 
-void Roadmap::connect(int n) {
+void Roadmap::connect(int n, int k) {
   std::vector<int> near;
-  if (impl_->nn.size() > 0) impl_->nn.nearestK(n, options_.neighbours, near);
+  if (impl_->nn.size() > 0) impl_->nn.nearestK(n, k, near);
   for (int m : near) {
     const bool linked = std::any_of(nodes_[n].adjacent.begin(), nodes_[n].adjacent.end(),
                                     [m](const auto& a) { return a.first == m; });
@@ -208,18 +247,22 @@ int Roadmap::add_configuration(const Eigen::VectorXd& q) {
   std::vector<double> eta;
   if (!static_clearance(q, eta)) return -1;
   const int n = insert_node(q, std::move(eta));
-  connect(n);
+  connect(n, options_.neighbours);
   return n;
 }
 
 int Roadmap::add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta) {
+  return add_configuration(q, eta, options_.neighbours);
+}
+
+int Roadmap::add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta, int k) {
   assert(eta.size() == model_->num_pairs());
   if (impl_->nn.size() > 0) {
     const int nearest_node = nearest(q, 1).front();
     if ((nodes_[nearest_node].q - q).norm() == 0.0) return nearest_node;
   }
   const int n = insert_node(q, eta);
-  connect(n);
+  connect(n, k);
   return n;
 }
 
@@ -240,6 +283,11 @@ bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& et
 
 bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin) {
   return certifier_->clearance(query(0), q, margin, eta, stats_.certifier);
+}
+
+bool Roadmap::static_clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
+                                          const Eigen::VectorXd& abs_dq) {
+  return certifier_->clearance_for_motion(query(0), q, abs_dq, eta, stats_.certifier);
 }
 
 EdgeStatus Roadmap::certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,

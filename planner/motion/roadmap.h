@@ -73,6 +73,12 @@ class Roadmap {
   /// Adds up to `count` valid samples and links each to its k nearest. Returns the number added
   /// (fewer if control stops it).
   int grow(int count, const PlanControl& control);
+  /// Adds up to `count` valid samples drawn around `center` (each joint normal with standard
+  /// deviation `sigma` [rad], clamped to the limits), each linked to its k nearest: growth where
+  /// a query needs nodes (a goal in a narrow compartment) instead of uniformly. Deterministic for
+  /// `seed`; validated on all cores. Returns the number added.
+  int grow_near(const Eigen::VectorXd& center, double sigma, int count, std::uint64_t seed,
+                const PlanControl& control);
   /// Certifies every Unknown edge on all cores. Returns false if stopped by control.
   bool certify_all(const PlanControl& control);
 
@@ -81,6 +87,9 @@ class Roadmap {
   int add_configuration(const Eigen::VectorXd& q);
   /// The same with q's static bounds already computed by static_clearance(q, eta) (valid q).
   int add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta);
+  /// The same linked to its `k` nearest (queries link their start and goals more widely: their
+  /// edges are checked lazily, and an end in a cluttered spot needs more candidates).
+  int add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta, int k);
   /// Certifies edge e against the static geometry if still Unknown; returns its state. Uses the
   /// calling thread's query slot 0 (call from one thread at a time).
   EdgeState certify_edge(int e);
@@ -89,6 +98,10 @@ class Roadmap {
   /// to s + margin (default: RoadmapOptions::clearance_margin, what roadmap nodes keep).
   bool static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta);
   bool static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin);
+  /// Static clearance resolved per pair only as far as motions of at most abs_dq need
+  /// (EdgeCertifier::clearance_for_motion); for ends of segments that are not roadmap edges.
+  bool static_clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
+                                   const Eigen::VectorXd& abs_dq);
   /// Certifies a segment between arbitrary configurations against the static geometry.
   EdgeStatus certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
                              const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);
@@ -113,7 +126,10 @@ class Roadmap {
   struct Impl;  // OMPL state space, sampler and nearest-neighbour structure
   ClearanceQuery& query(unsigned worker);
   int insert_node(Eigen::VectorXd q, std::vector<double> eta);
-  void connect(int node);
+  void connect(int node, int k);
+  /// Validates `candidates` on all cores and inserts the valid ones in order, up to `count`;
+  /// only the prefix finished before a stop counts. Returns the number added.
+  int add_samples(std::vector<Eigen::VectorXd>& candidates, int count, const PlanControl& control);
 
   const Scene& scene_;
   RoadmapOptions options_;

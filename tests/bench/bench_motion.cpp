@@ -6,6 +6,9 @@
 // roadmap reuse: our first query (roadmap build included) vs. the median of the next N.
 //
 //   bench_motion [--time-limit S] [--reuse N] [--objects K] [--scenes a,b,..]
+//                [--manipulation 0|1] [--ompl 0|1] [--verbose 0|1]
+//
+// --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them).
 //
 // Queries are joint-space, so every planner solves the same problem: transit = initial
 // configuration -> pre-grasp of an object (IK, clear); transfer = object held, lifted above its
@@ -55,6 +58,9 @@ constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
 /// The manipulation section's per-query limits: the module's defaults (planner/modules).
 constexpr std::uint64_t kManipulationWork = 8000;
 constexpr double kManipulationTimeLimit = 30.0;
+
+/// --verbose 1: one stderr line of MotionStats per query of ours (where the time goes).
+bool g_verbose = false;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -280,6 +286,17 @@ Run run_ours(MotionPlanner& planner, const Scene& scene, const testing::FclClear
   r.seconds = since(t0);
   r.cpu = cpu_now() - c0;
   r.ok = m.ok();
+  if (g_verbose) {
+    const MotionStats& st = m.stats;
+    std::fprintf(
+        stderr,
+        "  ours %s %s: %s cpu %.3f s | search %.3f (%d searches) shortcut %.3f (%d/%d) roadmap "
+        "%.3f | work %llu pair queries %llu | nodes %d (+%d) | length %.2f -> %.2f\n",
+        q.kind.c_str(), q.name.c_str(), to_string(m.status), r.cpu, st.search_seconds, st.searches,
+        st.shortcut_seconds, st.shortcuts_accepted, st.shortcut_attempts, st.roadmap_seconds,
+        static_cast<unsigned long long>(st.work), static_cast<unsigned long long>(st.pair_queries),
+        st.roadmap_nodes, st.nodes_added, st.path_length_raw, st.path_length);
+  }
   if (!r.ok) return r;
   r.length = m.stats.path_length;
   Referee referee(scene, fcl, q.state);
@@ -382,7 +399,7 @@ std::string manipulation_queries(MotionPlanner& planner, const std::string& scen
 int main(int argc, char** argv) {
   double time_limit = 5.0;
   int reuse = 100, objects = 2;
-  bool manipulation = true;
+  bool manipulation = true, ompl = true;
   std::string scenes = "tables,dexterity,dexterity_board";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--time-limit"))
@@ -395,10 +412,14 @@ int main(int argc, char** argv) {
       scenes = argv[i + 1];
     else if (!std::strcmp(argv[i], "--manipulation"))
       manipulation = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--verbose"))
+      g_verbose = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--ompl"))
+      ompl = std::atoi(argv[i + 1]) != 0;
     else {
       std::fprintf(stderr,
                    "usage: bench_motion [--time-limit S] [--reuse N] [--objects K] [--scenes a,b] "
-                   "[--manipulation 0|1]\n");
+                   "[--manipulation 0|1] [--ompl 0|1] [--verbose 0|1]\n");
       return 64;
     }
   }
@@ -430,6 +451,7 @@ int main(int argc, char** argv) {
       for (const Query& q : queries) {
         if (q.kind != kind) continue;
         runs["ours"].push_back(run_ours(planner, *scene, fcl, q, time_limit, 1));
+        if (!ompl) continue;
         runs["OMPL PRM + FCL"].push_back(run_ompl("PRM", *scene, fcl, q, time_limit));
         runs["OMPL RRTConnect + FCL"].push_back(run_ompl("RRTConnect", *scene, fcl, q, time_limit));
       }
