@@ -17,12 +17,13 @@ half) with `build/tests/bench/scene_reach_survey scenes/tables.yaml [--at OBJECT
 picked from its start and put down on each of the three free places, and each intermediate
 state of the class II/III problems below admits the next pick and put-down.
 Dexterity scene (scenes/dexterity.yaml, and the same problems against dexterity_board.yaml):
-small cubes into the holes of the front, left and right compartments; 03-05, 10 and 11 involve
-the rear cubes, 11 puts both rear cubes into the left and right holes. Checked with
-scene_reach_survey: without the board every problem's picks and put-downs are reachable (top
-grasps; a cube goes into a hole along its axis); with the board the rear cubes are picked only
-by the horizontal side_0 grasp, which cannot go into a hole, so 05, 10 and 11 need a regrasp on
-a free top, and 03/04 depend on side_0 put-downs on the tops (docs/scenes.md).
+small cubes into the top holes of the front, left and right cubes and onto free tops; 03-05, 10
+and 11 involve the rear cubes, 11 puts both rear cubes into the left and right holes. Checked
+with scene_reach_survey (2026-12-16, evening): without the board every pick and put-down these
+problems need is reachable with top grasps; with the board the rear cubes are reached only by
+the side grasp side_0, which cannot go into a hole or onto front_top2, so 03, 05, 10 and 11
+need a regrasp on the staging tops left_top2/right_top2 (side_0 put-down, top-grasp pick-up)
+and 04 (onto right_top2) is a side_0 put-down (docs/scenes.md).
 """
 
 import os
