@@ -27,6 +27,7 @@ and 04 (onto right_top2) is a side_0 put-down (docs/scenes.md).
 """
 
 import os
+import re
 import subprocess
 import sys
 
@@ -73,6 +74,24 @@ DEXTERITY = {
 }
 
 
+# Extra module options per problem set. Dexterity: the initial roadmap has 100 nodes instead of
+# the module's 250 (queries grow it where it does not connect): one seeded run of all 22
+# dexterity instances with --informed took 0.8-1.2 s CPU instead of 1.3-1.9 s for the problems
+# without rear cubes, at the price of more growth for the rear cubes under the board (e.g.
+# dexterity-05 with the board 3.1 s instead of 2.5 s); docs/benchmarks.md, Table II.
+MODULE_OPTIONS = {"dexterity": "nodes=100"}
+
+
+def add_module_options(path, options):
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(r"(\(initManipulation@\S+ [^)]*)\)", r"\1 " + options + ")", text, count=1)
+    if n != 1:
+        sys.exit("generate_problems: no (initManipulation ...) in " + path)
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def generate(cli, scene, folder, problems):
     os.makedirs(os.path.join(HERE, folder), exist_ok=True)
     for name, goal in problems.items():
@@ -81,6 +100,8 @@ def generate(cli, scene, folder, problems):
                    "edit there, not here.")
         subprocess.run([cli, "problem", os.path.join(HERE, scene), "--goal", goal,
                         "--name", name, "--comment", comment, "-o", out], check=True)
+        if folder in MODULE_OPTIONS:
+            add_module_options(out, MODULE_OPTIONS[folder])
         print(out)
 
 
