@@ -17,7 +17,7 @@ void add_batch_command(CLI::App& app, CommandContext& ctx) {
     std::string paper;
     std::string out;
     std::string search;
-    bool informed = false;
+    bool informed = true;
     std::string memory_limit;  ///< passed to every run as plan --memory-limit
   };
   auto o = std::make_shared<Options>();
@@ -35,7 +35,9 @@ void add_batch_command(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--threads", o->batch.threads, "Roadmap threads per run")
       ->check(non_negative_number());
   sub->add_option("--search", o->search, "Search configuration passed to every run");
-  sub->add_flag("--informed", o->informed, "Every run with place occupancy in the heuristic");
+  sub->add_flag("--informed,!--no-informed", o->informed,
+                "Every run with geometric knowledge in the heuristic (default; --no-informed: "
+                "without)");
   sub->add_option("--memory-limit", o->memory_limit,
                   "Resident memory limit per run [MB]; a run over it stops with exit 3 (0: none)")
       ->check(non_negative_number());
@@ -46,7 +48,7 @@ void add_batch_command(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--out", o->out, "Write the table to FILE instead of stdout");
   sub->callback([o, &ctx] {
     if (!o->search.empty()) o->batch.extra_args = {"--search", o->search};
-    if (o->informed) o->batch.extra_args.push_back("--informed");
+    o->batch.extra_args.push_back(o->informed ? "--informed" : "--no-informed");
     if (!o->memory_limit.empty())
       o->batch.extra_args.insert(o->batch.extra_args.end(), {"--memory-limit", o->memory_limit});
     // Runs take minutes: find an unusable --out before them, not after.

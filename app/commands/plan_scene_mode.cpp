@@ -88,9 +88,10 @@ void add_scene_plan_options(CLI::App& plan, ScenePlanOptions& o) {
   plan.add_option("--threads", o.threads, "Roadmap threads (0: all cores; default: the problem's)")
       ->check(non_negative_number());
   plan.add_flag("--no-validate", o.no_validate, "Skip the symbolic and geometric plan validation");
-  plan.add_flag("--informed", o.informed,
-                "Geometric knowledge in the heuristic: place occupancy from the scene "
-                "(scenes/domains/manipulation_informed.pddl)");
+  plan.add_flag("--informed,!--no-informed", o.informed,
+                "Geometric knowledge in the heuristic (default; --no-informed: the paper's blind "
+                "heuristic): place occupancy from the scene "
+                "(scenes/domains/manipulation_informed.pddl) and the grasps that failed");
 }
 
 bool scene_plan_requested(const ScenePlanOptions& o) {

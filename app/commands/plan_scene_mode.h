@@ -28,7 +28,7 @@ struct ScenePlanOptions {
   double budget = 0;       ///< per geometric call [s]; 0: the problem's
   int threads = -1;        ///< roadmap threads; < 0: the problem's
   bool no_validate = false;
-  bool informed = false;
+  bool informed = true;
   double memory_limit_mb = 0;  ///< plan's --memory-limit (app/commands/memory_limit.h); 0: none
   bool reproducible = false;   ///< plan's --reproducible (app/commands/json_measurements.h)
 };

@@ -91,6 +91,10 @@ Job spawn(const std::string& exe, const std::vector<std::string>& args, std::siz
 void parse_child(const Job& job, int status, const rusage& ru, RunResult& r) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.peak_mb = static_cast<double>(ru.ru_maxrss) / kKilobytesPerMegabyte;
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  r.cpu_seconds = seconds(ru.ru_utime) + seconds(ru.ru_stime);
   try {
     const json j = json::parse(job.out);
     r.solved = j.value("solved", false);
@@ -101,6 +105,7 @@ void parse_child(const Job& job, int status, const rusage& ru, RunResult& r) {
     r.search_seconds = s.value("search_seconds", 0.0);
     r.geometry_seconds = s.value("geometry_seconds", 0.0);
     r.module_calls = s.value("module_calls", 0L);
+    r.relaxed_calls = s.value("relaxed_calls", 0L);
     r.geometric_checks = s.value("geometric_checks", 0L);
     r.failed_checks = s.value("failed_checks", 0L);
     if (!r.valid && j.contains("validation")) r.error = j["validation"].value("reason", "");
@@ -190,7 +195,7 @@ std::vector<BatchRow> aggregate(const std::vector<RunResult>& runs) {
     row.scene = runs[i].scene;
     row.key = stem(row.problem);
     row.scene_key = row.scene.empty() ? "" : stem(row.scene);
-    std::vector<double> t;
+    std::vector<double> t, cpu;
     for (std::size_t k = i; k < j; ++k) {
       const RunResult& r = runs[k];
       ++row.runs;
@@ -198,8 +203,10 @@ std::vector<BatchRow> aggregate(const std::vector<RunResult>& runs) {
       row.valid += r.solved && r.valid;
       row.invalid += r.solved && !r.valid;
       t.push_back(r.seconds);
+      cpu.push_back(r.cpu_seconds);
       row.plan_length += r.plan_length;
       row.module_calls += static_cast<double>(r.module_calls);
+      row.relaxed_calls += static_cast<double>(r.relaxed_calls);
       row.geometric_checks += static_cast<double>(r.geometric_checks);
       row.failed_checks += static_cast<double>(r.failed_checks);
       row.peak_mb = std::max(row.peak_mb, r.peak_mb);
@@ -212,8 +219,12 @@ std::vector<BatchRow> aggregate(const std::vector<RunResult>& runs) {
     row.stddev = row.runs > 1 ? std::sqrt(var / (n - 1)) : 0;
     row.median = percentile_median(t);
     row.max = *std::max_element(t.begin(), t.end());
+    row.cpu_mean = std::accumulate(cpu.begin(), cpu.end(), 0.0) / n;
+    row.cpu_median = percentile_median(cpu);
+    row.cpu_max = *std::max_element(cpu.begin(), cpu.end());
     row.plan_length /= n;
     row.module_calls /= n;
+    row.relaxed_calls /= n;
     row.geometric_checks /= n;
     row.failed_checks /= n;
     rows.push_back(row);
@@ -240,9 +251,15 @@ PaperFigures load_paper_figures(const std::string& path) {
 
 std::string format_markdown(const std::vector<BatchRow>& rows, const PaperFigures& paper) {
   std::ostringstream s;
-  s << "| problem | scene | paper [s] | ours mean ± std [s] | median [s] | max [s] | solved+valid "
-       "| invalid | plan length | module calls | failed checks | peak [MB] |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // Wall-clock columns are what the paper reports; the CPU columns (the child's user + system
+  // time) are what a run costs on one core when the machine is loaded. Geometric checks are the
+  // calls that reached the geometric modules; relaxed calls are the heuristic's questions,
+  // answered without geometry.
+  s << "| problem | scene | paper [s] | ours mean ± std [s] | median [s] | max [s] | CPU median "
+       "[s] "
+       "| CPU max [s] | solved+valid | invalid | plan length | geometric checks (failed) | "
+       "relaxed calls | peak [MB] |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BatchRow& r : rows) {
     std::string column;
     if (r.scene_key == "dexterity") column = "without";
@@ -256,9 +273,10 @@ std::string format_markdown(const std::vector<BatchRow>& rows, const PaperFigure
     }
     s << "| " << r.key << " | " << (r.scene_key.empty() ? "(problem's)" : r.scene_key) << " | "
       << figure << " | " << fixed(r.mean) << " ± " << fixed(r.stddev) << " | " << fixed(r.median)
-      << " | " << fixed(r.max) << " | " << r.valid << "/" << r.runs << " | " << r.invalid << " | "
-      << fixed(r.plan_length, 1) << " | " << fixed(r.module_calls, 1) << " | "
-      << fixed(r.failed_checks, 1) << " | " << fixed(r.peak_mb, 1) << " |\n";
+      << " | " << fixed(r.max) << " | " << fixed(r.cpu_median) << " | " << fixed(r.cpu_max) << " | "
+      << r.valid << "/" << r.runs << " | " << r.invalid << " | " << fixed(r.plan_length, 1) << " | "
+      << fixed(r.geometric_checks, 1) << " (" << fixed(r.failed_checks, 1) << ") | "
+      << fixed(r.relaxed_calls, 0) << " | " << fixed(r.peak_mb, 1) << " |\n";
   }
   for (const BatchRow& r : rows)
     if (!r.first_error.empty())
@@ -273,13 +291,16 @@ std::string format_markdown(const std::vector<BatchRow>& rows, const PaperFigure
 std::string format_csv(const std::vector<BatchRow>& rows) {
   std::ostringstream s;
   s << "problem,scene,runs,solved,valid,invalid,mean_s,std_s,median_s,max_s,plan_length,"
-       "module_calls,geometric_checks,failed_checks,peak_mb\n";
+       "module_calls,geometric_checks,failed_checks,peak_mb,cpu_mean_s,cpu_median_s,cpu_max_s,"
+       "relaxed_calls\n";
   for (const BatchRow& r : rows)
     s << r.key << "," << r.scene_key << "," << r.runs << "," << r.solved << "," << r.valid << ","
       << r.invalid << "," << fixed(r.mean, 4) << "," << fixed(r.stddev, 4) << ","
       << fixed(r.median, 4) << "," << fixed(r.max, 4) << "," << fixed(r.plan_length, 2) << ","
       << fixed(r.module_calls, 2) << "," << fixed(r.geometric_checks, 2) << ","
-      << fixed(r.failed_checks, 2) << "," << fixed(r.peak_mb, 1) << "\n";
+      << fixed(r.failed_checks, 2) << "," << fixed(r.peak_mb, 1) << "," << fixed(r.cpu_mean, 4)
+      << "," << fixed(r.cpu_median, 4) << "," << fixed(r.cpu_max, 4) << ","
+      << fixed(r.relaxed_calls, 2) << "\n";
   return s.str();
 }
 
@@ -297,6 +318,10 @@ std::string format_json(const std::vector<BatchRow>& rows, const std::vector<Run
                   {"std_seconds", r.stddev},
                   {"median_seconds", r.median},
                   {"max_seconds", r.max},
+                  {"cpu_mean_seconds", r.cpu_mean},
+                  {"cpu_median_seconds", r.cpu_median},
+                  {"cpu_max_seconds", r.cpu_max},
+                  {"relaxed_calls", r.relaxed_calls},
                   {"plan_length", r.plan_length},
                   {"module_calls", r.module_calls},
                   {"geometric_checks", r.geometric_checks},
@@ -312,6 +337,8 @@ std::string format_json(const std::vector<BatchRow>& rows, const std::vector<Run
                    {"solved", r.solved},
                    {"valid", r.valid},
                    {"seconds", r.seconds},
+                   {"cpu_seconds", r.cpu_seconds},
+                   {"relaxed_calls", r.relaxed_calls},
                    {"search_seconds", r.search_seconds},
                    {"geometry_seconds", r.geometry_seconds},
                    {"plan_length", r.plan_length},

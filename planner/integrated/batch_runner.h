@@ -29,10 +29,12 @@ struct RunResult {
   std::uint64_t seed = 0;
   int exit_code = -1;
   bool solved = false, valid = false;
-  double seconds = 0;  ///< the planner's total (validation included)
+  double seconds = 0;      ///< the planner's total (validation included), wall clock
+  double cpu_seconds = 0;  ///< the child's user + system CPU time (what the run costs on a core)
   double search_seconds = 0, geometry_seconds = 0;
   int plan_length = 0;
-  long module_calls = 0, geometric_checks = 0, failed_checks = 0;
+  long module_calls = 0;  ///< every module call of the search, relaxed questions included
+  long relaxed_calls = 0, geometric_checks = 0, failed_checks = 0;
   double peak_mb = 0;  ///< child's max RSS
   std::string error;   ///< stderr tail when the run failed
 };
@@ -43,8 +45,10 @@ struct BatchRow {
   std::string key;        ///< problem file stem, e.g. "class1-01"
   std::string scene_key;  ///< scene file stem, e.g. "dexterity_board"
   int runs = 0, solved = 0, valid = 0, invalid = 0;
-  double mean = 0, stddev = 0, median = 0, max = 0;
-  double plan_length = 0, module_calls = 0, geometric_checks = 0, failed_checks = 0;
+  double mean = 0, stddev = 0, median = 0, max = 0;  ///< wall clock [s]
+  double cpu_mean = 0, cpu_median = 0, cpu_max = 0;  ///< child CPU time [s]
+  double plan_length = 0, module_calls = 0, relaxed_calls = 0, geometric_checks = 0,
+         failed_checks = 0;
   double peak_mb = 0;  ///< max over runs
   std::string first_error;
 };

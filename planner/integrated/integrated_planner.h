@@ -46,9 +46,11 @@ struct IntegratedOptions {
   std::int64_t node_limit = 0;                ///< <= 0: none
   std::vector<std::string> module_path;       ///< extra folders for module libraries
   bool validate = true;                       ///< symbolic + geometric validation
-  /// Geometric knowledge in the heuristic: the informed domain (manipulation_informed.pddl)
-  /// with (free ?p) facts computed from the scene's geometry (occupancy.h).
-  bool informed = false;
+  /// Geometric knowledge in the heuristic (default): the informed domain
+  /// (manipulation_informed.pddl) with (free ?p) facts computed from the scene's geometry
+  /// (occupancy.h), and relaxed module answers from the grasps that failed (knowledge=1).
+  /// Off: the paper's blind heuristic (manipulation.pddl, knowledge=0).
+  bool informed = true;
   /// Set from any thread to cancel (search and running motion queries stop soon after).
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const IntegratedProgress&)> progress;

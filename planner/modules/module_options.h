@@ -29,9 +29,11 @@ struct ModuleOptions {
   bool home = true;
 };
 
-/// Roadmap nodes built before the first query when the problem sets none: enough for the
-/// tables and dexterity scenes' open space; queries grow it where it does not connect.
-inline constexpr int kDefaultInitialNodes = 250;
+/// Roadmap nodes built before the first query when the problem sets none. Queries grow the
+/// roadmap where it does not connect, so a small start is enough for the tables and dexterity
+/// scenes' open space: 60 nodes solve every tables problem with the same checks as 250 and
+/// cost 0.1 s of CPU instead of 0.6 s (docs/benchmarks.md, "Integrated planning").
+inline constexpr int kDefaultInitialNodes = 60;
 
 /// Work budget of one geometric call when the problem sets none (configuration evaluations):
 /// what ends a hopeless call, identically on every run whatever the machine's load. Successful

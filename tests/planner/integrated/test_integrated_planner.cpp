@@ -158,6 +158,9 @@ TEST(BatchReport, AggregatesAndPrintsBesideThePaper) {
     r.problem = "scenes/tables/class1-01.pddl";
     r.solved = r.valid = i != 3;
     r.seconds = 1.0 + i;
+    r.cpu_seconds = 0.5 + i;
+    r.geometric_checks = 4;
+    r.relaxed_calls = 700;
     r.plan_length = 2;
     r.peak_mb = 50 + i;
     if (i == 3) r.error = "time limit";
@@ -171,6 +174,8 @@ TEST(BatchReport, AggregatesAndPrintsBesideThePaper) {
   EXPECT_DOUBLE_EQ(rows[0].median, 2.5);
   EXPECT_DOUBLE_EQ(rows[0].max, 4.0);
   EXPECT_DOUBLE_EQ(rows[0].peak_mb, 53);
+  EXPECT_DOUBLE_EQ(rows[0].cpu_median, 2.0);
+  EXPECT_DOUBLE_EQ(rows[0].cpu_max, 3.5);
   const PaperFigures paper = load_paper_figures(kRoot + "/scenes/paper_results.yaml");
   ASSERT_EQ(paper.at("class1-01").at("").first, 3.48);
   ASSERT_EQ(paper.at("dexterity-11").at("with").first, 978.35);
@@ -178,6 +183,8 @@ TEST(BatchReport, AggregatesAndPrintsBesideThePaper) {
   EXPECT_NE(md.find("3.48 ± 1.23"), std::string::npos) << md;
   EXPECT_NE(md.find("3/4"), std::string::npos) << md;
   EXPECT_NE(md.find("time limit"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2.00 | 3.50 |"), std::string::npos) << md;  // CPU median, max
+  EXPECT_NE(md.find("| 4.0 (0.0) | 700 |"), std::string::npos) << md;
   EXPECT_NE(format_csv(rows).find("class1-01,,4,3,3,0,"), std::string::npos);
 }
 
