@@ -68,9 +68,10 @@ bool DynamicFactor::clearance_for_motion(const Eigen::VectorXd& q, std::vector<d
 }
 
 EdgeStatus DynamicFactor::certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
-                                  const Eigen::VectorXd& q_b, const std::vector<double>& eta_b) {
+                                  const Eigen::VectorXd& q_b, const std::vector<double>& eta_b,
+                                  int max_evaluations) {
   if (trivial()) return EdgeStatus::Free;
-  return certifier_.certify(*query_, q_a, q_b, eta_a, eta_b, stats_);
+  return certifier_.certify(*query_, q_a, q_b, eta_a, eta_b, stats_, max_evaluations);
 }
 
 std::vector<double> DynamicFactor::all_bounds(const Eigen::VectorXd& q) {

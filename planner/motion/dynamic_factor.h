@@ -45,7 +45,8 @@ class DynamicFactor {
   bool clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
                             const Eigen::VectorXd& abs_dq);
   EdgeStatus certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
-                     const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);
+                     const Eigen::VectorXd& q_b, const std::vector<double>& eta_b,
+                     int max_evaluations = EdgeCertifier::kMaxEvaluationsPerEdge);
 
   /// Lower bounds of every pair at q (no early exit), for diagnostics and contact detection.
   std::vector<double> all_bounds(const Eigen::VectorXd& q);

@@ -67,7 +67,8 @@ bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::Vec
 
 EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& q_a,
                                   const Eigen::VectorXd& q_b, const std::vector<double>& eta_a,
-                                  const std::vector<double>& eta_b, CertifierStats& stats) const {
+                                  const std::vector<double>& eta_b, CertifierStats& stats,
+                                  int max_evaluations) const {
   ++stats.edges;
   const double s = safety_;
   const double tol = query.tolerance();
@@ -90,7 +91,7 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   int evaluations = 0;
   for (std::size_t k = 0; k < segments.size(); ++k) {
     const Segment seg = segments[k];
-    if (++evaluations > kMaxEvaluationsPerEdge) return EdgeStatus::Unproven;
+    if (++evaluations > max_evaluations) return EdgeStatus::Unproven;
     const double t_m = 0.5 * (seg.t0 + seg.t1);
     q_m = q_a + t_m * dq;
     query.set_configuration(q_m);

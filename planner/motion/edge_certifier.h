@@ -46,7 +46,7 @@ class EdgeCertifier {
   /// distance sits at the safety distance within the engine's tolerance along a stretch).
   static constexpr double kMinResolvableMotion = 1e-7;
   /// Safety valve against pathological grazing: midpoint evaluations per edge.
-  static constexpr int kMaxEvaluationsPerEdge = 20000;
+  static constexpr int kMaxEvaluationsPerEdge = 5000;
 
   EdgeCertifier(const ClearanceModel& model, const MotionBounds& bounds, double safety_distance);
 
@@ -72,9 +72,11 @@ class EdgeCertifier {
 
   /// Certifies [q_a, q_b] given clearance() results at both ends (same model). Endpoints whose
   /// bounds are at or below s make the segment Blocked/Unproven unless the other end proves them.
+  /// `max_evaluations` bounds the midpoints (a segment grazing the safety distance along a
+  /// stretch needs very many); beyond it the segment is Unproven.
   EdgeStatus certify(ClearanceQuery& query, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
                      const std::vector<double>& eta_a, const std::vector<double>& eta_b,
-                     CertifierStats& stats) const;
+                     CertifierStats& stats, int max_evaluations = kMaxEvaluationsPerEdge) const;
 
   /// Convenience: clearance at both ends, then certify. Endpoint validity is required.
   EdgeStatus certify(ClearanceQuery& query, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,

@@ -27,12 +27,13 @@ bool PathChecker::certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a,
   // Dynamic groups have few pairs and block more often near the objects being handled: check
   // them before the (larger) static group.
   for (std::size_t f = 0; f < factors_.size(); ++f) {
-    if (factors_[f]->certify(q_a, c_a.eta[f + 1], q_b, c_b.eta[f + 1]) != EdgeStatus::Free) {
+    if (factors_[f]->certify(q_a, c_a.eta[f + 1], q_b, c_b.eta[f + 1], max_evaluations_) !=
+        EdgeStatus::Free) {
       return false;
     }
   }
-  if (include_static_ &&
-      roadmap_.certify_segment(q_a, c_a.eta[0], q_b, c_b.eta[0]) != EdgeStatus::Free) {
+  if (include_static_ && roadmap_.certify_segment(q_a, c_a.eta[0], q_b, c_b.eta[0],
+                                                  max_evaluations_) != EdgeStatus::Free) {
     return false;
   }
   return true;

@@ -37,12 +37,17 @@ class PathChecker {
   bool certify_path(const std::vector<Eigen::VectorXd>& path);
 
   std::uint64_t segments_checked() const { return segments_; }
+  /// Midpoint limit per group for certify() (EdgeCertifier::certify); optional segments such
+  /// as shortcuts give up early on a grazing segment instead of resolving it.
+  void set_evaluation_limit(int max_evaluations) { max_evaluations_ = max_evaluations; }
+  int evaluation_limit() const { return max_evaluations_; }
 
  private:
   Roadmap& roadmap_;
   std::vector<DynamicFactor*> factors_;
   bool include_static_;
   std::uint64_t segments_ = 0;
+  int max_evaluations_ = EdgeCertifier::kMaxEvaluationsPerEdge;
 };
 
 }  // namespace attache::motion

@@ -44,6 +44,8 @@ ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& che
   stats.length_before = stats.length_after = path_length(path);
   if (path.size() < 3) return stats;
   std::mt19937_64 rng(options.seed);
+  const int limit_before = checker.evaluation_limit();
+  checker.set_evaluation_limit(options.max_evaluations);
   int failures = 0;
   GroupClearance c1, c2;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(path.front().size());
@@ -97,6 +99,7 @@ ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& che
     ++stats.accepted;
     failures = 0;
   }
+  checker.set_evaluation_limit(limit_before);
   stats.length_after = path_length(path);
   return stats;
 }

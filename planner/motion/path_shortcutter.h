@@ -20,6 +20,9 @@ struct ShortcutOptions {
   /// (shortcutting was ~70 % of a reused-roadmap query).
   int max_attempts = 12;
   int max_failures_in_row = 4;  ///< stop early when the path stopped improving
+  /// Midpoints per geometry group one shortcut may need; a shortcut grazing the safety distance
+  /// is dropped instead (one took 22 000 evaluations in the dexterity scene).
+  int max_evaluations = 400;
   std::uint64_t seed = 1;
 };
 

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
-#include <cmath>
-#include <random>
 
 #include "planner/motion/parallel_for.h"
 #include "planner/motion/scene_bodies.h"
@@ -20,9 +18,6 @@ namespace {
 
 /// Smallest candidate batch: keeps the threads busy even when few nodes are requested.
 constexpr int kMinBatch = 16;
-/// grow_near gives up after this many candidate batches (a centre deep in an obstacle region
-/// yields almost no valid samples).
-constexpr int kMaxLocalRounds = 4;
 
 std::uint32_t mix_seed(std::uint64_t x) {
   // splitmix64 finaliser: spreads nearby user seeds over the 32-bit OMPL seed space.
@@ -106,32 +101,6 @@ int Roadmap::grow(int count, const PlanControl& control) {
     control.report("roadmap", static_cast<double>(added) / count);
   }
   impl_->space->freeState(state);
-  stats_.build_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return added;
-}
-
-int Roadmap::grow_near(const Eigen::VectorXd& center, double sigma, int count, std::uint64_t seed,
-                       const PlanControl& control) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::mt19937_64 rng(seed);
-  const Eigen::VectorXd& lo = scene_.robot->lower_limits();
-  const Eigen::VectorXd& hi = scene_.robot->upper_limits();
-  // Box-Muller from 53-bit uniforms: std::normal_distribution differs between libraries.
-  const auto uniform01 = [&rng] { return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53; };
-  const auto normal = [&] {
-    constexpr double kTwoPi = 6.283185307179586;
-    return std::sqrt(-2.0 * std::log(uniform01())) * std::cos(kTwoPi * uniform01());
-  };
-  int added = 0;
-  for (int round = 0; round < kMaxLocalRounds && added < count && !control.should_stop(); ++round) {
-    const int batch = std::max(kMinBatch, (count - added) * std::max(1, options_.oversampling));
-    std::vector<Eigen::VectorXd> candidates(batch, Eigen::VectorXd(dof_));
-    for (auto& q : candidates) {
-      for (int j = 0; j < dof_; ++j) q[j] = std::clamp(center[j] + sigma * normal(), lo[j], hi[j]);
-    }
-    added += add_samples(candidates, count - added, control);
-  }
   stats_.build_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return added;
@@ -291,8 +260,9 @@ bool Roadmap::static_clearance_for_motion(const Eigen::VectorXd& q, std::vector<
 }
 
 EdgeStatus Roadmap::certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
-                                    const Eigen::VectorXd& q_b, const std::vector<double>& eta_b) {
-  return certifier_->certify(query(0), q_a, q_b, eta_a, eta_b, stats_.certifier);
+                                    const Eigen::VectorXd& q_b, const std::vector<double>& eta_b,
+                                    int max_evaluations) {
+  return certifier_->certify(query(0), q_a, q_b, eta_a, eta_b, stats_.certifier, max_evaluations);
 }
 
 std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int k) const {

@@ -73,12 +73,6 @@ class Roadmap {
   /// Adds up to `count` valid samples and links each to its k nearest. Returns the number added
   /// (fewer if control stops it).
   int grow(int count, const PlanControl& control);
-  /// Adds up to `count` valid samples drawn around `center` (each joint normal with standard
-  /// deviation `sigma` [rad], clamped to the limits), each linked to its k nearest: growth where
-  /// a query needs nodes (a goal in a narrow compartment) instead of uniformly. Deterministic for
-  /// `seed`; validated on all cores. Returns the number added.
-  int grow_near(const Eigen::VectorXd& center, double sigma, int count, std::uint64_t seed,
-                const PlanControl& control);
   /// Certifies every Unknown edge on all cores. Returns false if stopped by control.
   bool certify_all(const PlanControl& control);
 
@@ -104,7 +98,8 @@ class Roadmap {
                                    const Eigen::VectorXd& abs_dq);
   /// Certifies a segment between arbitrary configurations against the static geometry.
   EdgeStatus certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,
-                             const Eigen::VectorXd& q_b, const std::vector<double>& eta_b);
+                             const Eigen::VectorXd& q_b, const std::vector<double>& eta_b,
+                             int max_evaluations = EdgeCertifier::kMaxEvaluationsPerEdge);
 
   /// k nearest nodes to q, nearest first.
   std::vector<int> nearest(const Eigen::VectorXd& q, int k) const;

@@ -89,11 +89,12 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   }
 
   // The static bounds just computed (group 0, the roadmap's margin) are what a node keeps.
-  const int start_node = roadmap.add_configuration(start, c_start.eta[0]);
+  const int k_ends = std::max(options.endpoint_neighbours, roadmap.options().neighbours);
+  const int start_node = roadmap.add_configuration(start, c_start.eta[0], k_ends);
   std::vector<int> goal_nodes;
   std::vector<int> goal_of_node;  // parallel to goal_nodes
   for (int g : valid) {
-    const int n = roadmap.add_configuration(goals[g], c_goal[g].eta[0]);
+    const int n = roadmap.add_configuration(goals[g], c_goal[g].eta[0], k_ends);
     if (n < 0) continue;
     goal_nodes.push_back(n);
     goal_of_node.push_back(g);

@@ -21,6 +21,10 @@ struct ConnectorOptions {
   /// most roadmap edges are never used, and certifying all of them costs ~20x the sampling.
   bool eager_edges = false;
   int max_new_nodes = 3000;  ///< per query
+  /// Neighbours the start and goal nodes are linked to (roadmap nodes get
+  /// RoadmapOptions::neighbours): their edges are checked lazily, so more candidates cost
+  /// nothing until used, and an end in a cluttered spot needs them.
+  int endpoint_neighbours = 20;
 };
 
 struct ConnectResult {

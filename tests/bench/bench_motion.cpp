@@ -337,13 +337,22 @@ struct Timed {
   double cpu = 0, wall = 0;
 };
 
-Timed timed(const std::function<MotionResult()>& f) {
+Timed timed(const std::string& what, const std::function<MotionResult()>& f) {
   Timed t;
   const auto t0 = Clock::now();
   const double c0 = cpu_now();
   t.result = f();
   t.cpu = cpu_now() - c0;
   t.wall = since(t0);
+  if (g_verbose) {
+    const MotionStats& st = t.result.stats;
+    std::fprintf(stderr,
+                 "  %s: %s cpu %.3f s | ik %.3f search %.3f (%d searches, +%d nodes) shortcut "
+                 "%.3f | work %llu | %s\n",
+                 what.c_str(), to_string(t.result.status), t.cpu, st.ik_seconds, st.search_seconds,
+                 st.searches, st.nodes_added, st.shortcut_seconds,
+                 static_cast<unsigned long long>(st.work), t.result.message.c_str());
+  }
   return t;
 }
 
@@ -359,7 +368,8 @@ std::string manipulation_queries(MotionPlanner& planner, const std::string& scen
       o.work_budget = kManipulationWork;
       o.time_budget = kManipulationTimeLimit;
       WorldState state = planner.initial_state();
-      Timed pick = timed([&] { return planner.plan_transit(state, obj.name, g.name, o); });
+      Timed pick = timed("pick " + obj.name + " " + g.name,
+                         [&] { return planner.plan_transit(state, obj.name, g.name, o); });
       runs["transit"].push_back(pick);
       if (!pick.result.ok()) continue;
       state.q = pick.result.q_final;
@@ -367,7 +377,8 @@ std::string manipulation_queries(MotionPlanner& planner, const std::string& scen
       state.held_grasp = g.name;
       for (const Place& p : scene.places) {
         if (p.name == obj.initial_place) continue;
-        Timed put = timed([&] { return planner.plan_transfer(state, p.name, o); });
+        Timed put = timed("place " + obj.name + " " + g.name + " " + p.name,
+                          [&] { return planner.plan_transfer(state, p.name, o); });
         runs["transfer"].push_back(put);
         if (put.result.ok()) break;
       }
