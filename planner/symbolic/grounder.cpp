@@ -254,12 +254,27 @@ void Grounder::effects(const Effect& e, std::vector<int>& binding, const Dnf& co
 
 bool Grounder::update_status() {
   std::vector<char> added(ctx_.num_facts(), 0), deleted(ctx_.num_facts(), 0);
+  std::vector<int> end_adds;
   for (const RawOperator& op : raw_) {
-    for (const auto* phase : {&op.start, &op.end}) {
-      for (const RawEffect& e : *phase) {
-        if (e.kind == RawEffect::Kind::Add) added[e.fact] = 1;
-        if (e.kind == RawEffect::Kind::Del) deleted[e.fact] = 1;
+    for (const RawEffect& e : op.start) {
+      if (e.kind == RawEffect::Kind::Add) added[e.fact] = 1;
+    }
+    end_adds.clear();
+    for (const RawEffect& e : op.end) {
+      if (e.kind == RawEffect::Kind::Add) {
+        added[e.fact] = 1;
+        if (e.condition.size() == 1 && e.condition[0].empty()) end_adds.push_back(e.fact);
       }
+      if (e.kind == RawEffect::Kind::Del) deleted[e.fact] = 1;
+    }
+    for (const RawEffect& e : op.start) {
+      if (e.kind != RawEffect::Kind::Del) continue;
+      // Sequential semantics: an atom deleted at start and unconditionally re-added at end (a
+      // lock such as transport's (ready-loading ?v)) is unchanged by the action as a whole;
+      // only the action's own over-all/at-end conditions, end-effect conditions and late module
+      // calls can see it false, so it is a deletion only if one of them could look.
+      const bool readded = std::find(end_adds.begin(), end_adds.end(), e.fact) != end_adds.end();
+      if (!readded || observes_intermediate(op, e.fact)) deleted[e.fact] = 1;
     }
   }
   status_.resize(ctx_.num_facts(), FactStatus::False);
@@ -275,6 +290,30 @@ bool Grounder::update_status() {
     }
   }
   return changed;
+}
+
+bool Grounder::observes_intermediate(const RawOperator& op, int fact) const {
+  // Modules may read any atom through the callbacks, so any module evaluated late looks.
+  auto looks = [&](const GLiteral& l) {
+    if (l.kind == GLiteral::Kind::Module) return true;
+    if (l.kind == GLiteral::Kind::Atom) return l.index == fact;
+    const NumericCondition& n = inst_.numeric_pool()[l.index];
+    return n.lhs.uses_modules() || n.rhs.uses_modules();
+  };
+  for (const GLiteral& l : op.pre) {
+    if (l.late && looks(l)) return true;
+  }
+  for (const RawEffect& e : op.end) {
+    if (e.kind == RawEffect::Kind::Module) return true;
+    if (e.kind == RawEffect::Kind::Numeric && e.numeric.value.uses_modules()) return true;
+    if (e.condition_at_start) continue;
+    for (const Conjunction& c : e.condition) {
+      for (const GLiteral& l : c) {
+        if (looks(l)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace attache::symbolic::detail

@@ -50,6 +50,8 @@ class Grounder {
                bool condition_at_start, bool end_phase, std::vector<RawEffect>& out);
   NumericExpression duration(const Action& a, std::vector<int>& binding);
   bool update_status();
+  /// Whether anything of `op` evaluated between its start and end effects could read `fact`.
+  bool observes_intermediate(const RawOperator& op, int fact) const;
   GroundTask assemble(GroundingStats* stats);
 
   // Assembly helpers.

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 #include "tests/planner/symbolic/search_test_util.h"
 
@@ -159,6 +161,59 @@ TEST(Grounder, UnsatisfiableGoalAfterGroundingGivesNoGoalOperator) {
   // Neither disjunct is reachable: the artificial goal atom has no achiever.
   EXPECT_EQ(g.task.goal_pos.size(), 1u);
   for (const GroundOperator& op : g.task.operators) EXPECT_FALSE(op.artificial);
+}
+
+// A lock as in transport's (ready-loading ?v): deleted at start, re-added at end.
+const char* kLock = R"(
+(define (domain lock)
+  (:requirements :strips :typing :durative-actions)
+  (:types robot item)
+  (:predicates (free ?r - robot) (held ?i - item) (done ?i - item))
+  (:durative-action work
+    :parameters (?r - robot ?i - item)
+    :duration (= ?duration 2)
+    :condition (and (at start (free ?r)) (at start (held ?i)))
+    :effect (and (at start (not (free ?r))) (at end (free ?r)) (at end (done ?i))))
+  (:durative-action grab
+    :parameters (?r - robot ?i - item)
+    :duration (= ?duration 1)
+    :condition (and (at start (free ?r)) %s)
+    :effect (and (at start (not (free ?r))) (at end (free ?r)) (at end (held ?i)))))
+)";
+
+const char* kLockProblem = R"(
+(define (problem p) (:domain lock)
+  (:objects r1 - robot i1 i2 - item)
+  (:init (free r1))
+  (:goal (and (done i1) (done i2))))
+)";
+
+std::string lock_domain(const char* grab_extra) {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf, kLock, grab_extra);
+  return buf;
+}
+
+TEST(Grounder, LockDeletedAtStartAndReaddedAtEndIsStaticUnderSequentialSemantics) {
+  // No state between two sequential actions has (free r1) false, and nothing inside an action
+  // looks at it: it is static true and leaves the state and the preconditions.
+  const auto g = ground_text(lock_domain(""), kLockProblem);
+  EXPECT_EQ(find_atom(g.task, "(free r1)"), -1);
+  const auto work = find_operators(g.task, "(work r1 i1)");
+  ASSERT_EQ(work.size(), 1u);
+  EXPECT_EQ(g.task.operators[work[0]].pre_pos.size(), 1u);  // (held i1) only
+  EXPECT_GE(find_atom(g.task, "(held i1)"), 0);
+}
+
+TEST(Grounder, LockStaysAStateAtomWhenTheActionLooksAtItInBetween) {
+  // grab's at-end condition sees the state after its own start effects, where (free r1) is
+  // false, so grab can never be applied: folding the lock to true would make it applicable.
+  const auto g = ground_text(lock_domain("(at end (free ?r))"), kLockProblem);
+  EXPECT_GE(find_atom(g.task, "(free r1)"), 0);
+  // And an over-all condition of the negation is satisfiable only inside the action.
+  const auto h = ground_text(lock_domain("(over all (not (free ?r)))"), kLockProblem);
+  EXPECT_GE(find_atom(h.task, "(free r1)"), 0);
+  EXPECT_FALSE(find_operators(h.task, "(grab r1 i1)").empty());
 }
 
 }  // namespace
