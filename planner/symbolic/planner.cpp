@@ -22,6 +22,8 @@ namespace {
 
 constexpr std::size_t kBytesPerKilobyte = 1024;
 constexpr double kPlainActionDuration = 1.0;
+// Plan costs closer than this are equal (durations are printed with three decimals).
+constexpr double kCostEpsilon = 1e-6;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -37,8 +39,9 @@ struct SearchRun {
 
 SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
                      const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
-                     bool preferred, bool with_goalcount) {
-  FFHeuristic ff(task, HeuristicCost::PlusOne, oracle);
+                     bool preferred, bool with_goalcount,
+                     HeuristicCost cost_type = HeuristicCost::PlusOne) {
+  FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
   std::vector<Heuristic*> hs{&ff};
   if (with_goalcount) hs.push_back(&gc);
@@ -64,7 +67,13 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     }
     engine = std::make_unique<EagerSearch>(task, gen, oracle, limits, o);
   }
-  if (with_goalcount) run.name += preferred ? "(ff,goalcount)" : "(ff,goalcount,no-preferred)";
+  const char* ff_name = cost_type == HeuristicCost::One ? "ff-unit" : "ff";
+  if (with_goalcount) {
+    run.name +=
+        std::string("(") + ff_name + (preferred ? ",goalcount)" : ",goalcount,no-preferred)");
+  } else if (cost_type == HeuristicCost::One) {
+    run.name += "(ff-unit)";
+  }
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
@@ -115,6 +124,69 @@ void timeline(const GroundTask& task, ModuleOracle* oracle, const std::vector<Op
   r.makespan = t;
 }
 
+/// True when every operator costs the same: a unit-cost search then is the cost-sensitive one.
+bool unit_costs(const GroundTask& task) {
+  if (task.cost_kind == CostKind::Unit) return true;
+  if (!task.constant_costs) return false;
+  double first = -1.0;
+  for (const GroundOperator& op : task.operators) {
+    if (op.artificial) continue;
+    const double c = op.cost.constant_value();
+    if (first < 0) first = c;
+    if (c != first) return false;
+  }
+  return true;
+}
+
+/// The configuration of `options` (one search, or the portfolio's search and restart) with the
+/// given heuristic cost type, within `limits` counted from `t0`.
+SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& generator,
+                            ModuleOracle* oracle, const PlannerOptions& options,
+                            const SearchLimits& base, std::chrono::steady_clock::time_point t0,
+                            HeuristicCost cost_type, bool eager_restart) {
+  auto remaining = [&](double spent) {
+    return base.time_limit_seconds > 0 ? std::max(base.time_limit_seconds - spent, 1e-3) : 0.0;
+  };
+  SearchLimits limits = base;
+  limits.time_limit_seconds = remaining(seconds_since(t0));
+  const bool restart =
+      options.algorithm == SearchAlgorithm::LazyGreedy && options.restart_after_expansions > 0;
+  if (restart && (limits.node_limit <= 0 || limits.node_limit > options.restart_after_expansions)) {
+    limits.node_limit = options.restart_after_expansions;
+  }
+  SearchRun run = run_search(task, generator, oracle, limits, options.algorithm, options.weight,
+                             options.preferred_operators, options.goal_count, cost_type);
+  if (restart && run.status == SearchStatus::NodeLimit &&
+      (base.node_limit <= 0 || run.stats.expanded < base.node_limit)) {
+    // The first configuration stalled: search again without the preferred-operator queues,
+    // which are what holds greedy search in a deep local minimum, with the rest of the budget.
+    // If the first search dropped the goal count because most states were dead ends (crew
+    // planning), the preferred operators are what steers around them: keep them, search with
+    // FF alone and without a further restart.
+    // With eager_restart (unit-cost search on a task with varied costs) the second search is
+    // eager GBFS instead: it evaluates every successor before queueing it, where lazy search
+    // queues them under the parent's value and then pops long runs of dead ends or plateau
+    // states (crew planning p16: lazy FF + goal count does not solve it in 230 000
+    // expansions, eager in about 100; transport p24: 1 400).
+    const bool dead_end_heavy = run.stats.retired_heuristics > 0;
+    SearchLimits second = base;
+    second.time_limit_seconds = remaining(seconds_since(t0));
+    if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
+    const SearchRun again =
+        eager_restart ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
+                                   options.weight, true, options.goal_count, cost_type)
+                      : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
+                                   options.weight, dead_end_heavy,
+                                   options.goal_count && !dead_end_heavy, cost_type);
+    add(run.stats, again.stats);
+    run.stats.restarts = 1;
+    run.status = again.status;
+    run.plan = again.plan;
+    run.name += " then " + again.name;
+  }
+  return run;
+}
+
 }  // namespace
 
 void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
@@ -124,6 +196,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
     o.preferred_operators = defaults.preferred_operators;
     o.goal_count = defaults.goal_count;
     o.restart_after_expansions = defaults.restart_after_expansions;
+    o.distance_first = true;
     return;
   }
   std::string text = text_in;
@@ -165,6 +238,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
   o.goal_count = goal_count;
   o.preferred_operators = true;
   o.restart_after_expansions = 0;
+  o.distance_first = false;
 }
 
 std::size_t peak_memory_bytes() {
@@ -196,44 +270,56 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
   }
   const SuccessorGenerator generator(task);
 
-  SearchLimits limits = options.limits;
   auto remaining = [&](double spent) {
     return options.limits.time_limit_seconds > 0
                ? std::max(options.limits.time_limit_seconds - spent, 1e-3)
                : 0.0;
   };
-  limits.time_limit_seconds = remaining(seconds_since(t0));
-  const bool restart =
-      options.algorithm == SearchAlgorithm::LazyGreedy && options.restart_after_expansions > 0;
-  if (restart && (limits.node_limit <= 0 || limits.node_limit > options.restart_after_expansions)) {
-    limits.node_limit = options.restart_after_expansions;
-  }
-  SearchRun run = run_search(task, generator, oracle.get(), limits, options.algorithm,
-                             options.weight, options.preferred_operators, options.goal_count);
+  // Cost-sensitive greedy search is slow to find any plan when action costs differ widely
+  // (durations 1 to 1440 in crew planning: the heuristic prefers cheap actions that lead into
+  // dead ends), so on such tasks the portfolio first searches with unit costs — LAMA's first
+  // iteration — and then spends a bounded effort on a cost-sensitive search for a cheaper plan.
+  const bool distance_first = options.distance_first && !unit_costs(task);
+  SearchRun run = run_configuration(task, generator, oracle.get(), options, options.limits, t0,
+                                    distance_first ? HeuristicCost::One : HeuristicCost::PlusOne,
+                                    distance_first);
   r.search = run.stats;
-  if (restart && run.status == SearchStatus::NodeLimit &&
-      (options.limits.node_limit <= 0 || run.stats.expanded < options.limits.node_limit)) {
-    // The first configuration stalled: search again without the preferred-operator queues,
-    // which are what holds greedy search in a deep local minimum, with the rest of the budget.
-    // If the first search dropped the goal count because most states were dead ends (crew
-    // planning), the preferred operators are what steers around them: keep them, search with
-    // FF alone and without a further restart.
-    const bool dead_end_heavy = run.stats.retired_heuristics > 0;
-    SearchLimits second = options.limits;
-    second.time_limit_seconds = remaining(seconds_since(t0));
-    if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
-    const SearchRun again =
-        run_search(task, generator, oracle.get(), second, SearchAlgorithm::LazyGreedy,
-                   options.weight, dead_end_heavy, options.goal_count && !dead_end_heavy);
-    add(r.search, again.stats);
-    r.search.restarts = 1;
-    run.status = again.status;
-    run.plan = again.plan;
-    run.name += " then " + again.name;
-  }
   r.status = run.status;
   r.algorithm = run.name;
   if (r.status == SearchStatus::Solved) timeline(task, oracle.get(), run.plan, r);
+  if (distance_first && r.status == SearchStatus::Solved) {
+    SearchLimits improve = options.limits;
+    improve.time_limit_seconds = remaining(seconds_since(t0));
+    improve.node_limit =
+        std::max<std::int64_t>(options.improve_min_expansions,
+                               static_cast<std::int64_t>(options.improve_fraction *
+                                                         static_cast<double>(run.stats.expanded)));
+    if (options.limits.node_limit > 0) {
+      improve.node_limit =
+          std::min(improve.node_limit, options.limits.node_limit - r.search.expanded);
+    }
+    const bool cancelled = options.limits.cancel != nullptr && options.limits.cancel->cancelled();
+    if (improve.node_limit > 0 && !cancelled &&
+        (options.limits.time_limit_seconds <= 0 ||
+         seconds_since(t0) < options.limits.time_limit_seconds)) {
+      const SearchRun better =
+          run_search(task, generator, oracle.get(), improve, SearchAlgorithm::LazyGreedy,
+                     options.weight, true, options.goal_count, HeuristicCost::PlusOne);
+      add(r.search, better.stats);
+      PlanResult candidate;
+      if (better.status == SearchStatus::Solved) {
+        timeline(task, oracle.get(), better.plan, candidate);
+      }
+      if (better.status == SearchStatus::Solved && candidate.cost < r.cost - kCostEpsilon) {
+        r.steps = std::move(candidate.steps);
+        r.cost = candidate.cost;
+        r.makespan = candidate.makespan;
+        r.algorithm = run.name + ", improved by " + better.name;
+      } else {
+        r.algorithm = run.name + " (" + better.name + " found no cheaper plan)";
+      }
+    }
+  }
 
   if (runtime != nullptr) {
     std::vector<ExitPlanStep> exit_plan;

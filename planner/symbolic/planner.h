@@ -31,8 +31,8 @@ enum class SearchAlgorithm {
 /// Expansions after which the default configuration gives up on its first search and restarts.
 constexpr std::int64_t kDefaultRestartAfterExpansions = 20000;
 
-/// Defaults are the "portfolio" configuration: lazy GBFS alternating FF and the goal count with
-/// preferred operators, restarting without preferred operators after
+/// Defaults are the "portfolio" configuration without distance_first: lazy GBFS alternating FF
+/// and the goal count with preferred operators, restarting without preferred operators after
 /// kDefaultRestartAfterExpansions expansions.
 struct PlannerOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::LazyGreedy;
@@ -49,6 +49,17 @@ struct PlannerOptions {
   /// (LazySearchOptions::retire_dead_end_fraction), the restart keeps the preferred operators
   /// and uses FF alone instead. 0 disables.
   std::int64_t restart_after_expansions = kDefaultRestartAfterExpansions;
+  /// When operator costs differ (durations, :metric costs): search first with unit-cost FF
+  /// (LAMA's first iteration: cost-sensitive greedy search finds plans far later, e.g. crew
+  /// planning), then run one cost-sensitive lazy GBFS (FF with cost + 1, same heuristics and
+  /// preferred operators, no restart) for at most max(improve_min_expansions,
+  /// improve_fraction × the first search's expansions) and the remaining time, and keep its
+  /// plan if it is cheaper. The first plan is never lost to the second search's limits.
+  /// Off by default: the integrated planner, whose module calls are geometric checks, keeps one
+  /// search; parse_search_algorithm("portfolio") (the CLI's default) turns it on.
+  bool distance_first = false;
+  std::int64_t improve_min_expansions = 1000;
+  double improve_fraction = 0.5;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
   ModuleSearchPath module_path;
   bool memoize_modules = true;

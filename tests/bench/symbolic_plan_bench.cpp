@@ -5,10 +5,12 @@
 // --validate the plan is re-read and checked by the independent validator in the same process.
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/error.h"
+#include "planner/symbolic/module_runtime.h"
 #include "planner/symbolic/pddl_parser.h"
 #include "planner/symbolic/plan_reader.h"
 #include "planner/symbolic/plan_validator.h"
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
   PlannerOptions o;
   bool validate = false;
   try {
+    parse_search_algorithm("portfolio", o);  // what `attache-cli plan` runs without --search
     for (int i = 3; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--search" && i + 1 < argc) {
@@ -56,7 +59,13 @@ int main(int argc, char** argv) {
                      {"peak_memory_bytes", r.peak_memory_bytes}};
     if (validate && r.status == SearchStatus::Solved) {
       const Plan plan = read_plan(format_ipc_plan(r), "<plan>", d, p);
-      PlanValidator validator(d, p, nullptr);
+      // The validator calls modules itself (its own runtime, as `attache-cli validate` does).
+      std::unique_ptr<ModuleRuntime> runtime;
+      if (!d.modules.empty()) {
+        runtime = std::make_unique<ModuleRuntime>(d, p, o.module_path);
+        runtime->init();
+      }
+      PlanValidator validator(d, p, runtime.get());
       const ValidationResult v = validator.validate(plan);
       j["valid"] = v.valid;
       if (!v.valid) j["validation"] = v.reason;

@@ -35,13 +35,13 @@ struct Solved {
   std::string plan_text;
 };
 
-Solved solve_and_validate(const std::string& dir, const Instance& in) {
+Solved solve_and_validate(const std::string& dir, const Instance& in,
+                          PlannerOptions options = PlannerOptions{}) {
   const std::string base = dir + "/tfd-modular/" + in.folder + "/";
   std::vector<Warning> w;
   const Domain domain = parse_domain_file(base + in.domain, w);
   const Problem problem = parse_problem_file(base + in.problem, domain, w);
-  PlannerOptions options;
-  options.limits.time_limit_seconds = kTimeLimitSeconds;
+  if (options.limits.time_limit_seconds <= 0) options.limits.time_limit_seconds = kTimeLimitSeconds;
   options.module_path = ModuleSearchPath{{ATTACHE_TEST_MODULE_DIR}, false};
   Solved s;
   s.result = plan(domain, problem, options);
@@ -149,6 +149,61 @@ TEST(TfdModularPortfolio, DeadEndHeavyCrewPlanningDropsTheGoalCount) {
       solve_and_validate(dir, {"transport-modules", "domain.pddl", "p03.pddl"});
   ASSERT_EQ(transport.result.status, SearchStatus::Solved);
   EXPECT_EQ(transport.result.search.retired_heuristics, 0);
+}
+
+PlannerOptions portfolio() {
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);  // what `attache-cli plan` runs
+  return o;
+}
+
+TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // Durations 1..1440 as costs make cost-sensitive FF prefer cheap actions into dead ends: with
+  // it, p07 is not solved in 5 000 expansions (it was not in 400 000); counting actions, about
+  // 1 000 suffice, plus the bounded cost-sensitive search for a cheaper plan.
+  const Instance p07{"crewplanning-modules", "domain-modules.pddl", "p07.pddl"};
+  PlannerOptions cost_only;
+  cost_only.limits.node_limit = 5000;
+  EXPECT_EQ(solve_and_validate(dir, p07, cost_only).result.status, SearchStatus::NodeLimit);
+  PlannerOptions o = portfolio();
+  o.limits.node_limit = 5000;
+  const Solved s = solve_and_validate(dir, p07, o);
+  ASSERT_EQ(s.result.status, SearchStatus::Solved) << to_string(s.result.status);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_EQ(s.result.algorithm.rfind("lazy-gbfs(ff-unit,goalcount)", 0), 0u) << s.result.algorithm;
+}
+
+TEST(TfdModularPortfolio, CostSearchAfterTheUnitCostPlanFindsTheCheaperRoute) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // costtest: counting actions, the direct drive l1 -> l3 (one step, 42) is best; the
+  // cost-sensitive second search finds the route via l2 (two steps, 10 + 10).
+  const Solved s =
+      solve_and_validate(dir, {"costtest", "domain_cost.pddl", "p01.pddl"}, portfolio());
+  ASSERT_EQ(s.result.status, SearchStatus::Solved);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_DOUBLE_EQ(s.result.makespan, 20.0);
+  EXPECT_NE(s.result.algorithm.find("improved by lazy-gbfs(ff,goalcount)"), std::string::npos)
+      << s.result.algorithm;
+}
+
+TEST(TfdModularPortfolio, EagerRestartSolvesTwoCrewCrewPlanning) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // p16 (two crew members, 21 payload activities): lazy search with unit-cost FF and the goal
+  // count pops runs of dead ends (not solved in 230 000 expansions); the eager restart, which
+  // evaluates successors before queueing them, needs about a hundred.
+  PlannerOptions o = portfolio();
+  o.restart_after_expansions = 2000;
+  o.improve_min_expansions = 0;
+  o.improve_fraction = 0.0;  // no second search: this test is about the first plan
+  const Solved s =
+      solve_and_validate(dir, {"crewplanning-modules", "domain-modules.pddl", "p16.pddl"}, o);
+  ASSERT_EQ(s.result.status, SearchStatus::Solved) << to_string(s.result.status);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_EQ(s.result.search.restarts, 1);
+  EXPECT_NE(s.result.algorithm.find("then gbfs(ff-unit,goalcount)"), std::string::npos)
+      << s.result.algorithm;
+  EXPECT_LT(s.result.search.expanded, 2000 + 1000);
 }
 
 TEST(TfdModularModules, EffectModulesCountWhatTheyDid) {
