@@ -55,12 +55,18 @@ Solved solve_and_validate(const std::string& dir, const Instance& in,
   return s;
 }
 
+PlannerOptions portfolio() {
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);  // what `attache-cli plan` runs
+  return o;
+}
+
 class TfdModular : public ::testing::TestWithParam<Instance> {};
 
 TEST_P(TfdModular, SolvedAndValid) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   const Instance& in = GetParam();
-  const Solved s = solve_and_validate(dir, in);
+  const Solved s = solve_and_validate(dir, in, portfolio());
   ASSERT_EQ(s.result.status, SearchStatus::Solved)
       << in.folder << "/" << in.problem << ": " << to_string(s.result.status);
   EXPECT_TRUE(s.validation.valid) << s.validation.reason << "\n" << s.plan_text;
@@ -95,14 +101,14 @@ INSTANTIATE_TEST_SUITE_P(Benchmarks, TfdModular, ::testing::ValuesIn(kInstances)
 
 /// Every instance of every folder: what `plan | validate` gives a user. Prints one line per
 /// instance (the figures in docs/benchmarks.md come from this test's output).
-/// Takes ~15 min on the 2-core machine (30 s limit per instance, ~24 time-outs), so it runs only
+/// Takes ~10 min on the 2-core machine (30 s limit per instance, ~10 time-outs), so it runs only
 /// with ATTACHE_TFDM_ALL=1:
 ///   ATTACHE_TFDM_ALL=1 <build>/tests/planner/symbolic/test_symbolic_tfd_modular \
 ///     --gtest_filter='TfdModularAll*'
 TEST(TfdModularAll, EveryPlanFoundIsValid) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   if (!std::getenv("ATTACHE_TFDM_ALL")) {
-    GTEST_SKIP() << "the full tfd-modular table takes ~15 min; set ATTACHE_TFDM_ALL=1 to run it";
+    GTEST_SKIP() << "the full tfd-modular table takes ~10 min; set ATTACHE_TFDM_ALL=1 to run it";
   }
   const std::pair<const char*, const char*> sets[] = {
       {"modules-test", "domain-modules.pddl"},
@@ -119,7 +125,7 @@ TEST(TfdModularAll, EveryPlanFoundIsValid) {
     }
     std::sort(problems.begin(), problems.end());
     for (const std::string& p : problems) {
-      const Solved s = solve_and_validate(dir, {folder, domain, p.c_str()});
+      const Solved s = solve_and_validate(dir, {folder, domain, p.c_str()}, portfolio());
       ++total;
       std::printf("%-22s %s  %-10s steps %3zu  makespan %9.3f  expanded %7lld  %.3f s\n", folder,
                   p.c_str(), to_string(s.result.status), s.result.steps.size(), s.result.makespan,
@@ -149,12 +155,6 @@ TEST(TfdModularPortfolio, DeadEndHeavyCrewPlanningDropsTheGoalCount) {
       solve_and_validate(dir, {"transport-modules", "domain.pddl", "p03.pddl"});
   ASSERT_EQ(transport.result.status, SearchStatus::Solved);
   EXPECT_EQ(transport.result.search.retired_heuristics, 0);
-}
-
-PlannerOptions portfolio() {
-  PlannerOptions o;
-  parse_search_algorithm("portfolio", o);  // what `attache-cli plan` runs
-  return o;
 }
 
 TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
