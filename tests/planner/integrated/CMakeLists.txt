@@ -12,3 +12,7 @@ add_dependencies(test_manipulation_module attache_manipulation)
 attache_test(test_integrated_planner SOURCES test_integrated_planner.cpp
              DEPS attache_integrated nlohmann_json::nlohmann_json LABELS integrated TIMEOUT 600)
 add_dependencies(test_integrated_planner attache_manipulation)
+
+attache_test(test_dexterity_problems SOURCES test_dexterity_problems.cpp
+             DEPS attache_integrated LABELS integrated TIMEOUT 600)
+add_dependencies(test_dexterity_problems attache_manipulation)
