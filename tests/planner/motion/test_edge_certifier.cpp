@@ -60,6 +60,9 @@ int first_edge() {
 
 struct EdgeOutcome {
   EdgeStatus ours = EdgeStatus::Unproven;
+  /// The same edge with both ends resolved per pair for it (clearance_for_motion), as the
+  /// planner does for shortcuts and approach motions.
+  EdgeStatus ours_per_pair = EdgeStatus::Unproven;
   bool dmv_accepts = false;
   bool collides = false;  ///< under the dense referee (only evaluated if someone accepted it)
   int dense_steps = 0;
@@ -68,6 +71,7 @@ struct EdgeOutcome {
 struct Totals {
   int edges = 0, free = 0, blocked = 0, unproven = 0, colliding_checked = 0;
   int ours_free_colliding = 0, dmv_accepted = 0, dmv_accepted_colliding = 0;
+  int per_pair_free = 0, per_pair_free_colliding = 0;
   long dense_steps = 0;
 };
 
@@ -150,12 +154,20 @@ class EdgeExperiment {
       }
       EdgeOutcome& o = out[i];
       o.ours = certifier_.certify(*ours_q, q_a, q_b, stats);
+      {
+        const Eigen::VectorXd abs_dq = (q_b - q_a).cwiseAbs();
+        std::vector<double> eta_a, eta_b;
+        const bool ends_ok = certifier_.clearance_for_motion(*ours_q, q_a, abs_dq, eta_a, stats) &&
+                             certifier_.clearance_for_motion(*ours_q, q_b, abs_dq, eta_b, stats);
+        o.ours_per_pair = ends_ok ? certifier_.certify(*ours_q, q_a, q_b, eta_a, eta_b, stats)
+                                  : EdgeStatus::Blocked;
+      }
       std::copy(q_a.data(), q_a.data() + dof,
                 sa->as<ob::RealVectorStateSpace::StateType>()->values);
       std::copy(q_b.data(), q_b.data() + dof,
                 sb->as<ob::RealVectorStateSpace::StateType>()->values);
       o.dmv_accepts = si->checkMotion(sa, sb);
-      if (o.ours == EdgeStatus::Free || o.dmv_accepts) {
+      if (o.ours == EdgeStatus::Free || o.ours_per_pair == EdgeStatus::Free || o.dmv_accepts) {
         const Eigen::VectorXd dq = q_b - q_a;
         const double travel = (bounds_.link_radii() * dq.cwiseAbs()).maxCoeff();
         o.dense_steps = std::max(1, static_cast<int>(std::ceil(travel / kDenseStep)));
@@ -222,6 +234,8 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
     t.colliding_checked += o.collides;
     t.ours_free_colliding += o.ours == EdgeStatus::Free && o.collides;
     t.dmv_accepted += o.dmv_accepts;
+    t.per_pair_free += o.ours_per_pair == EdgeStatus::Free;
+    t.per_pair_free_colliding += o.ours_per_pair == EdgeStatus::Free && o.collides;
     t.dmv_accepted_colliding += o.dmv_accepts && o.collides;
     t.dense_steps += o.dense_steps;
   }
@@ -232,11 +246,15 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
       "(default resolution) accepts %d, of them colliding %d\n",
       first, last, t.edges, t.free, t.blocked, t.unproven, t.dense_steps, t.colliding_checked,
       t.ours_free_colliding, t.dmv_accepted, t.dmv_accepted_colliding);
+  std::printf("per-pair end bounds: certified free %d, of them colliding %d\n", t.per_pair_free,
+              t.per_pair_free_colliding);
   std::printf("%u threads: %.1f s CPU, %.1f s wall (%.3f s CPU per edge)\n", threads, cpu, wall,
               cpu / n);
   EXPECT_EQ(t.ours_free_colliding, 0);
+  EXPECT_EQ(t.per_pair_free_colliding, 0);
   // The sample must exercise both verdicts, or it proves nothing.
   EXPECT_GT(t.free, n / 10);
+  EXPECT_GT(t.per_pair_free, n / 10);
   EXPECT_GT(t.blocked, 0);
 }
 
