@@ -57,6 +57,28 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   using Clock = std::chrono::steady_clock;
   ConnectResult result;
   PathChecker checker(roadmap, factors);
+  // Direct segment to the nearest goal first, its ends resolved per pair only as far as this
+  // one segment needs: short moves need no roadmap at all, and when it succeeds the ends are
+  // never resolved to the roadmap's margin (most of such a query's cost otherwise). When it
+  // fails, the checks below start over with node bounds.
+  int tried_direct = -1;
+  if (!goals.empty()) {
+    std::size_t nearest = 0;
+    for (std::size_t g = 1; g < goals.size(); ++g) {
+      if ((goals[g] - start).squaredNorm() < (goals[nearest] - start).squaredNorm()) nearest = g;
+    }
+    const Eigen::VectorXd abs_dq = (goals[nearest] - start).cwiseAbs();
+    GroupClearance a, b;
+    if (checker.clearance(start, a, abs_dq) && checker.clearance(goals[nearest], b, abs_dq)) {
+      tried_direct = static_cast<int>(nearest);
+      if (checker.certify(start, a, goals[nearest], b)) {
+        result.status = PlanStatus::Success;
+        result.goal = tried_direct;
+        result.path = {start, goals[nearest]};
+        return result;
+      }
+    }
+  }
   GroupClearance c_start;
   if (!checker.clearance(start, c_start)) {
     result.status = PlanStatus::StartInvalid;
@@ -77,7 +99,8 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   std::stable_sort(valid.begin(), valid.end(), [&](int a, int b) {
     return (goals[a] - start).squaredNorm() < (goals[b] - start).squaredNorm();
   });
-  if (checker.certify(start, c_start, goals[valid.front()], c_goal[valid.front()])) {
+  if (valid.front() != tried_direct &&
+      checker.certify(start, c_start, goals[valid.front()], c_goal[valid.front()])) {
     result.status = PlanStatus::Success;
     result.goal = valid.front();
     result.path = {start, goals[valid.front()]};
