@@ -244,7 +244,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   po.limits.progress_interval_seconds = kProgressInterval;
   po.limits.progress = [&](const symbolic::SearchProgress& p) {
     if (o.cancel != nullptr && o.cancel->load()) token.cancel();
-    if (o.progress) o.progress({p.expanded, library.calls(), seconds_since(t0)});
+    if (o.progress) o.progress({"search", p.expanded, library.calls(), seconds_since(t0)});
   };
   if (o.cancel != nullptr && o.cancel->load()) token.cancel();
 
@@ -253,6 +253,8 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     // caller's flag, so a plan found just before the deadline is still checked in full.
     const ModuleStopper stopper(o.cancel, o.time_limit_seconds, t0);
     library.set_cancel(stopper.flag());
+    // Grounding, then the module library's init builds the initial roadmap.
+    if (o.progress) o.progress({"roadmap", 0, 0, seconds_since(t0)});
     symbolic::PlanResult result = symbolic::plan(domain, problem, po);
     library.set_cancel(o.cancel);
     // Once the flag is up every geometric check fails, so the search can run out of states
@@ -312,6 +314,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     auto shared = std::make_shared<const Scene>(std::move(scene));
     out.geometry = geometry_from_report(report, *shared);
     if (o.validate) {
+      if (o.progress) o.progress({"validation", st.expanded, library.calls(), seconds_since(t0)});
       const auto tv = Clock::now();
       const double cpu_v = process_cpu_seconds();
       // Symbolic: the independent lifted validator re-checks every condition, module conditions

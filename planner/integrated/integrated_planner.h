@@ -27,10 +27,13 @@
 
 namespace attache::integrated {
 
-/// What the progress callback sees, about once a second of search.
+/// What the progress callback sees: once as each phase begins, and four times a second of search.
 struct IntegratedProgress {
+  /// "roadmap" (grounding and the initial roadmap, before the search), "search" (symbolic search
+  /// with its geometric checks), "validation" (symbolic and dense FCL check of the plan).
+  std::string phase = "search";
   std::int64_t expanded = 0;
-  long module_calls = 0;  ///< geometric checker and applicator calls so far
+  long module_calls = 0;  ///< geometric checker and applicator calls so far (no relaxed ones)
   double elapsed_seconds = 0;
 };
 

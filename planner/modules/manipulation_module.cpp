@@ -227,6 +227,8 @@ ATTACHE_EXPORT void initManipulation(int argc, char** argv) {
   library().report = "{}";
   library().session = std::make_unique<ManipulationSession>(o);
   library().session->set_cancel_flag(library().cancel);
+  // The roadmap is built here, before the search, so a front end can show it as a phase.
+  library().session->prepare();
 }
 
 ATTACHE_EXPORT void exitManipulation(const modules::RawPlan& plan, int, char**,

@@ -62,6 +62,24 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
 
 ManipulationSession::~ManipulationSession() = default;
 
+bool ManipulationSession::prepare() {
+  if (prepared_) return true;
+  const auto t0 = Clock::now();
+  const CpuTimer prepare_cpu(stats_.prepare_cpu_seconds);
+  // The initial roadmap takes seconds on a loaded machine: a cancel must stop it too.
+  motion::PlanControl control;
+  control.cancel = cancel_;
+  const bool built = planner_->prepare(control);
+  stats_.prepare_seconds += seconds_since(t0);
+  if (!built) return false;
+  if (trace_)
+    std::fprintf(stderr, "[manipulation] roadmap: %d nodes, %d edges in %.3f s\n",
+                 planner_->roadmap().num_nodes(), planner_->roadmap().num_edges(),
+                 stats_.prepare_seconds);
+  prepared_ = true;
+  return true;
+}
+
 int ManipulationSession::roadmap_nodes() const {
   return planner_->roadmap().num_nodes();
 }
@@ -90,24 +108,10 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     return r;
   }
   const CpuTimer geometry_cpu(stats_.geometry_cpu_seconds);
-  if (!prepared_) {
-    const auto t0 = Clock::now();
-    const CpuTimer prepare_cpu(stats_.prepare_cpu_seconds);
-    // The initial roadmap takes seconds on a loaded machine: a cancel must stop it too.
-    motion::PlanControl control;
-    control.cancel = cancel_;
-    const bool built = planner_->prepare(control);
-    stats_.prepare_seconds += seconds_since(t0);
-    if (!built) {
-      r.status = motion::PlanStatus::Cancelled;
-      r.message = "cancelled while building the roadmap";
-      return r;
-    }
-    if (trace_)
-      std::fprintf(stderr, "[manipulation] roadmap: %d nodes, %d edges in %.3f s\n",
-                   planner_->roadmap().num_nodes(), planner_->roadmap().num_edges(),
-                   stats_.prepare_seconds);
-    prepared_ = true;
+  if (!prepare()) {
+    r.status = motion::PlanStatus::Cancelled;
+    r.message = "cancelled while building the roadmap";
+    return r;
   }
   motion::QueryOptions q;
   q.seed = call_seed(options_.seed, key);

@@ -109,6 +109,11 @@ class ManipulationSession {
       const GeometricSnapshot& initial,
       const std::vector<std::pair<std::string, std::vector<std::string>>>& plan);
 
+  /// Builds the initial roadmap now (else the first motion query does); initManipulation calls
+  /// it so the build is a phase of its own before the search. False if the cancel flag stopped
+  /// it (the next query tries again).
+  bool prepare();
+
   const SessionStats& stats() const { return stats_; }
   const KnowledgeStats& knowledge_stats() const { return knowledge_->stats(); }
   /// Checker and applicator calls so far (progress reports).
