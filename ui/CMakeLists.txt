@@ -44,8 +44,12 @@ attache_library(attache_ui
           world_state.cpp
           "${ATTACHE_SHADER_CPP}"
   PUBLIC_DEPS attache_core
-  PRIVATE_DEPS attache_proximity attache_integrated nlohmann_json::nlohmann_json PkgConfig::OSMESA
-               PNG::PNG)
+  PRIVATE_DEPS attache_proximity attache_integrated nlohmann_json::nlohmann_json PNG::PNG
+               ${CMAKE_DL_LIBS})
+# OSMesa's header only: offscreen_context.cpp opens libOSMesa at run time (it pulls in libLLVM,
+# ~45 MB resident in every process that links it).
+target_include_directories(attache_ui PRIVATE
+  $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
 
 if(ATTACHE_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/qt/CMakeLists.txt")
   add_subdirectory(qt)
