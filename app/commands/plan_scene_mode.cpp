@@ -53,11 +53,11 @@ void print_summary(const integrated::IntegratedResult& r, bool validated, std::o
     if (!r.valid) err << "invalid: " << r.invalid_reason << "\n";
   }
   err << "time: total " << fixed(s.total_seconds) << " s = search " << fixed(s.search_seconds)
-      << " + geometry " << fixed(s.geometry_seconds) << " (roadmap " << fixed(s.roadmap_seconds)
-      << ") + grounding " << fixed(s.grounding_seconds) << " + validation "
+      << " + geometry " << fixed(s.geometry_seconds) << " + grounding "
+      << fixed(s.grounding_seconds) << " + roadmap " << fixed(s.roadmap_seconds) << " + validation "
       << fixed(s.validation_seconds) << "\n";
   err << "cpu: total " << fixed(s.cpu_seconds) << " s = geometry " << fixed(s.geometry_cpu_seconds)
-      << " (roadmap " << fixed(s.roadmap_cpu_seconds) << ") + validation "
+      << " + roadmap " << fixed(s.roadmap_cpu_seconds) << " + validation "
       << fixed(s.validation_cpu_seconds) << " (FCL " << fixed(s.geometric_validation_cpu_seconds)
       << ") + the rest\n";
   err << "geometric checks: " << s.geometric_checks << " (" << s.failed_checks

@@ -230,7 +230,19 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   out.seed = seed;
   for (const std::string& a : init.args)
     if (a.rfind("scene=", 0) == 0) out.scene_file = a.substr(6);
-  if (o.informed) add_free_facts(problem, domain, load_scene(out.scene_file));
+  // Read once for the occupancy facts and again only if the modules planned in another file
+  // (a scene load with its meshes is ~0.1 s of CPU, a tenth of a class I run).
+  std::shared_ptr<Scene> scene_file;
+  std::string scene_file_path;
+  const auto scene_at = [&](const std::string& path) {
+    std::error_code ec;
+    if (!scene_file || !fs::equivalent(scene_file_path, path, ec)) {
+      scene_file = std::make_shared<Scene>(load_scene(path));
+      scene_file_path = path;
+    }
+    return scene_file;
+  };
+  if (o.informed) add_free_facts(problem, domain, *scene_at(out.scene_file));
 
   symbolic::PlannerOptions po;
   symbolic::parse_search_algorithm(o.search, po);
@@ -309,9 +321,10 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     if (report.contains("error"))
       throw Error(ExitCode::Internal,
                   "manipulation module report: " + report["error"].get<std::string>());
-    Scene scene = load_scene(report.at("scene").get<std::string>());
-    scene.options.safety_distance = report.at("safety_distance").get<double>();
-    auto shared = std::make_shared<const Scene>(std::move(scene));
+    std::shared_ptr<Scene> scene = scene_at(report.at("scene").get<std::string>());
+    scene->options.safety_distance = report.at("safety_distance").get<double>();
+    std::shared_ptr<const Scene> shared = std::move(scene);
+    scene_file.reset();
     out.geometry = geometry_from_report(report, *shared);
     if (o.validate) {
       if (o.progress) o.progress({"validation", st.expanded, library.calls(), seconds_since(t0)});

@@ -65,14 +65,14 @@ struct IntegratedStats {
   double grounding_seconds = 0;
   double search_seconds = 0;      ///< symbolic search without module time
   double geometry_seconds = 0;    ///< inside the geometric modules (motion planning)
-  double roadmap_seconds = 0;     ///< initial roadmap (part of geometry_seconds)
+  double roadmap_seconds = 0;     ///< initial roadmap (built at the module's init)
   double validation_seconds = 0;  ///< symbolic + geometric validation
   /// Process CPU time (all threads) of the whole call and of its phases: what a run costs on
   /// one core when wall-clock times are inflated by other load.
   double cpu_seconds = 0;
-  double roadmap_cpu_seconds = 0;     ///< initial roadmap
-  double geometry_cpu_seconds = 0;    ///< inside the geometric checkers (roadmap included)
-  double validation_cpu_seconds = 0;  ///< symbolic + geometric validation
+  double roadmap_cpu_seconds = 0;               ///< initial roadmap (built at the module's init)
+  double geometry_cpu_seconds = 0;              ///< inside the geometric checkers (motion queries)
+  double validation_cpu_seconds = 0;            ///< symbolic + geometric validation
   double geometric_validation_cpu_seconds = 0;  ///< the dense FCL check alone
   std::int64_t expanded = 0, generated = 0, evaluated = 0;
   /// Calls into modules made by the search (all four), the heuristic's relaxed questions

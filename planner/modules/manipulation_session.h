@@ -63,8 +63,8 @@ struct SessionStats {
   long home_returns = 0;       ///< put-downs that end back at the initial configuration
   double motion_seconds = 0;
   double prepare_seconds = 0;  ///< initial roadmap
-  /// Process CPU time [s]: initial roadmap, and every checker/applicator call that planned
-  /// (the roadmap included).
+  /// Process CPU time [s]: the initial roadmap (built by prepare(), at init), and every
+  /// checker/applicator call that planned (a roadmap built by the first call included).
   double prepare_cpu_seconds = 0, geometry_cpu_seconds = 0;
 };
 
