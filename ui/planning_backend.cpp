@@ -52,8 +52,9 @@ std::string statistics(const integrated::IntegratedResult& r, double safety_dist
   std::ostringstream o;
   o.precision(3);
   o << "Nodes expanded: " << r.stats.expanded << "\n"
-    << "Module calls: " << r.stats.module_calls << " (" << r.stats.geometric_checks
-    << " geometric checks, " << r.stats.failed_checks << " failed)\n"
+    << "Geometric checks: " << r.stats.geometric_checks << " (" << r.stats.failed_checks
+    << " failed)\n"
+    << "Heuristic module calls: " << r.stats.relaxed_calls << " (relaxed, no geometry)\n"
     << "Total time: " << r.stats.total_seconds << " s\n"
     << "  search: " << r.stats.search_seconds << " s\n"
     << "  geometry: " << r.stats.geometry_seconds << " s\n"
@@ -101,7 +102,7 @@ class IntegratedPlanning final : public PlanningBackend {
       o.cancel = &cancel;
       o.progress = [&progress](const integrated::IntegratedProgress& p) {
         if (progress)
-          progress({"search", std::uint64_t(p.expanded), std::uint64_t(p.module_calls),
+          progress({p.phase, std::uint64_t(p.expanded), std::uint64_t(p.module_calls),
                     p.elapsed_seconds, -1});
       };
       const integrated::IntegratedResult r =

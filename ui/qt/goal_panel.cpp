@@ -123,7 +123,7 @@ void GoalPanel::showProgress(const PlanningProgress& p) {
   } else {
     progress_->setRange(0, 0);
   }
-  progress_label_->setText(tr("%1 — %2 nodes expanded, %3 module calls, %4 s")
+  progress_label_->setText(tr("%1 — %2 nodes expanded, %3 geometric calls, %4 s")
                                .arg(QString::fromStdString(p.phase.empty() ? "planning" : p.phase))
                                .arg(p.expanded_nodes)
                                .arg(p.module_calls)
