@@ -113,7 +113,8 @@ std::vector<std::pair<int, int>> GeometricValidator::pairs(int held_movable) con
   return out;
 }
 
-GeometricValidation GeometricValidator::validate(const PlanGeometry& plan) const {
+GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
+                                                 const std::atomic<bool>* cancel) const {
   const auto t0 = Clock::now();
   GeometricValidation out;
   const Scene& scene = *scene_;
@@ -228,6 +229,12 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan) const
 
     // Poses every body at q and measures the pairs whose budget is used up (all if `all`).
     const auto measure = [&](Phase& ph, const Eigen::VectorXd& q, double t, bool all) -> bool {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
+        out.valid = false;
+        out.cancelled = true;
+        out.reason = "validation cancelled";
+        return false;
+      }
       const bool attached = ph.attached;
       forward_kinematics(robot, scene.X_WR, q, kin);
       for (int b = 0; b < n_bodies; ++b) {

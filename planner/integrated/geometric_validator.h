@@ -20,6 +20,7 @@
 // beyond the limit). So the check is never coarser than 1 mm steps; it only leaves out
 // measurements that could not fail.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,9 @@ struct GeometricValidation {
   long dense_samples = 0;    ///< configurations plain 1 mm sampling would have checked
   long pair_distances = 0;   ///< FCL distance queries
   long pair_aabb_skips = 0;  ///< pair measurements settled by their AABBs
+  /// The caller's cancel flag went up before the check finished (valid is then false: an
+  /// unfinished check proves nothing).
+  bool cancelled = false;
   double seconds = 0;
 };
 
@@ -67,7 +71,10 @@ class GeometricValidator {
   explicit GeometricValidator(std::shared_ptr<const Scene> scene);
   ~GeometricValidator();
 
-  GeometricValidation validate(const PlanGeometry& plan) const;
+  /// Thread-safe (const; scratch is local). `cancel` (may be null) is polled at every sample, so
+  /// a cancel takes effect within one configuration's FCL queries.
+  GeometricValidation validate(const PlanGeometry& plan,
+                               const std::atomic<bool>* cancel = nullptr) const;
 
  private:
   enum class BodyKind { Link, Static, Movable };

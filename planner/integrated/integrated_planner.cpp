@@ -356,12 +356,19 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
                                 : std::string()) +
             v.reason;
       const double cpu_g = process_cpu_seconds();
-      out.geometric = GeometricValidator(shared).validate(out.geometry);
+      out.geometric = GeometricValidator(shared).validate(out.geometry, o.cancel);
       st.geometric_validation_cpu_seconds = process_cpu_seconds() - cpu_g;
       out.geometric_valid = out.geometric.valid;
       if (!out.geometric.valid && out.invalid_reason.empty())
         out.invalid_reason = "geometric: " + out.geometric.reason;
       out.valid = out.symbolic_valid && out.geometric_valid;
+      if (out.geometric.cancelled) {
+        // The dense check is most of the time after the search; a cancel during it must stop
+        // it, and a plan whose check did not finish is not reported as a solution.
+        out.status = symbolic::SearchStatus::Cancelled;
+        out.solved = false;
+        out.invalid_reason = "validation cancelled";
+      }
       st.validation_seconds = seconds_since(tv);
       st.validation_cpu_seconds = process_cpu_seconds() - cpu_v;
     }

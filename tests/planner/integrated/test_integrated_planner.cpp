@@ -113,6 +113,14 @@ TEST(GeometricValidator, CatchesWhatThePlanDoesNotKeep) {
   EXPECT_FALSE(hit.valid);
   EXPECT_EQ(hit.failed_step, 1) << hit.reason;
   EXPECT_NE(hit.reason.find("green_box"), std::string::npos) << hit.reason;
+
+  // A raised cancel flag stops the check: unfinished, so not valid, and no step is blamed.
+  const std::atomic<bool> cancel{true};
+  const GeometricValidation stopped = GeometricValidator(scene).validate(r.geometry, &cancel);
+  EXPECT_TRUE(stopped.cancelled);
+  EXPECT_FALSE(stopped.valid);
+  EXPECT_EQ(stopped.failed_step, -1);
+  EXPECT_LT(stopped.samples, ok.samples);
 }
 
 TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
