@@ -14,11 +14,9 @@ jobs="${JOBS:-$(nproc)}"
 # The readers of untrusted files (mesh, PLY, URDF inside the scene loader, scenes), output
 # files, and the rest of attache_core (the meshes they build, robot model, kinematics): core
 # only, so the job stays within CI's budget (~10 min on 2 cores; docs/robustness.md, "CI").
-# test_core_kinematics is left out: GCC's ASan reports alloc-dealloc-mismatch inside libstdc++'s
-# std::stable_sort temporary buffer for it (docs/robustness.md, "Open points").
 targets=(test_core_mesh_io test_core_scene_loader test_robustness_ply_check
          test_robustness_output_file test_core_mesh test_core_primitives test_core_robot_model
-         test_core_inverse_kinematics)
+         test_core_kinematics test_core_inverse_kinematics)
 if [[ "${ATTACHE_SANITIZE_SYMBOLIC:-${ATTACHE_SANITIZE_ALL_CORE:-0}}" == 1 ]]; then
   targets+=(test_fuzz_regressions test_robustness_open_list test_robustness_search_bounds)
 fi
