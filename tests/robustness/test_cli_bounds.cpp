@@ -39,9 +39,11 @@ constexpr double kBytesPerMegabyte = 1024.0 * 1024.0;
 constexpr int kExitResourceLimit = 3;
 constexpr int kExitTimedOut = 2;
 constexpr double kTimeLimitTolerance = 0.05;  // the bound
-/// Three boxes to move: a search that runs for many seconds on the tables scene.
-const char* kHardGoal =
-    "(and (on red_box table2_p1) (on blue_box table3_p1) (on green_box table2_p2))";
+/// A problem that keeps the integrated planner busy for many seconds: class2-02 with the paper's
+/// blind heuristic (--no-informed) needs ~650 geometric checks, ~60 % failing (~18 s CPU). With
+/// geometric knowledge (the default) every tables problem now solves in 1-3 s, too fast to be
+/// stopped reliably.
+const char* kSlowProblem = "scenes/tables/class2-02.pddl";
 
 std::string source(const std::string& rel) {
   return (fs::path(ATTACHE_SOURCE_DIR) / rel).string();
@@ -190,11 +192,12 @@ TEST_F(CliBounds, MemoryLimitNotReachedChangesNothing) {
 
 #ifdef ATTACHE_CLI_EXECUTABLE
 TEST_F(CliBounds, MemoryLimitStopsIntegratedPlanningWithoutAnOutputFile) {
-  // attache-cli holds ~66 MB before planning (Release; more under sanitizers, where the limit
-  // trips at once) and 90-140 MB while planning this goal: 75 MB is reached either way.
+  // attache-cli holds ~42 MB once the scene and the initial roadmap are loaded (Release; more
+  // under sanitizers, where the limit trips at once), ~49 MB after this problem's search and
+  // ~65 MB during its validation: 45 MB is reached either way, before plan.json is written.
   const std::string out = path("plan.json");
-  const std::string limit = "75";
-  const auto r = run_exe({"plan", "--scene", source("scenes/tables.yaml"), "--goal", kHardGoal,
+  const std::string limit = "45";
+  const auto r = run_exe({"plan", "--problem", source(kSlowProblem), "--no-informed",
                           "--memory-limit", limit, "--time-limit", "300", "--out", out});
   EXPECT_EQ(r.code, kExitResourceLimit) << r.output;
   EXPECT_NE(r.output.find("memory limit of " + limit + " MB reached"), std::string::npos)
@@ -314,7 +317,7 @@ TEST_F(CliBounds, IntegratedPlanningHonoursItsTimeLimit) {
   load_scene(source("scenes/tables.yaml"));
   const double load_seconds = seconds_since(t_load);
   const auto t0 = Clock::now();
-  const auto r = run_cli({"plan", "--scene", source("scenes/tables.yaml"), "--goal", kHardGoal,
+  const auto r = run_cli({"plan", "--problem", source(kSlowProblem), "--no-informed",
                           "--time-limit", std::to_string(kLimit), "--no-validate"});
   const double elapsed = seconds_since(t0) - load_seconds;
   if (r.code != kExitTimedOut && elapsed < kLimit)
@@ -334,9 +337,9 @@ TEST_F(CliBounds, IntegratedPlanningStopsSoonAfterCancel) {
   o.threads = 1;
   o.time_limit_seconds = 300;
   o.cancel = &cancel;
-  auto result = std::async(std::launch::async, [&] {
-    return integrated::plan_scene_goal(source("scenes/tables.yaml"), kHardGoal, o);
-  });
+  o.informed = false;
+  auto result = std::async(std::launch::async,
+                           [&] { return integrated::plan_problem_file(source(kSlowProblem), o); });
   if (result.wait_for(std::chrono::duration<double>(kRunBeforeCancel)) == std::future_status::ready)
     GTEST_SKIP() << "planning finished before it could be cancelled";
   const auto t0 = Clock::now();
