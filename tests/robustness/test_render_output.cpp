@@ -19,6 +19,7 @@
 
 #include "app/cli.h"
 #include "core/error.h"
+#include "tests/robustness/scratch_dir_test.h"
 #include "ui/image.h"
 
 namespace attache {
@@ -48,31 +49,10 @@ ui::Image noise_image(int size, unsigned seed) {
   return image;
 }
 
-class RenderOutputTest : public ::testing::Test {
+class RenderOutputTest : public test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("attache_render_output_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::size_t files_in_dir() const {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
-  }
-  static std::string read(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  RenderOutputTest() : ScratchDirTest("attache_render_output_") {}
   static std::string tables() { return std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml"; }
-
-  fs::path dir_;
 };
 
 TEST_F(RenderOutputTest, AWriteFailingHalfWayLeavesTheOldImageAndNoTemporaryFile) {
