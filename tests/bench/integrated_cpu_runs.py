@@ -4,12 +4,13 @@ record each child's CPU time (user + system, from getrusage of the reaped child)
 clock `batch` reports says little about what one run costs on one core.
 
     python3 tests/bench/integrated_cpu_runs.py build/app/attache-cli --runs 2 --time-limit 60 \\
-        [--scene S]... [--seed 1] [--informed] --out runs.json scenes/tables/*.pddl
+        [--scene S]... [--seed 1] [--no-informed] --out runs.json scenes/tables/*.pddl
     python3 tests/bench/integrated_table.py runs.json        # Markdown, paper beside ours
 
 Output: {"runs": [...]} with batch's per-run keys plus "cpu_seconds" and "wall_seconds".
 Each run is `attache-cli plan --problem P --seed S --json --threads 1 --time-limit T`
-(`--informed` added with --informed).
+(geometric knowledge is attache-cli's default; `--no-informed` is passed on for the paper's
+blind heuristic; `--informed` is kept for older commands and is the default).
 """
 
 import argparse
@@ -20,13 +21,13 @@ import subprocess
 import time
 
 
-def run_one(cli, problem, scene, seed, time_limit, informed=False):
+def run_one(cli, problem, scene, seed, time_limit, informed=True):
     cmd = [cli, "plan", "--problem", problem, "--seed", str(seed), "--json", "--threads", "1",
            "--time-limit", str(time_limit)]
     if scene:
         cmd += ["--scene", scene]
-    if informed:
-        cmd += ["--informed"]
+    if not informed:
+        cmd += ["--no-informed"]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
     child = subprocess.run(cmd, capture_output=True)  # one child at a time
@@ -64,8 +65,10 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--time-limit", type=float, default=60)
     ap.add_argument("--scene", action="append", default=[])
-    ap.add_argument("--informed", action="store_true",
-                    help="pass --informed (geometric knowledge in the heuristic) to every run")
+    ap.add_argument("--informed", dest="informed", action="store_true", default=True,
+                    help="geometric knowledge in the heuristic (attache-cli's default)")
+    ap.add_argument("--no-informed", dest="informed", action="store_false",
+                    help="pass --no-informed (the paper's blind heuristic) to every run")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     runs = []
