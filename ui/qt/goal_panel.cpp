@@ -54,6 +54,9 @@ GoalPanel::GoalPanel(QWidget* parent) : QWidget(parent) {
   progress_label_ = new QLabel(this);
   progress_label_->setObjectName("planProgressLabel");
   progress_label_->setWordWrap(true);
+  // Its text changes with every progress report and outcome; a width hint taken from the text
+  // would make the dock, and with it the 3D view, change width as planning goes on.
+  progress_label_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   layout->addWidget(progress_label_);
   // The outcome's details (the planner's statistics, a failure's full reason) in a read-only
   // text box of fixed height that wraps anywhere (long paths too) and scrolls, so nothing is
