@@ -17,8 +17,8 @@
 #include <thread>
 #include <vector>
 
-#include "app/cli.h"
 #include "core/error.h"
+#include "tests/app/cli_runner.h"
 #include "tests/robustness/scratch_dir_test.h"
 #include "ui/image.h"
 
@@ -27,19 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
-Outcome run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "attache-cli");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = cli::run(int(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using test::run_cli;
 
 /// Noise does not compress: its PNG is about as large as its pixels.
 ui::Image noise_image(int size, unsigned seed) {
@@ -117,7 +105,7 @@ TEST_F(RenderOutputTest, RenderReplacesAnExistingImageWithThePermissionsOfAPlain
   const std::string out = path("tables.png");
   std::ofstream(out) << "an older, unrelated file\n";
   const mode_t mask = ::umask(022);
-  const Outcome r = run_cli({"render", tables(), "--size", "64x48", "--out", out});
+  const test::CliResult r = run_cli({"render", tables(), "--size", "64x48", "--out", out});
   ::umask(mask);
   ASSERT_EQ(r.code, 0) << r.err;
   const ui::Image image = ui::read_png(out);
@@ -134,7 +122,7 @@ TEST_F(RenderOutputTest, AFailedRenderLeavesTheExistingImageUntouched) {
   ASSERT_EQ(run_cli({"render", tables(), "--size", "64x48", "--out", out}).code, 0);
   const std::string before = read(out);
   // Fails after the scene is loaded (the place is checked against it).
-  const Outcome r = run_cli(
+  const test::CliResult r = run_cli(
       {"render", tables(), "--size", "200x150", "--highlight", "no_such_place", "--out", out});
   EXPECT_EQ(r.code, static_cast<int>(ExitCode::Usage)) << r.err;
   EXPECT_EQ(read(out), before);
@@ -144,7 +132,8 @@ TEST_F(RenderOutputTest, AFailedRenderLeavesTheExistingImageUntouched) {
 TEST_F(RenderOutputTest, AnUnusableDestinationIsReportedBeforeTheSceneIsLoaded) {
   fs::create_directories(path("folder"));
   // The scene does not exist: the output error coming first shows nothing was loaded or rendered.
-  const Outcome r = run_cli({"render", path("no_such_scene.yaml"), "--out", path("folder")});
+  const test::CliResult r =
+      run_cli({"render", path("no_such_scene.yaml"), "--out", path("folder")});
   EXPECT_EQ(r.code, static_cast<int>(ExitCode::CantCreate)) << r.err;
   EXPECT_NE(r.err.find(path("folder") + ": cannot write: is a folder"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_directory(path("folder")));
