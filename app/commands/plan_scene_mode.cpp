@@ -47,8 +47,10 @@ void print_summary(const integrated::IntegratedResult& r, bool validated, std::o
     err << "valid: " << (r.valid ? "yes" : "NO") << " (symbolic "
         << (r.symbolic_valid ? "ok" : "failed") << ", geometric "
         << (r.geometric_valid ? "ok" : "failed") << ": " << r.geometric.samples << " FCL samples";
-    if (r.geometric.samples > 0)
+    if (r.geometric.samples > 0 && r.geometric.min_clearance < r.geometric.clearance_range_end)
       err << ", min clearance " << fixed(r.geometric.min_clearance * 1000, 1) << " mm";
+    else if (r.geometric.samples > 0)  // FCL measures exactly only this close (validator)
+      err << ", min clearance > " << fixed(r.geometric.clearance_range_end * 1000, 1) << " mm";
     err << ")\n";
     if (!r.valid) err << "invalid: " << r.invalid_reason << "\n";
   }

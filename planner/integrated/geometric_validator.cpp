@@ -121,6 +121,7 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
   const RobotModel& robot = *scene.robot;
   const double safety = scene.options.safety_distance;
   const double limit = safety - kTolerance;  // what every pair without an exception keeps
+  out.clearance_range_end = limit + kMeasureRange;
   const int n_bodies = static_cast<int>(bodies_.size());
 
   std::vector<Isometry3> world = plan.X_WM_initial;

@@ -40,8 +40,12 @@ struct GeometricValidation {
   int failed_step = -1;  ///< 0-based; -1 if none
   std::string reason;    ///< "step 3 (put-down ...) t=1.23 s: link_4 and table2 ..."
   /// Smallest measured distance of a pair held to the safety distance [m]; pairs are measured
-  /// exactly up to kClearanceRange beyond it.
+  /// exactly up to kClearanceRange beyond it, so a value at or above safety + kClearanceRange
+  /// (1e9 when no pair came that close) means "at least that".
   double min_clearance = 1e9;
+  /// Where min_clearance stops being exact: every pair measured farther than this counted only
+  /// as "beyond" (safety − kTolerance + kMeasureRange) [m].
+  double clearance_range_end = 0;
   long samples = 0;          ///< configurations visited (some pair measured at each)
   long dense_samples = 0;    ///< configurations plain 1 mm sampling would have checked
   long pair_distances = 0;   ///< FCL distance queries
@@ -57,8 +61,12 @@ class GeometricValidator {
   /// Largest motion of any point of a checked pair between two samples [m].
   static constexpr double kMaxPointStep = 1e-3;
   /// FCL measures a pair exactly up to this much beyond its limit; farther pairs count as this
-  /// far (a certified lower bound) [m].
-  static constexpr double kMeasureRange = 0.05;
+  /// far (a certified lower bound) [m]. Small on purpose: FCL's cost grows with the cutoff it
+  /// is seeded with (every bounding-volume pair closer than it is opened), and a pair whose
+  /// margin runs out is cheaper to measure again than to measure far. 5 mm instead of 5 cm:
+  /// 4–6x less CPU for the same plans (class1-01 0.155 → 0.026 s, class3-02 0.60 → 0.10 s;
+  /// docs/benchmarks.md), at more but much cheaper queries.
+  static constexpr double kMeasureRange = 0.005;
   /// min_clearance covers the pairs up to this much beyond the safety distance [m].
   static constexpr double kClearanceRange = kMeasureRange;
   /// Slack on the safety distance for sampling and engine differences [m].

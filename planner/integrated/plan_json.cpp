@@ -38,7 +38,12 @@ std::string plan_json(const IntegratedResult& r, int indent, bool geometry) {
       {"pair_distances", r.geometric.pair_distances},
       {"dense_samples", r.geometric.dense_samples},
       {"pair_aabb_skips", r.geometric.pair_aabb_skips},
-      {"min_clearance", r.geometric.samples > 0 ? json(r.geometric.min_clearance) : json()},
+      // null: no pair came within clearance_range_end, the range FCL measures exactly.
+      {"min_clearance",
+       r.geometric.samples > 0 && r.geometric.min_clearance < r.geometric.clearance_range_end
+           ? json(r.geometric.min_clearance)
+           : json()},
+      {"clearance_range_end", r.geometric.clearance_range_end},
       {"engine", "fcl"}};
   j["algorithm"] = r.algorithm;
   json plan = json::array();

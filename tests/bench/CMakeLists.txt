@@ -23,3 +23,8 @@ target_link_libraries(bench_proximity PRIVATE attache_proximity)
 # roadmap for the whole survey (used to lay out scenes/tables.yaml; docs/scenes.md).
 add_executable(scene_reach_survey scene_reach_survey.cpp)
 target_link_libraries(scene_reach_survey PRIVATE attache_motion)
+
+# Integrated planning (issue 6): the dense FCL validation of planned tables/dexterity plans,
+# timed alone on fixed trajectories (docs/benchmarks.md, "Integrated planning").
+add_executable(integrated_validation_bench integrated_validation_bench.cpp)
+target_link_libraries(integrated_validation_bench PRIVATE attache_integrated)

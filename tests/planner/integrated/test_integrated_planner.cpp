@@ -90,7 +90,9 @@ TEST(GeometricValidator, CatchesWhatThePlanDoesNotKeep) {
   auto scene = std::make_shared<Scene>(load_scene(kRoot + "/scenes/tables.yaml"));
   EXPECT_TRUE(GeometricValidator(scene).validate(r.geometry).valid);
 
-  // The closest pair it measured breaks a safety distance just above that distance.
+  // The closest pair it measured breaks a safety distance just above that distance (which must
+  // be one FCL measured exactly, else the stricter check below would prove nothing).
+  ASSERT_LT(ok.min_clearance, ok.clearance_range_end);
   auto strict = std::make_shared<Scene>(*scene);
   strict->options.safety_distance =
       ok.min_clearance + GeometricValidator::kTolerance + GeometricValidator::kMaxPointStep;
