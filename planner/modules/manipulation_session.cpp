@@ -53,7 +53,8 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   motion::PlannerOptions po;
   po.roadmap.seed = options.seed;
   po.roadmap.threads = options.threads;
-  po.initial_nodes = options.initial_nodes > 0 ? options.initial_nodes : kDefaultInitialNodes;
+  po.initial_nodes = options.initial_nodes >= 0 ? options.initial_nodes : kDefaultInitialNodes;
+  if (options.growth_batch > 0) po.connector.growth_batch = options.growth_batch;
   std::shared_ptr<const Scene> scene = scene_;
   world_ = motion::make_proximity_clearance_world(scene);
   planner_ = std::make_unique<motion::MotionPlanner>(scene, world_, po);

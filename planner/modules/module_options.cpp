@@ -51,6 +51,10 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       o.threads = static_cast<unsigned>(parse_unsigned(key, value));
     } else if (key == "nodes") {
       o.initial_nodes = static_cast<int>(parse_unsigned(key, value));
+    } else if (key == "grow") {
+      const std::uint64_t n = parse_unsigned(key, value);
+      if (n == 0) throw std::invalid_argument("module option grow=0: expected at least 1 node");
+      o.growth_batch = static_cast<int>(n);
     } else if (key == "knowledge" || key == "home") {
       if (value != "0" && value != "1")
         throw std::invalid_argument("module option " + key + "=" + value + ": expected 0 or 1");
@@ -61,7 +65,7 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       throw std::invalid_argument(
           "module option '" + key +
           "' is unknown (known: scene, seed, safety, budget, work, threads, "
-          "nodes, knowledge, home, dir)");
+          "nodes, grow, knowledge, home, dir)");
     }
   }
   if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");

@@ -2,6 +2,8 @@
 // The manipulation module library's init options, as a problem's (:moduleoptions) writes them:
 //   (initManipulation@libattache_manipulation.so scene=scenes/tables.yaml seed=7 safety=0.01
 //                                                budget=30 work=8000 nodes=600 knowledge=1)
+//   nodes=0 grow=100: no roadmap before the first query; the first query that the direct segment
+//   does not connect grows it by 100 nodes (problems whose moves are all direct never build one).
 
 #include <cstdint>
 #include <optional>
@@ -18,9 +20,13 @@ struct ModuleOptions {
   /// Deterministic per-call limit (work=N): configuration evaluations (motion::QueryOptions::
   /// work_budget); 0: kDefaultCallWork.
   std::uint64_t call_work = 0;
-  unsigned threads = 0;   ///< roadmap construction threads; 0 = all cores
-  int initial_nodes = 0;  ///< roadmap size before the first query; <= 0: planner default
-  std::string base_dir;   ///< folder relative scene paths are tried against first
+  unsigned threads = 0;  ///< roadmap construction threads; 0 = all cores
+  /// Roadmap size before the first query (nodes=N); < 0: kDefaultInitialNodes; 0: none.
+  int initial_nodes = -1;
+  /// Nodes added per growth step when a query's roadmap search connects no goal (grow=N);
+  /// 0: the motion planner's default (motion::ConnectorOptions::growth_batch).
+  int growth_batch = 0;
+  std::string base_dir;  ///< folder relative scene paths are tried against first
   /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
   /// learnt statically unreachable. Off: they always answer "yes", as in the paper.
   bool knowledge = false;

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 #include "planner/integrated/integrated_planner.h"
@@ -54,6 +57,24 @@ TEST(DexterityProblems, RearCubeUnderTheBoardIsRegrasped) {
   EXPECT_TRUE(starts_with(r.plan[2], "(pick-up cube_rear1 ")) << r.plan[2];
   EXPECT_NE(r.plan[2].find(" top_"), std::string::npos) << r.plan[2];
   EXPECT_TRUE(starts_with(r.plan[3], "(put-down cube_rear1 front_hole top_")) << r.plan[3];
+}
+
+TEST(DexterityProblems, LazyRoadmapIsBuiltOnlyWhenAMoveNeedsIt) {
+  // nodes=0 grow=100: no roadmap at init; dexterity-01's moves (front cube, top grasps) all
+  // connect without one, so none is grown — with nodes=100 the run pays for 100 nodes first.
+  std::ifstream in(kRoot + "/scenes/dexterity/dexterity-01.pddl");
+  ASSERT_TRUE(in) << "scenes/dexterity/dexterity-01.pddl";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string lazy =
+      std::regex_replace(text.str(), std::regex("nodes=[0-9]+( grow=[0-9]+)?"), "nodes=0 grow=100");
+  ASSERT_NE(lazy.find("nodes=0 grow=100"), std::string::npos);
+  const std::string path = ::testing::TempDir() + "dexterity-01-lazy.pddl";
+  std::ofstream(path) << lazy;
+  const IntegratedResult r = plan_problem_file(path, options());
+  ASSERT_TRUE(r.solved) << symbolic::to_string(r.status);
+  EXPECT_TRUE(r.valid) << r.invalid_reason;
+  EXPECT_LT(r.stats.roadmap_nodes, 100);
 }
 
 }  // namespace
