@@ -19,6 +19,7 @@ attache_library(attache_motion
           roadmap_search.cpp
           scene_bodies.cpp
           trajectory.cpp
+          tree_connector.cpp
   PUBLIC_DEPS attache_core Threads::Threads
   PRIVATE_DEPS attache_proximity ${ATTACHE_OMPL_LIBRARY})
 target_include_directories(attache_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

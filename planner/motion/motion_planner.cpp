@@ -292,6 +292,7 @@ void MotionPlanner::finish(QueryContext& ctx, const Eigen::VectorXd& start,
   for (const GoalCandidate& c : candidates) goals.push_back(c.q_connect);
   ConnectorOptions connector = options_.connector;
   connector.max_new_nodes = ctx.options.max_new_nodes;
+  connector.trees.seed = ctx.options.seed;
   ConnectResult cr = connect_through_roadmap(*roadmap_, factors, start, goals, connector,
                                              ctx.control, result.stats);
   result.stats.search_seconds = seconds_since(t_search);
@@ -317,6 +318,8 @@ void MotionPlanner::finish(QueryContext& ctx, const Eigen::VectorXd& start,
   // head ends at start, path starts at start: join without repeating it.
   std::vector<Eigen::VectorXd> full = head;
   full.insert(full.end(), path.begin() + (head.empty() ? 0 : 1), path.end());
+  result.free_begin = head.empty() ? 0 : head.size() - 1;
+  result.free_end = full.size() - 1;
   full.insert(full.end(), goal.tail.begin(), goal.tail.end());
   result.trajectory = Trajectory::from_path(
       full, timing_limits(scene_->robot->velocity_limits(), options_.default_velocity,

@@ -72,8 +72,10 @@ struct MotionStats {
   int shortcuts_accepted = 0;
   int roadmap_nodes = 0;  ///< after the query
   int roadmap_edges = 0;
-  int nodes_added = 0;  ///< by growth during the query
-  int searches = 0;     ///< A* runs (one per lazy-check failure, plus one)
+  int nodes_added = 0;   ///< by growth during the query
+  int searches = 0;      ///< A* runs (one per lazy-check failure, plus one)
+  int tree_samples = 0;  ///< rounds of the certified trees (ConnectorOptions::trees), if used
+  int tree_nodes = 0;    ///< configurations they added
   int ik_solutions = 0;
   int goal_candidates = 0;         ///< valid goals offered to the search
   std::uint64_t pair_queries = 0;  ///< distance lower-bound queries during the query
@@ -90,6 +92,10 @@ struct MotionResult {
   Trajectory trajectory;
   /// The piecewise-straight certified path the trajectory follows.
   std::vector<Eigen::VectorXd> path;
+  /// path[free_begin] .. path[free_end] is the free-space part (roadmap or trees, shortcut):
+  /// after the lift (and withdraw) of a transfer, before the approach / lowering and retreat.
+  /// Its ends are the joint-space query a generic planner would be given (bench_motion).
+  std::size_t free_begin = 0, free_end = 0;
   /// Transit: the grasp configuration. Transfer: the placing configuration (before retreat).
   Eigen::VectorXd q_goal;
   /// Last configuration of the trajectory (transfer: after the retreat).

@@ -113,6 +113,7 @@ class Roadmap {
   const EdgeCertifier& certifier() const { return *certifier_; }
   const MotionBounds& bounds() const { return bounds_; }
   const ClearanceModel& model() const { return *model_; }
+  const Scene& scene() const { return scene_; }
   int dof() const { return dof_; }
   /// Static pairs left out because no motion changes them (see moving_pairs()).
   int constant_pairs() const { return constant_pairs_; }

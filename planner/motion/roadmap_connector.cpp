@@ -140,6 +140,8 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   };
 
   int added = 0;
+  int dropped = 0;  // candidate paths the lazy checks rejected
+  bool tried_trees = options.trees.max_samples <= 0;
   for (;;) {
     if (control.should_stop()) {
       result.status = stop_status(control);
@@ -148,6 +150,22 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     }
     ++stats.searches;
     const std::vector<int> nodes = shortest_path(roadmap, start_node, goal_nodes, filter);
+    if (!tried_trees && (nodes.empty() || dropped >= options.searches_before_trees)) {
+      tried_trees = true;
+      std::vector<Eigen::VectorXd> tree_goals;
+      for (int g : valid) tree_goals.push_back(goals[g]);
+      TreeResult tr =
+          connect_with_trees(roadmap, factors, start, tree_goals, options.trees, control);
+      stats.tree_samples += tr.samples;
+      stats.tree_nodes += tr.nodes;
+      if (tr.status == PlanStatus::Success) {
+        result.status = PlanStatus::Success;
+        result.goal = valid[tr.goal];
+        result.path = std::move(tr.path);
+        return result;
+      }
+      continue;  // stops are reported at the top of the loop
+    }
     if (nodes.empty()) {
       if (added >= options.max_new_nodes) {
         result.status = PlanStatus::NoPath;
@@ -165,7 +183,10 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
       control.report("search", static_cast<double>(added) / options.max_new_nodes);
       continue;
     }
-    if (!validate(roadmap, factors, nodes)) continue;
+    if (!validate(roadmap, factors, nodes)) {
+      ++dropped;
+      continue;
+    }
     const auto it = std::find(goal_nodes.begin(), goal_nodes.end(), nodes.back());
     result.goal = goal_of_node[static_cast<std::size_t>(it - goal_nodes.begin())];
     result.path.reserve(nodes.size());

@@ -11,6 +11,7 @@
 #include "planner/motion/dynamic_factor.h"
 #include "planner/motion/motion_types.h"
 #include "planner/motion/roadmap.h"
+#include "planner/motion/tree_connector.h"
 
 namespace attache::motion {
 
@@ -25,6 +26,13 @@ struct ConnectorOptions {
   /// RoadmapOptions::neighbours): their edges are checked lazily, so more candidates cost
   /// nothing until used, and an end in a cluttered spot needs them.
   int endpoint_neighbours = 20;
+  /// Certified bidirectional trees (tree_connector.h), tried once per query when the roadmap
+  /// connects no goal or its lazy search has dropped `searches_before_trees` candidate paths,
+  /// before the roadmap grows (uniform growth rarely reaches a narrow passage; a held object that
+  /// blocks most roadmap edges makes the lazy search drop them one at a time). The seed is
+  /// replaced by each query's seed; trees.max_samples = 0 disables them.
+  TreeOptions trees;
+  int searches_before_trees = 8;
 };
 
 struct ConnectResult {

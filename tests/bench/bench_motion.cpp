@@ -1,19 +1,30 @@
-// Motion benchmark (issue 4): transit and transfer queries in the tables, dexterity and
-// dexterity_board scenes; ours (certified lazy PRM on our distance engine, roadmap reused) vs.
-// OMPL PRM and RRTConnect with FCL discrete checking (DiscreteMotionValidator, default
-// resolution), same queries, same run. Per planner: success rate, median and max time, path
-// length, and edges of returned paths that collide under a dense FCL check (1 mm steps). Then
-// roadmap reuse: our first query (roadmap build included) vs. the median of the next N.
+// Motion benchmark (issue 4): the joint-space transit, transfer and way-home queries the
+// manipulation modules actually issue in the tables, dexterity and dexterity_board scenes; ours
+// (certified lazy PRM + certified trees on our distance engine, roadmap reused) vs. OMPL PRM and
+// RRTConnect with FCL discrete checking (DiscreteMotionValidator, default resolution), same
+// queries, same run, several roadmap/planner seeds. Per planner: success rate, median and max
+// CPU time (per seed too, so the run-to-run spread is visible), path length, and edges of
+// returned paths that collide under a dense FCL check (1 mm steps). Then roadmap reuse: our
+// first query (roadmap build included) vs. the median of the next N, and (--manipulation 1) the
+// full manipulation queries (IK, approach/lift, roadmap) as the modules issue them.
 //
-//   bench_motion [--time-limit S] [--reuse N] [--objects K] [--scenes a,b,..]
-//                [--manipulation 0|1] [--ompl 0|1] [--verbose 0|1]
+//   bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] [--scenes a,b,..]
+//                [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] [--nodes N]
+//                [--tree-step R] [--tree-samples N] [--verbose 0|1]
 //
-// --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them).
+// --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them); --trees 0
+// runs ours without the certified trees (ablation); --nodes N builds
+// N-node initial roadmaps instead of the planner's 600 (the manipulation modules build 60-100).
 //
-// Queries are joint-space, so every planner solves the same problem: transit = initial
-// configuration -> pre-grasp of an object (IK, clear); transfer = object held, lifted above its
-// support -> above a free place. Validity for all planners: every pair (links vs. statics,
-// self, movables; held object vs. statics, movables, non-gripper links) > safety distance.
+// Where the queries come from: a separate planner (its own roadmap seed, never used for the
+// timed rows) runs what the modules run — every object x grasp picked from the initial state
+// (plan_transit), put down at the first place that works (plan_transfer), then the way home
+// (plan_to q_initial with the object at its new place). The free-space part of each successful
+// result (MotionResult::free_begin..free_end: after lift/withdraw, before approach/lowering) is
+// a joint-space query. Queries whose straight segment is already free under the dense FCL check
+// are left out (every planner solves them with one edge); of the rest, up to K per kind in
+// scene order. Validity for all planners: every pair (links vs. statics, self, movables; held
+// object vs. statics, movables, non-gripper links) > safety distance.
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -36,9 +47,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/inverse_kinematics.h"
 #include "core/scene_loader.h"
-#include "planner/motion/cartesian_path.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/proximity_clearance_world.h"
 #include "planner/motion/scene_bodies.h"
@@ -53,7 +62,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kDenseStep = 1e-3;  ///< [m]
-constexpr double kLift = 0.05;       ///< [m] above the support for transfer ends
 constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
 /// The manipulation section's per-query limits: the module's defaults (planner/modules).
 constexpr std::uint64_t kManipulationWork = 8000;
@@ -82,12 +90,13 @@ std::string load_average() {
 }
 
 struct Query {
-  std::string name, kind;  // kind: transit / transfer
+  std::string name, kind;  // kind: transit / transfer / home
   Eigen::VectorXd start, goal;
-  WorldState state;  // held object for transfers
+  WorldState state;  // held object for transfers, objects where the plan left them
 };
 
 struct Run {
+  int seed = 0;
   bool ok = false;
   double seconds = 0, length = 0;
   double cpu = 0;  ///< process CPU seconds
@@ -165,64 +174,6 @@ class Referee {
   Eigen::VectorXd travel_weights_;
 };
 
-std::optional<Eigen::VectorXd> clear_ik(const Scene& scene, Referee& referee, const Isometry3& X_WG,
-                                        const Eigen::VectorXd& seed) {
-  IkOptions ik;
-  ik.max_solutions = 8;
-  ik.seed = 7;
-  for (const Eigen::VectorXd& q : solve_ik(*scene.robot, scene.X_WR, X_WG, seed, ik)) {
-    if (referee.valid(q)) return q;
-  }
-  return std::nullopt;
-}
-
-std::vector<Query> make_queries(const Scene& scene, const testing::FclClearanceWorld& fcl,
-                                int objects) {
-  std::vector<Query> out;
-  WorldState initial;
-  initial.q = scene.q_initial;
-  for (const MovableObject& m : scene.movables) initial.X_WM.push_back(m.X_WO);
-  int made = 0;
-  for (int m = 0; m < static_cast<int>(scene.movables.size()) && made < objects; ++m) {
-    const MovableObject& obj = scene.movables[m];
-    Referee empty_hand(scene, fcl, initial);
-    for (const Grasp& g : obj.grasps) {
-      const Isometry3 X_WG = obj.X_WO * g.X_OG;
-      const auto pre =
-          clear_ik(scene, empty_hand,
-                   X_WG * Eigen::Translation3d(-g.approach_G.normalized() * g.approach_distance),
-                   scene.q_initial);
-      if (!pre) continue;
-      WorldState held = initial;
-      held.held = m;
-      held.held_grasp = g.name;
-      Referee carrying(scene, fcl, held);
-      const auto lifted = clear_ik(
-          scene, carrying, Eigen::Translation3d(kLift * obj.X_WO.linear().col(2)) * X_WG, *pre);
-      if (!lifted) continue;
-      std::optional<Eigen::VectorXd> above;
-      std::string place_name;
-      for (const Place& p : scene.places) {
-        if (p.name == obj.initial_place) continue;
-        const Isometry3 X_WG_above =
-            Eigen::Translation3d(kLift * p.X_WP.linear().col(2)) * p.X_WP * g.X_OG;
-        above = clear_ik(scene, carrying, X_WG_above, *lifted);
-        if (above) {
-          place_name = p.name;
-          break;
-        }
-      }
-      if (!above) continue;
-      out.push_back({obj.name + "/" + g.name, "transit", scene.q_initial, *pre, initial});
-      held.q = *lifted;
-      out.push_back({obj.name + "->" + place_name, "transfer", *lifted, *above, held});
-      ++made;
-      break;
-    }
-  }
-  return out;
-}
-
 Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclClearanceWorld& fcl,
              const Query& q, double time_limit) {
   const int dof = scene.robot->dof();
@@ -290,12 +241,14 @@ Run run_ours(MotionPlanner& planner, const Scene& scene, const testing::FclClear
     const MotionStats& st = m.stats;
     std::fprintf(
         stderr,
-        "  ours %s %s: %s cpu %.3f s | search %.3f (%d searches) shortcut %.3f (%d/%d) roadmap "
-        "%.3f | work %llu pair queries %llu | nodes %d (+%d) | length %.2f -> %.2f\n",
+        "  ours %s %s: %s cpu %.3f s | search %.3f (%d searches, trees %d/%d) shortcut %.3f "
+        "(%d/%d) "
+        "roadmap %.3f | work %llu pair queries %llu | nodes %d (+%d) | length %.2f -> %.2f\n",
         q.kind.c_str(), q.name.c_str(), to_string(m.status), r.cpu, st.search_seconds, st.searches,
-        st.shortcut_seconds, st.shortcuts_accepted, st.shortcut_attempts, st.roadmap_seconds,
-        static_cast<unsigned long long>(st.work), static_cast<unsigned long long>(st.pair_queries),
-        st.roadmap_nodes, st.nodes_added, st.path_length_raw, st.path_length);
+        st.tree_samples, st.tree_nodes, st.shortcut_seconds, st.shortcuts_accepted,
+        st.shortcut_attempts, st.roadmap_seconds, static_cast<unsigned long long>(st.work),
+        static_cast<unsigned long long>(st.pair_queries), st.roadmap_nodes, st.nodes_added,
+        st.path_length_raw, st.path_length);
   }
   if (!r.ok) return r;
   r.length = m.stats.path_length;
@@ -310,26 +263,54 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void report(const std::string& scene, const std::string& kind, const std::string& planner,
-            const std::vector<Run>& runs) {
-  std::vector<double> times, cpus, lengths;
-  int ok = 0, colliding = 0;
-  double worst = 0, worst_cpu = 0;
+struct Summary {
+  int ok = 0, n = 0, colliding = 0;
+  double median_cpu = 0, max_cpu = 0, median_wall = 0, max_wall = 0, median_length = 0;
+  std::vector<double> seed_medians;  ///< median CPU per seed, in seed order
+};
+
+Summary summarise(const std::vector<Run>& runs, int seeds) {
+  Summary out;
+  std::vector<double> cpus, walls, lengths;
+  std::vector<std::vector<double>> per_seed(seeds);
   for (const Run& r : runs) {
-    times.push_back(r.seconds);
+    ++out.n;
     cpus.push_back(r.cpu);
-    worst = std::max(worst, r.seconds);
-    worst_cpu = std::max(worst_cpu, r.cpu);
+    walls.push_back(r.seconds);
+    per_seed[r.seed].push_back(r.cpu);
+    out.max_cpu = std::max(out.max_cpu, r.cpu);
+    out.max_wall = std::max(out.max_wall, r.seconds);
     if (r.ok) {
-      ++ok;
+      ++out.ok;
       lengths.push_back(r.length);
-      colliding += r.colliding_edges;
+      out.colliding += r.colliding_edges;
     }
   }
-  std::printf("| %s | %s | %s | %d/%zu | %.3f | %.3f | %.3f | %.3f | %.2f | %d |\n", scene.c_str(),
-              kind.c_str(), planner.c_str(), ok, runs.size(), median(cpus), worst_cpu,
-              median(times), worst, median(lengths), colliding);
-  std::fflush(stdout);
+  out.median_cpu = median(cpus);
+  out.median_wall = median(walls);
+  out.median_length = median(lengths);
+  for (const auto& v : per_seed) out.seed_medians.push_back(median(v));
+  return out;
+}
+
+std::string join(const std::vector<double>& v, const char* format) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, format, v[i]);
+    out += (i ? " / " : "") + std::string(buf);
+  }
+  return out;
+}
+
+std::string report(const std::string& scene, const std::string& kind, const std::string& planner,
+                   const Summary& s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "| %s | %s | %s | %d/%d | %.4f | %.3f | %s | %.3f | %.2f | %d |\n", scene.c_str(),
+                kind.c_str(), planner.c_str(), s.ok, s.n, s.median_cpu, s.max_cpu,
+                join(s.seed_medians, "%.4f").c_str(), s.median_wall, s.median_length, s.colliding);
+  return line;
 }
 
 struct Timed {
@@ -347,18 +328,33 @@ Timed timed(const std::string& what, const std::function<MotionResult()>& f) {
   if (g_verbose) {
     const MotionStats& st = t.result.stats;
     std::fprintf(stderr,
-                 "  %s: %s cpu %.3f s | ik %.3f search %.3f (%d searches, +%d nodes) shortcut "
-                 "%.3f | work %llu | %s\n",
+                 "  %s: %s cpu %.3f s | ik %.3f search %.3f (%d searches, +%d nodes, trees %d "
+                 "rounds %d nodes) shortcut %.3f | work %llu | %s\n",
                  what.c_str(), to_string(t.result.status), t.cpu, st.ik_seconds, st.search_seconds,
-                 st.searches, st.nodes_added, st.shortcut_seconds,
+                 st.searches, st.nodes_added, st.tree_samples, st.tree_nodes, st.shortcut_seconds,
                  static_cast<unsigned long long>(st.work), t.result.message.c_str());
   }
   return t;
 }
 
-/// Real transit/transfer queries (IK, certified approach and lift, roadmap search, shortcut) as
-/// the manipulation modules issue them, with the module's deterministic work budget.
-std::string manipulation_queries(MotionPlanner& planner, const std::string& scene_name) {
+/// The joint-space query inside a successful result (its free-space part).
+Query free_part(const std::string& name, const std::string& kind, const MotionResult& r,
+                WorldState state) {
+  Query q;
+  q.name = name;
+  q.kind = kind;
+  q.start = r.path[r.free_begin];
+  q.goal = r.path[r.free_end];
+  state.q = q.start;
+  q.state = std::move(state);
+  return q;
+}
+
+/// Runs what the manipulation modules run (every object x grasp picked from the initial state,
+/// put down at the first place that works, then the way home) with the module's limits; the
+/// timings go into the manipulation table, the free-space parts into `queries`.
+std::string manipulation_queries(MotionPlanner& planner, const std::string& scene_name,
+                                 std::vector<Query>& queries) {
   const Scene& scene = planner.scene();
   std::map<std::string, std::vector<Timed>> runs;
   for (int m = 0; m < static_cast<int>(scene.movables.size()); ++m) {
@@ -372,6 +368,7 @@ std::string manipulation_queries(MotionPlanner& planner, const std::string& scen
                          [&] { return planner.plan_transit(state, obj.name, g.name, o); });
       runs["transit"].push_back(pick);
       if (!pick.result.ok()) continue;
+      queries.push_back(free_part(obj.name + "/" + g.name, "transit", pick.result, state));
       state.q = pick.result.q_final;
       state.held = m;
       state.held_grasp = g.name;
@@ -380,7 +377,22 @@ std::string manipulation_queries(MotionPlanner& planner, const std::string& scen
         Timed put = timed("place " + obj.name + " " + g.name + " " + p.name,
                           [&] { return planner.plan_transfer(state, p.name, o); });
         runs["transfer"].push_back(put);
-        if (put.result.ok()) break;
+        if (!put.result.ok()) continue;
+        queries.push_back(
+            free_part(obj.name + "/" + g.name + "->" + p.name, "transfer", put.result, state));
+        WorldState after = state;
+        after.held = -1;
+        after.held_grasp.clear();
+        after.X_WM[m] = put.result.X_WO_final;
+        after.q = put.result.q_final;
+        Timed home = timed("home after " + obj.name + " at " + p.name,
+                           [&] { return planner.plan_to(after, scene.q_initial, o); });
+        runs["home"].push_back(home);
+        if (home.result.ok()) {
+          queries.push_back(
+              free_part(obj.name + "@" + p.name + "->home", "home", home.result, after));
+        }
+        break;
       }
     }
   }
@@ -405,20 +417,53 @@ std::string manipulation_queries(MotionPlanner& planner, const std::string& scen
   return out;
 }
 
+/// Up to `per_kind` queries of each kind whose straight segment is not free (dense FCL check).
+std::vector<Query> hard_queries(const Scene& scene, const testing::FclClearanceWorld& fcl,
+                                const std::vector<Query>& all, int per_kind) {
+  std::vector<Query> out;
+  std::map<std::string, int> taken;
+  for (const Query& q : all) {
+    if (taken[q.kind] >= per_kind) continue;
+    Referee referee(scene, fcl, q.state);
+    if (!referee.edge_collides(q.start, q.goal)) continue;
+    out.push_back(q);
+    ++taken[q.kind];
+  }
+  return out;
+}
+
+/// --nodes: initial roadmap size (0: the planner's default; the modules use 60-100).
+int g_initial_nodes = 0;
+/// --tree-step / --tree-samples: TreeOptions (0: the planner's defaults).
+double g_tree_step = 0;
+int g_tree_samples = 0;
+
+PlannerOptions planner_options(std::uint64_t roadmap_seed, bool trees) {
+  PlannerOptions o;
+  if (g_initial_nodes > 0) o.initial_nodes = g_initial_nodes;
+  o.roadmap.seed = roadmap_seed;
+  if (g_tree_step > 0) o.connector.trees.step = g_tree_step;
+  if (g_tree_samples > 0) o.connector.trees.max_samples = g_tree_samples;
+  if (!trees) o.connector.trees.max_samples = 0;
+  return o;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  double time_limit = 5.0;
-  int reuse = 100, objects = 2;
-  bool manipulation = true, ompl = true;
+  double time_limit = 10.0;
+  int reuse = 100, per_kind = 4, seeds = 3;
+  bool manipulation = true, ompl = true, trees = true;
   std::string scenes = "tables,dexterity,dexterity_board";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--time-limit"))
       time_limit = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--reuse"))
       reuse = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--objects"))
-      objects = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--queries"))
+      per_kind = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--seeds"))
+      seeds = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--scenes"))
       scenes = argv[i + 1];
     else if (!std::strcmp(argv[i], "--manipulation"))
@@ -427,50 +472,108 @@ int main(int argc, char** argv) {
       g_verbose = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--ompl"))
       ompl = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--nodes"))
+      g_initial_nodes = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tree-step"))
+      g_tree_step = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tree-samples"))
+      g_tree_samples = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--trees"))
+      trees = std::atoi(argv[i + 1]) != 0;
     else {
       std::fprintf(stderr,
-                   "usage: bench_motion [--time-limit S] [--reuse N] [--objects K] [--scenes a,b] "
-                   "[--manipulation 0|1] [--ompl 0|1] [--verbose 0|1]\n");
+                   "usage: bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] "
+                   "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
+                   "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1]\n");
       return 64;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
   std::printf(
-      "time limit %.1f s per query; colliding = edges of returned paths that collide under "
-      "a dense FCL check (1 mm steps)\n\n",
-      time_limit);
+      "time limit %.1f s per query; %d seeds; up to %d queries per kind and scene; trees %s; "
+      "colliding = edges of returned paths that collide under a dense FCL check (1 mm steps)\n\n",
+      time_limit, seeds, per_kind, trees ? "on" : "off");
   std::printf("load average at start: %s\n\n", load_average().c_str());
-  std::printf(
-      "| scene | query | planner | success | median CPU s | max CPU s | median wall s | max wall s "
-      "| median length | colliding edges |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::stringstream list(scenes);
   std::string name;
-  std::vector<std::string> reuse_lines, manipulation_lines;
+  std::vector<std::string> rows, ratio_lines, reuse_lines, manipulation_lines;
+  /// Seed of the planner that only derives the queries (never timed in the comparison).
+  constexpr std::uint64_t kDerivationSeed = 1000;
   while (std::getline(list, name, ',')) {
     const auto scene = std::make_shared<const Scene>(
         load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
     const testing::FclClearanceWorld fcl(*scene);
-    const std::vector<Query> queries = make_queries(*scene, fcl, objects);
-    MotionPlanner planner(scene, make_proximity_clearance_world(scene));
-    const auto t_prep = Clock::now();
-    planner.prepare();
-    const double prepare_seconds = since(t_prep);
-    for (const char* kind : {"transit", "transfer"}) {
-      std::map<std::string, std::vector<Run>> runs;
+    std::vector<Query> all;
+    {
+      MotionPlanner deriver(scene, make_proximity_clearance_world(scene),
+                            planner_options(kDerivationSeed, trees));
+      deriver.prepare();
+      const std::string lines = manipulation_queries(deriver, name, all);
+      if (manipulation) manipulation_lines.push_back(lines);
+    }
+    const std::vector<Query> queries = hard_queries(*scene, fcl, all, per_kind);
+    std::fprintf(stderr, "%s: %zu queries from the manipulation run, %zu hard ones used\n",
+                 name.c_str(), all.size(), queries.size());
+    std::map<std::string, std::map<std::string, std::vector<Run>>> runs;  // kind -> planner
+    for (int seed = 0; seed < seeds; ++seed) {
+      MotionPlanner planner(scene, make_proximity_clearance_world(scene),
+                            planner_options(static_cast<std::uint64_t>(seed) + 1, trees));
+      const auto t_prep = Clock::now();
+      const double c_prep = cpu_now();
+      planner.prepare();
+      std::fprintf(stderr, "%s seed %d: roadmap %.2f s CPU, %.2f s wall\n", name.c_str(), seed + 1,
+                   cpu_now() - c_prep, since(t_prep));
       for (const Query& q : queries) {
-        if (q.kind != kind) continue;
-        runs["ours"].push_back(run_ours(planner, *scene, fcl, q, time_limit, 1));
+        Run r = run_ours(planner, *scene, fcl, q, time_limit, static_cast<std::uint64_t>(seed) + 1);
+        r.seed = seed;
+        runs[q.kind]["ours"].push_back(r);
         if (!ompl) continue;
-        runs["OMPL PRM + FCL"].push_back(run_ompl("PRM", *scene, fcl, q, time_limit));
-        runs["OMPL RRTConnect + FCL"].push_back(run_ompl("RRTConnect", *scene, fcl, q, time_limit));
+        for (const char* p : {"PRM", "RRTConnect"}) {
+          Run o = run_ompl(p, *scene, fcl, q, time_limit);
+          o.seed = seed;
+          runs[q.kind][std::string("OMPL ") + p + " + FCL"].push_back(o);
+          if (g_verbose) {
+            std::fprintf(stderr, "  OMPL %s %s %s: %s cpu %.3f s length %.2f\n", p, q.kind.c_str(),
+                         q.name.c_str(), o.ok ? "ok" : "failed", o.cpu, o.length);
+          }
+        }
       }
-      for (const auto& [planner_name, r] : runs) report(name, kind, planner_name, r);
+    }
+    for (const char* kind : {"transit", "transfer", "home"}) {
+      if (!runs.count(kind)) continue;
+      std::map<std::string, Summary> sums;
+      for (const auto& [planner_name, r] : runs[kind]) {
+        sums[planner_name] = summarise(r, seeds);
+        rows.push_back(report(name, kind, planner_name, sums[planner_name]));
+      }
+      if (!ompl) continue;
+      // Best OMPL configuration = lower median CPU among those with the higher success.
+      std::string best;
+      for (const auto& [planner_name, sm] : sums) {
+        if (planner_name == "ours") continue;
+        if (best.empty() || sm.ok > sums[best].ok ||
+            (sm.ok == sums[best].ok && sm.median_cpu < sums[best].median_cpu)) {
+          best = planner_name;
+        }
+      }
+      const Summary& us = sums["ours"];
+      const Summary& them = sums[best];
+      std::vector<double> per_seed;
+      for (int s = 0; s < seeds; ++s) {
+        per_seed.push_back(us.seed_medians[s] > 0 ? them.seed_medians[s] / us.seed_medians[s] : 0);
+      }
+      char line[512];
+      std::snprintf(line, sizeof line, "| %s | %s | %s %d/%d %.4f | %d/%d %.4f | %.1f× | %s | %s |",
+                    name.c_str(), kind, best.c_str(), them.ok, them.n, them.median_cpu, us.ok, us.n,
+                    us.median_cpu, us.median_cpu > 0 ? them.median_cpu / us.median_cpu : 0.0,
+                    join(per_seed, "%.1f").c_str(),
+                    us.ok >= them.ok && us.colliding == 0 ? "yes" : "no");
+      ratio_lines.push_back(line);
     }
     // Roadmap reuse: a fresh planner; the first query pays for the roadmap.
     if (reuse > 0 && !queries.empty()) {
-      MotionPlanner fresh(scene, make_proximity_clearance_world(scene));
+      MotionPlanner fresh(scene, make_proximity_clearance_world(scene), planner_options(1, trees));
       std::vector<double> later, later_cpu;
       double first = 0, first_cpu = 0;
       for (int i = 0; i <= reuse; ++i) {
@@ -484,22 +587,33 @@ int main(int argc, char** argv) {
         }
       }
       char line[256];
-      std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f | %.4f | %.4f | %d |",
-                    name.c_str(), prepare_seconds, first_cpu, first, median(later_cpu),
-                    median(later), reuse);
+      std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.4f | %.4f | %d |", name.c_str(),
+                    first_cpu, first, median(later_cpu), median(later), reuse);
       reuse_lines.push_back(line);
     }
-    if (manipulation) manipulation_lines.push_back(manipulation_queries(planner, name));
   }
   std::printf(
-      "\nRoadmap reuse (ours):\n\n| scene | roadmap build wall s | 1st query CPU s | 1st query "
-      "wall s | median of next N CPU s | median of next N wall s | N |\n"
-      "|---|---|---|---|---|---|---|\n");
+      "| scene | query | planner | success | median CPU s | max CPU s | median CPU s per seed | "
+      "median wall s | median length | colliding edges |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& l : rows) std::printf("%s", l.c_str());
+  if (ompl) {
+    std::printf(
+        "\n| scene | query | best OMPL + FCL (success, median CPU s) | ours (success, median CPU "
+        "s) | ratio | ratio per seed | equal success, 0 colliding "
+        "|\n|---|---|---|---|---|---|---|\n");
+    for (const auto& l : ratio_lines) std::printf("%s\n", l.c_str());
+  }
+  std::printf(
+      "\nRoadmap reuse (ours, roadmap seed 1):\n\n| scene | 1st query CPU s (roadmap build "
+      "included) | 1st query wall s | median of next N CPU s | median of next N wall s | N |\n"
+      "|---|---|---|---|---|---|\n");
   for (const auto& l : reuse_lines) std::printf("%s\n", l.c_str());
   if (manipulation) {
     std::printf(
-        "\nManipulation queries (ours, IK + approach/lift + roadmap, reused roadmap): every "
-        "object x grasp pick, then a put-down at the first free place that succeeds\n\n"
+        "\nManipulation queries (ours, IK + approach/lift + roadmap, reused roadmap of the "
+        "derivation planner): every object x grasp pick, a put-down at the first place that "
+        "succeeds, then the way home\n\n"
         "| scene | query | success | median CPU s | max CPU s | median wall s | median work |\n"
         "|---|---|---|---|---|---|---|\n");
     for (const auto& l : manipulation_lines) std::printf("%s", l.c_str());

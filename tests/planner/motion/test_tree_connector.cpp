@@ -1,0 +1,115 @@
+// Certified trees (planner/motion/tree_connector.h): a pick from under the dexterity scene's
+// board, which a small roadmap does not connect, succeeds through them; every edge of the path
+// they produce is clear under an independent dense FCL check (steps of at most 1 mm of robot
+// motion, same safety distance); they are deterministic for a seed and off with 0 samples.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/scene_loader.h"
+#include "planner/motion/motion_planner.h"
+#include "planner/motion/proximity_clearance_world.h"
+#include "planner/motion/scene_bodies.h"
+#include "planner/motion/tree_connector.h"
+#include "tests/planner/motion/support/fcl_clearance_world.h"
+
+namespace attache::motion {
+namespace {
+
+/// Too few nodes for a uniform roadmap to reach under the board.
+constexpr int kTinyRoadmap = 30;
+constexpr double kDenseStep = 1e-3;  ///< [m] robot motion between dense samples
+constexpr double kRefereeSlack = 2 * testing::FclClearanceWorld::kSlack;
+
+std::shared_ptr<const Scene> board_scene() {
+  return std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity_board.yaml"));
+}
+
+/// Every segment of path[begin..end] densely clear (robot vs. statics, self, movables).
+void expect_densely_clear(const Scene& scene, const std::vector<Eigen::VectorXd>& path,
+                          std::size_t begin, std::size_t end) {
+  const testing::FclClearanceWorld fcl(scene);
+  const MotionBounds bounds(*scene.robot);
+  std::vector<BodyPair> pairs = moving_pairs(static_pairs(scene), bounds);
+  for (int m = 0; m < static_cast<int>(scene.movables.size()); ++m) {
+    for (const BodyPair& p : movable_pairs(scene, m)) pairs.push_back(p);
+  }
+  const auto model = fcl.make_model(pairs, initial_geometry(scene));
+  const auto query = model->new_query();
+  const Eigen::VectorXd w = bounds.link_radii().colwise().maxCoeff().transpose();
+  const double s = scene.options.safety_distance;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Eigen::VectorXd dq = path[i + 1] - path[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil(w.dot(dq.cwiseAbs()) / kDenseStep)));
+    for (int k = 0; k <= steps; ++k) {
+      query->set_configuration(path[i] + dq * (static_cast<double>(k) / steps));
+      ASSERT_TRUE(query->all_at_least(s - kRefereeSlack)) << "segment " << i << " step " << k;
+    }
+  }
+}
+
+MotionResult pick_under_board(MotionPlanner& planner) {
+  QueryOptions q;
+  q.time_budget = 120;
+  q.max_new_nodes = 0;  // only what the tiny roadmap and the trees find
+  return planner.plan_transit(planner.initial_state(), "cube_rear1", "side_0", q);
+}
+
+PlannerOptions tiny(bool trees) {
+  PlannerOptions o;
+  o.initial_nodes = kTinyRoadmap;
+  if (!trees) o.connector.trees.max_samples = 0;
+  return o;
+}
+
+TEST(TreeConnector, ReachUnderTheBoardThatATinyRoadmapMisses) {
+  const auto scene = board_scene();
+  MotionPlanner without(scene, make_proximity_clearance_world(scene), tiny(false));
+  const MotionResult r0 = pick_under_board(without);
+  EXPECT_EQ(r0.status, PlanStatus::NoPath) << r0.message;
+
+  MotionPlanner with(scene, make_proximity_clearance_world(scene), tiny(true));
+  const MotionResult r = pick_under_board(with);
+  ASSERT_TRUE(r.ok()) << to_string(r.status) << ": " << r.message;
+  EXPECT_GT(r.stats.tree_samples, 0);
+  EXPECT_GT(r.stats.tree_nodes, 0);
+  ASSERT_LT(r.free_begin, r.free_end);
+  ASSERT_LT(r.free_end, r.path.size());
+  EXPECT_LE((r.path.front() - scene->q_initial).norm(), 1e-12);
+  expect_densely_clear(*scene, r.path, r.free_begin, r.free_end);
+}
+
+TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
+  const auto scene = board_scene();
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), tiny(true));
+  const MotionResult pick = pick_under_board(planner);
+  ASSERT_TRUE(pick.ok()) << pick.message;
+  const Eigen::VectorXd start = pick.path[pick.free_begin];
+  const Eigen::VectorXd goal = pick.path[pick.free_end];
+  const auto world = make_proximity_clearance_world(scene);
+  TreeOptions o;
+  o.seed = 7;
+  std::vector<std::vector<Eigen::VectorXd>> paths;
+  for (int run = 0; run < 2; ++run) {
+    Roadmap roadmap(*scene, *world, RoadmapOptions{});
+    const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
+    ASSERT_EQ(t.status, PlanStatus::Success);
+    EXPECT_EQ(t.goal, 0);
+    EXPECT_EQ(t.path.front(), start);
+    EXPECT_EQ(t.path.back(), goal);
+    paths.push_back(t.path);
+  }
+  EXPECT_EQ(paths[0], paths[1]);
+  expect_densely_clear(*scene, paths[0], 0, paths[0].size() - 1);
+
+  Roadmap roadmap(*scene, *world, RoadmapOptions{});
+  o.max_samples = 0;
+  const TreeResult off = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
+  EXPECT_EQ(off.status, PlanStatus::NoPath);
+  EXPECT_EQ(off.samples, 0);
+}
+
+}  // namespace
+}  // namespace attache::motion
