@@ -19,7 +19,7 @@ packages=(
   build-essential cmake pkg-config git ccache
   qtbase5-dev libeigen3-dev libompl-dev libassimp-dev liburdfdom-dev libfcl-dev
   libosmesa6-dev libpng-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev
   xvfb xauth
 )
 

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "core/error.h"
+#include "core/obj_reader.h"
 #include "core/ply_check.h"
 
 namespace attache {
@@ -90,18 +92,11 @@ const char* export_format(const std::string& ext) {
   return nullptr;
 }
 
-}  // namespace
-
-TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw FileNotFoundError(
-        path, std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-  if (!std::ifstream(path).good()) throw FileNotFoundError(path, "permission denied");
-
+/// assimp's reading of any format it knows (the .obj files read_plain_obj() leaves to it too).
+void read_with_assimp(const std::string& path, const std::string& ext, std::vector<Vec3>& vertices,
+                      std::vector<Triangle>& triangles) {
   Assimp::Importer importer;
   // assimp reads .ply files, and files of an extension it does not know by their magic line.
-  const std::string ext = lower_extension(path);
   if (ext == ".ply" || (!importer.IsExtensionSupported(ext) && has_ply_magic(path)))
     check_ply_file(path);
   // Our frames are z-up like URDF/ROS; assimp would otherwise rotate Z_UP Collada files to y-up.
@@ -124,11 +119,30 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
   scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                        aiProcess_SortByPType);
   fail_unless_read(scene);
-  std::vector<Vec3> vertices;
-  std::vector<Triangle> triangles;
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), vertices, triangles);
   if (!std::all_of(vertices.begin(), vertices.end(), [](const Vec3& v) { return v.allFinite(); }))
     throw ParseError(SourceLocation{path}, "mesh has a non-finite vertex coordinate (nan or inf)");
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw FileNotFoundError(
+        path, std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+  if (!std::ifstream(path).good()) throw FileNotFoundError(path, "permission denied");
+
+  const std::string ext = lower_extension(path);
+  std::vector<Vec3> vertices;
+  std::vector<Triangle> triangles;
+  if (ext == ".obj") {
+    if (std::optional<ObjSurface> obj = read_plain_obj(path)) {
+      vertices = std::move(obj->vertices);
+      triangles = std::move(obj->triangles);
+    }
+  }
+  if (triangles.empty()) read_with_assimp(path, ext, vertices, triangles);
   TriangleMesh mesh(std::move(vertices), std::move(triangles));
   mesh.scale(scale);
   // Mirroring scales (a negative component) flip every triangle's winding.

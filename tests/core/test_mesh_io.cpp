@@ -3,9 +3,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "core/error.h"
 #include "core/mesh_io.h"
+#include "core/obj_reader.h"
 #include "core/primitives.h"
 
 namespace attache {
@@ -131,6 +133,34 @@ l 1 7
   EXPECT_EQ(m.num_triangles(), 12u);
   EXPECT_TRUE(m.is_closed());
   EXPECT_NEAR(m.signed_volume(), 1.0, 1e-12);
+}
+
+TEST_F(MeshIoTest, PlainObjIsReadLikeAssimpReadsIt) {
+  // A robot link as generated: read_plain_obj takes it. The same text behind a material library
+  // line is left to assimp (tinyobjloader warns about the missing .mtl). Same surface, in the
+  // same vertex order, up to assimp's float coordinates.
+  const std::string link = std::string(ATTACHE_SOURCE_DIR) + "/resources/robot/meshes/link_1.obj";
+  ASSERT_TRUE(read_plain_obj(link).has_value());
+  std::ifstream in(link);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string with_mtl = write("link_mtl.obj", "mtllib missing.mtl\n" + text);
+  EXPECT_FALSE(read_plain_obj(with_mtl).has_value());
+  const TriangleMesh plain = load_mesh(link);
+  const TriangleMesh by_assimp = load_mesh(with_mtl);
+  ASSERT_EQ(plain.num_vertices(), by_assimp.num_vertices());
+  ASSERT_EQ(plain.num_triangles(), by_assimp.num_triangles());
+  for (std::size_t v = 0; v < plain.num_vertices(); ++v)
+    EXPECT_LT((plain.vertices()[v] - by_assimp.vertices()[v]).norm(), 1e-7) << v;
+  EXPECT_EQ(plain.triangles(), by_assimp.triangles());
+  // Polygons, lines, bad indices and empty files are assimp's to read or reject.
+  EXPECT_FALSE(
+      read_plain_obj(write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")));
+  EXPECT_FALSE(read_plain_obj(write("line.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nl 1 2\n")));
+  EXPECT_FALSE(read_plain_obj(write("index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n")));
+  EXPECT_FALSE(read_plain_obj(write("nan.obj", "v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n")));
+  EXPECT_FALSE(read_plain_obj(write("empty.obj", "# nothing\n")));
+  EXPECT_THROW(load_mesh(path("index.obj")), ParseError);
+  EXPECT_THROW(load_mesh(path("empty.obj")), ParseError);
 }
 
 TEST_F(MeshIoTest, AsciiPlyLoads) {
