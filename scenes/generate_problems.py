@@ -74,12 +74,15 @@ DEXTERITY = {
 }
 
 
-# Extra module options per problem set. Dexterity: the initial roadmap has 100 nodes instead of
-# the module's 250 (queries grow it where it does not connect): one seeded run of all 22
-# dexterity instances with --informed took 0.8-1.2 s CPU instead of 1.3-1.9 s for the problems
-# without rear cubes, at the price of more growth for the rear cubes under the board (e.g.
-# dexterity-05 with the board 3.1 s instead of 2.5 s); docs/benchmarks.md, Table II.
-MODULE_OPTIONS = {"dexterity": "nodes=100"}
+# Extra module options per problem set. Dexterity: no roadmap at init (nodes=0); the first query
+# whose direct segment does not connect grows it by 100 nodes (grow=100). The front, left and
+# right cubes' moves are all direct, so those problems never build one: one seeded run each,
+# 2026-12-16 22:16-22:35 UTC, load 6-8, one core: 0.4-0.8 s CPU instead of 0.7-1.2 s with
+# nodes=100; with the board the rear-cube problems 1.3-2.4 s instead of 1.5-2.8 s; without the
+# board the rear-cube problems 03/05/10 are slower for some seeds (up to 5.8 s instead of 2.0 s:
+# on the empty roadmap the motion planner's trees, tried before growth, can use up a call's work
+# budget). docs/benchmarks.md, Table II.
+MODULE_OPTIONS = {"dexterity": "nodes=0 grow=100"}
 
 
 def add_module_options(path, options):

@@ -53,5 +53,5 @@
     (and (on cube_rear1 left_hole) (on cube_rear2 right_hole)))
   (:metric minimize (total-time))
   (:moduleoptions
-    (initManipulation@libattache_manipulation.so scene=scenes/dexterity.yaml seed=1 nodes=100))
+    (initManipulation@libattache_manipulation.so scene=scenes/dexterity.yaml seed=1 nodes=0 grow=100))
   (:moduleexitoptions (exitManipulation@libattache_manipulation.so)))
