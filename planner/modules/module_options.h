@@ -37,9 +37,11 @@ struct ModuleOptions {
 
 /// Roadmap nodes built before the first query when the problem sets none. Queries grow the
 /// roadmap where it does not connect, so a small start is enough for the tables and dexterity
-/// scenes' open space: 60 nodes solve every tables problem with the same checks as 250 and
-/// cost 0.1 s of CPU instead of 0.6 s (docs/benchmarks.md, "Integrated planning").
-inline constexpr int kDefaultInitialNodes = 60;
+/// scenes' open space: 60 nodes solved every tables problem with the same checks as 250 at
+/// 0.1 s of CPU instead of 0.6 s; 20 cut class II/III runs by another ~0.2 s of CPU (mean of
+/// 14 runs 0.79 s against 1.03 s with 60 and 0.85 s with none; docs/benchmarks.md,
+/// "Integrated planning").
+inline constexpr int kDefaultInitialNodes = 20;
 
 /// Work budget of one geometric call when the problem sets none (configuration evaluations):
 /// what ends a hopeless call, identically on every run whatever the machine's load. Successful
