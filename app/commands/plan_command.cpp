@@ -214,8 +214,12 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
         return v.empty() || v[0] == '-' ? "must be a number of expansions >= 0, got " + v
                                         : std::string();
       });
-  sub->add_option("--time-limit", opts->time_limit, "Seconds for grounding and search (0: none)");
-  sub->add_option("--node-limit", opts->node_limit, "Maximum expansions (0: none)");
+  // Checked here, not in run_plan: --scene/--problem mode takes the same flags, and a negative
+  // or NaN limit there was silently taken for "no limit".
+  sub->add_option("--time-limit", opts->time_limit, "Seconds for grounding and search (0: none)")
+      ->check(non_negative_number());
+  sub->add_option("--node-limit", opts->node_limit, "Maximum expansions (0: none)")
+      ->check(non_negative_number());
   sub->add_option("--module-path", opts->module_path,
                   "Folder searched for module libraries (repeatable; after the domain's folder, "
                   "before ATTACHE_MODULE_PATH)");

@@ -375,7 +375,26 @@ TEST_F(BadPlanInput, UnreachableGoal) {
 TEST_F(BadPlanInput, NegativeTimeLimit) {
   REQUIRE_COMMAND("plan");
   expect_failure(run_cli({"plan", plain_domain(), problem_for("(done)"), "--time-limit", "-1"}),
-                 ExitCode::Usage, {"plan: --time-limit must not be negative"});
+                 ExitCode::Usage, {"plan: --time-limit: must not be negative (got -1)"});
+  expect_failure(run_cli({"plan", plain_domain(), problem_for("(done)"), "--time-limit", "nan"}),
+                 ExitCode::Usage, {"plan: --time-limit: must not be negative (got nan)"});
+  expect_failure(run_cli({"plan", plain_domain(), problem_for("(done)"), "--node-limit", "-1"}),
+                 ExitCode::Usage, {"plan: --node-limit: must not be negative (got -1)"});
+}
+
+TEST_F(BadPlanInput, NegativeTimeLimitInSceneMode) {
+  // Until the flags were checked where they are declared, scene mode planned with a negative
+  // (or NaN) limit as if there were none.
+  REQUIRE_COMMAND("plan");
+  const std::string out = path("plan.json");
+  for (const char* flag : {"--time-limit", "--node-limit"}) {
+    const CliResult r =
+        run_cli({"plan", "--scene", source("scenes/tables.yaml"), flag, "-1", "--out", out});
+    expect_failure(r, ExitCode::Usage,
+                   {std::string("plan: ") + flag + ": must not be negative (got -1)"});
+    EXPECT_EQ(r.err.find("status:"), std::string::npos) << "planned anyway: " << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 TEST_F(BadPlanInput, PlanFileNamesUnknownAction) {
