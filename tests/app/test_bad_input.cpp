@@ -85,6 +85,8 @@ void expect_failure(const CliResult& r, ExitCode expected,
   for (const std::string& n : needles)
     EXPECT_NE(r.err.find(n), std::string::npos) << "missing '" << n << "' in stderr: " << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  // A failed command prints no partial result (plan, problem, scene summary) on stdout.
+  EXPECT_TRUE(r.out.empty()) << "stdout of a failed command: " << r.out;
 }
 
 // ---- scene files ------------------------------------------------------------------------------
@@ -395,6 +397,15 @@ TEST_F(BadPlanInput, NegativeTimeLimitInSceneMode) {
     EXPECT_EQ(r.err.find("status:"), std::string::npos) << "planned anyway: " << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+TEST_F(BadPlanInput, ZeroTimeLimitMeansNoLimit) {
+  // 0 is documented as "none" (plan --help), not as "time out at once".
+  REQUIRE_COMMAND("plan");
+  const CliResult r = run_cli({"plan", plain_domain(), problem_for("(done)"), "--time-limit", "0"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("(go x1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("status: solved"), std::string::npos) << r.err;
 }
 
 TEST_F(BadPlanInput, PlanFileNamesUnknownAction) {
