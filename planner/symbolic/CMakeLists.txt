@@ -33,6 +33,7 @@ attache_library(attache_symbolic
           search_engine.cpp
           lazy_search.cpp
           eager_search.cpp
+          pair_reachability.cpp
           module_cache.cpp
           planner.cpp
   PUBLIC_DEPS attache_core

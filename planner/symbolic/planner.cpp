@@ -14,6 +14,7 @@
 #include "planner/symbolic/module_cache.h"
 #include "planner/symbolic/module_runtime.h"
 #include "planner/symbolic/packed_state_accessor.h"
+#include "planner/symbolic/pair_reachability.h"
 #include "planner/symbolic/successor_generator.h"
 
 namespace attache::symbolic {
@@ -39,11 +40,18 @@ struct SearchRun {
 
 SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
                      const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
-                     bool preferred, bool with_goalcount,
-                     HeuristicCost cost_type = HeuristicCost::PlusOne) {
+                     bool preferred, bool with_goalcount, HeuristicCost cost_type,
+                     bool pair_check) {
   FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
+  std::unique_ptr<PairReachability> pairs;
+  std::unique_ptr<PairFilteredHeuristic> filtered;
   std::vector<Heuristic*> hs{&ff};
+  if (pair_check) {
+    pairs = std::make_unique<PairReachability>(task);
+    filtered = std::make_unique<PairFilteredHeuristic>(ff, *pairs);
+    hs[0] = filtered.get();
+  }
   if (with_goalcount) hs.push_back(&gc);
   std::unique_ptr<SearchEngine> engine;
   SearchRun run;
@@ -155,7 +163,8 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     limits.node_limit = options.restart_after_expansions;
   }
   SearchRun run = run_search(task, generator, oracle, limits, options.algorithm, options.weight,
-                             options.preferred_operators, options.goal_count, cost_type);
+                             options.preferred_operators, options.goal_count, cost_type,
+                             options.pair_dead_end_check);
   if (restart && run.status == SearchStatus::NodeLimit &&
       (base.node_limit <= 0 || run.stats.expanded < base.node_limit)) {
     // The first configuration stalled: search again without the preferred-operator queues,
@@ -173,11 +182,13 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
     const SearchRun again =
-        eager_restart ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
-                                   options.weight, true, options.goal_count, cost_type)
-                      : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
-                                   options.weight, dead_end_heavy,
-                                   options.goal_count && !dead_end_heavy, cost_type);
+        eager_restart
+            ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
+                         options.weight, true, options.goal_count, cost_type,
+                         options.pair_dead_end_check)
+            : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
+                         options.weight, dead_end_heavy, options.goal_count && !dead_end_heavy,
+                         cost_type, options.pair_dead_end_check);
     add(run.stats, again.stats);
     run.stats.restarts = 1;
     run.status = again.status;
@@ -197,6 +208,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
     o.goal_count = defaults.goal_count;
     o.restart_after_expansions = defaults.restart_after_expansions;
     o.distance_first = true;
+    o.pair_dead_end_check = true;
     return;
   }
   std::string text = text_in;
@@ -239,6 +251,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
   o.preferred_operators = true;
   o.restart_after_expansions = 0;
   o.distance_first = false;
+  o.pair_dead_end_check = false;
 }
 
 std::size_t peak_memory_bytes() {
@@ -302,9 +315,9 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
     if (improve.node_limit > 0 && !cancelled &&
         (options.limits.time_limit_seconds <= 0 ||
          seconds_since(t0) < options.limits.time_limit_seconds)) {
-      const SearchRun better =
-          run_search(task, generator, oracle.get(), improve, SearchAlgorithm::LazyGreedy,
-                     options.weight, true, options.goal_count, HeuristicCost::PlusOne);
+      const SearchRun better = run_search(
+          task, generator, oracle.get(), improve, SearchAlgorithm::LazyGreedy, options.weight, true,
+          options.goal_count, HeuristicCost::PlusOne, options.pair_dead_end_check);
       add(r.search, better.stats);
       PlanResult candidate;
       if (better.status == SearchStatus::Solved) {

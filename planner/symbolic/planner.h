@@ -58,6 +58,12 @@ struct PlannerOptions {
   /// Off by default: the integrated planner, whose module calls are geometric checks, keeps one
   /// search; parse_search_algorithm("portfolio") (the CLI's default) turns it on.
   bool distance_first = false;
+  /// Let the FF heuristic of every search also declare dead ends that the delete relaxation
+  /// misses but pair reachability finds (planner/symbolic/pair_reachability.h; crew planning
+  /// p18: 134 expansions instead of none solved in 220 000). Sound: no solvable state is
+  /// pruned; adaptive, so tasks without such dead ends pay ~1/64 of its cost. Off by default
+  /// like distance_first (the integrated planner keeps its search); "portfolio" turns it on.
+  bool pair_dead_end_check = false;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
@@ -66,7 +72,7 @@ struct PlannerOptions {
 };
 
 /// Parses a --search value into the search fields of `options`:
-///  * "portfolio": the defaults above;
+///  * "portfolio": the defaults above with distance_first and pair_dead_end_check on;
 ///  * "lazy-gbfs", "gbfs", "wastar:W" (W > 0): one search with FF and preferred operators, no
 ///    restart, optionally followed by the heuristics, "(ff)" or "(ff,goalcount)", e.g.
 ///    "lazy-gbfs(ff,goalcount)".

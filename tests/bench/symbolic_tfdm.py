@@ -7,6 +7,12 @@ instance, --time-limit per instance), checks every plan with `attache-cli valida
 one markdown row per instance (status, steps, makespan, expansions, CPU and wall seconds) and a
 summary per set. CPU time (user + system of the child) is what to compare on a loaded machine.
 
+With --cpu-limit S each planner process also gets RLIMIT_CPU = S seconds (it is killed by
+SIGXCPU when its own CPU time, user + system, reaches S): a budget that does not shrink when other
+processes share the cores. Use it with a generous --time-limit (wall), e.g. --cpu-limit 30
+--time-limit 600: the instance then has what a quiet machine gives in 30 s. Such a kill is
+reported as "timeout (cpu)".
+
   nice -n 10 python3 tests/bench/symbolic_tfdm.py --cli build/app/attache-cli \\
       --modules build/tests/planner/modules --time-limit 30 [--sets transport-modules,...] \\
       [--problems p20,p24]
@@ -15,6 +21,7 @@ import argparse
 import json
 import os
 import resource
+import signal
 import subprocess
 import sys
 import tempfile
@@ -31,10 +38,15 @@ DOMAINS = {
 }
 
 
-def run(cmd, timeout):
+def run(cmd, timeout, cpu_limit=0.0):
+    def limit():
+        if cpu_limit > 0:
+            soft = int(cpu_limit + 0.999)
+            resource.setrlimit(resource.RLIMIT_CPU, (soft, soft + 1))
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                          preexec_fn=limit if cpu_limit > 0 else None)
     wall = time.monotonic() - t0
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
@@ -49,8 +61,12 @@ def main():
     ap.add_argument("--time-limit", type=float, default=30.0)
     ap.add_argument("--sets", default=",".join(DOMAINS))
     ap.add_argument("--problems", default="")
+    ap.add_argument("--cpu-limit", type=float, default=0.0,
+                    help="RLIMIT_CPU per planner process in seconds (0 = none)")
     args = ap.parse_args()
     wanted = set(p for p in args.problems.split(",") if p)
+    print("Load average (1/5/15 min) at the start: %.2f %.2f %.2f" % os.getloadavg())
+    print()
     print("| set | problem | status | steps | makespan | expanded | CPU s | wall s | valid | configuration |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     summary = []
@@ -67,11 +83,14 @@ def main():
             path = os.path.join(folder, prob)
             proc, cpu, wall = run([args.cli, "plan", domain, path, "--module-path", args.modules,
                                    "--time-limit", str(args.time_limit), "--json"],
-                                  args.time_limit + 60)
+                                  args.time_limit + 60, args.cpu_limit)
             try:
                 j = json.loads(proc.stdout)
             except ValueError:
-                j = {"status": "error %d" % proc.returncode}
+                if args.cpu_limit > 0 and proc.returncode == -signal.SIGXCPU:
+                    j = {"status": "timeout (cpu)"}
+                else:
+                    j = {"status": "error %d" % proc.returncode}
             status = j.get("status", "?")
             ok = ""
             if status == "solved":
@@ -95,6 +114,7 @@ def main():
     print()
     for name, solved, valid, cpu in summary:
         print("%s: %d solved, %d valid, CPU on solved %.1f s" % (name, solved, valid, cpu))
+    print("Load average (1/5/15 min) at the end: %.2f %.2f %.2f" % os.getloadavg())
 
 
 if __name__ == "__main__":

@@ -192,7 +192,10 @@ TEST(TfdModularPortfolio, EagerRestartSolvesTwoCrewCrewPlanning) {
   // p16 (two crew members, 21 payload activities): lazy search with unit-cost FF and the goal
   // count pops runs of dead ends (not solved in 230 000 expansions); the eager restart, which
   // evaluates successors before queueing them, needs about a hundred.
+  // The pair dead-end check (next test) lets the first search solve it; without it the
+  // restart is what does.
   PlannerOptions o = portfolio();
+  o.pair_dead_end_check = false;
   o.restart_after_expansions = 2000;
   o.improve_min_expansions = 0;
   o.improve_fraction = 0.0;  // no second search: this test is about the first plan
@@ -204,6 +207,34 @@ TEST(TfdModularPortfolio, EagerRestartSolvesTwoCrewCrewPlanning) {
   EXPECT_NE(s.result.algorithm.find("then gbfs(ff-unit,goalcount)"), std::string::npos)
       << s.result.algorithm;
   EXPECT_LT(s.result.search.expanded, 2000 + 1000);
+}
+
+TEST(TfdModularPortfolio, PairDeadEndsLetTheFirstSearchSolveCrewPlanning) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // p18 and p21 (two crew members, three days): a crew member who sleeps before the day's
+  // medical conference is a dead end FF's relaxation misses (waking up is only possible on the
+  // next day); without the pair check the lazy search runs into such a state after ~130
+  // expansions and did not leave its subtree in 220 000 expansions / 30 s of CPU.
+  for (const char* problem : {"p18.pddl", "p21.pddl"}) {
+    PlannerOptions with = portfolio();
+    with.improve_min_expansions = 0;
+    with.improve_fraction = 0.0;
+    const Solved s =
+        solve_and_validate(dir, {"crewplanning-modules", "domain-modules.pddl", problem}, with);
+    ASSERT_EQ(s.result.status, SearchStatus::Solved) << problem;
+    EXPECT_TRUE(s.validation.valid) << problem << ": " << s.validation.reason;
+    EXPECT_EQ(s.result.search.restarts, 0) << problem;
+    EXPECT_LT(s.result.search.expanded, 2000) << problem;
+
+    PlannerOptions without = with;
+    without.pair_dead_end_check = false;
+    without.restart_after_expansions = 0;
+    without.limits.node_limit = 5000;
+    const Solved w =
+        solve_and_validate(dir, {"crewplanning-modules", "domain-modules.pddl", problem}, without);
+    EXPECT_NE(w.result.status, SearchStatus::Solved)
+        << problem << " solved without the pair check: the test no longer shows its effect";
+  }
 }
 
 TEST(TfdModularModules, EffectModulesCountWhatTheyDid) {

@@ -1,0 +1,229 @@
+#include "planner/symbolic/pair_reachability.h"
+
+#include <algorithm>
+
+namespace attache::symbolic {
+
+namespace {
+
+std::uint64_t pair_key(AtomId p, AtomId q) {
+  if (p > q) std::swap(p, q);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p)) << 32) |
+         static_cast<std::uint32_t>(q);
+}
+
+void sort_unique(std::vector<AtomId>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+bool contains(const std::vector<AtomId>& sorted, AtomId a) {
+  return std::binary_search(sorted.begin(), sorted.end(), a);
+}
+
+}  // namespace
+
+PairReachability::PairReachability(const GroundTask& task) : task_(task) {
+  // Operators as sequential state transitions: preconditions, net adds, sure deletes.
+  struct Raw {
+    std::vector<AtomId> pre, add, del;
+  };
+  std::vector<Raw> raw;
+  for (const GroundOperator& op : task.operators) {
+    Raw base;
+    base.pre.assign(op.pre_pos.begin(), op.pre_pos.end());
+    base.pre.insert(base.pre.end(), op.start.check.pos.begin(), op.start.check.pos.end());
+    std::vector<AtomId> sadd = op.start.unconditional.add, sdel = op.start.unconditional.del;
+    std::vector<AtomId> eadd = op.end.unconditional.add, edel = op.end.unconditional.del;
+    sort_unique(sadd);
+    sort_unique(sdel);
+    sort_unique(eadd);
+    sort_unique(edel);
+    for (AtomId a : op.end.check.pos) {
+      if (!contains(sadd, a)) base.pre.push_back(a);
+    }
+    sort_unique(base.pre);
+    base.add = eadd;
+    for (AtomId a : sadd) {
+      if (!contains(edel, a)) base.add.push_back(a);
+    }
+    sort_unique(base.add);
+    std::vector<AtomId> cond_add;
+    for (const Phase* ph : {&op.start, &op.end}) {
+      for (const EffectGroup& g : ph->conditional)
+        cond_add.insert(cond_add.end(), g.add.begin(), g.add.end());
+    }
+    sort_unique(cond_add);
+    // Surely deleted: gone after the operator whatever its conditional effects do.
+    auto surely = [&](AtomId x) { return !contains(eadd, x) && !contains(cond_add, x); };
+    for (AtomId x : edel) {
+      if (surely(x)) base.del.push_back(x);
+    }
+    for (AtomId x : sdel) {
+      if (!contains(sadd, x) && surely(x)) base.del.push_back(x);
+    }
+    sort_unique(base.del);
+    for (const Phase* ph : {&op.start, &op.end}) {
+      for (const EffectGroup& g : ph->conditional) {
+        Raw c;
+        c.pre = base.pre;
+        c.pre.insert(c.pre.end(), g.condition.pos.begin(), g.condition.pos.end());
+        sort_unique(c.pre);
+        c.add.assign(g.add.begin(), g.add.end());
+        sort_unique(c.add);
+        c.del = base.del;
+        if (!c.add.empty()) raw.push_back(std::move(c));
+      }
+    }
+    if (!base.add.empty() || !base.del.empty()) raw.push_back(std::move(base));
+  }
+
+  // Tracked pairs: those some operator separates (adds one, surely deletes the other). For any
+  // other pair nothing can make the two atoms exclusive beyond what the atoms' own reachability
+  // says. Both orders of every operator's add x delete product: a few per operator.
+  for (const Raw& r : raw) {
+    for (AtomId a : r.add) {
+      for (AtomId d : r.del) {
+        const std::uint64_t k = pair_key(a, d);
+        if (a == d || pair_index_.count(k)) continue;
+        pair_index_.emplace(k, static_cast<std::int32_t>(pair_atoms_.size()));
+        pair_atoms_.emplace_back(std::min(a, d), std::max(a, d));
+      }
+    }
+  }
+  std::vector<AtomId> goal(task.goal_pos.begin(), task.goal_pos.end());
+  sort_unique(goal);
+  for (std::size_t i = 0; i < goal.size(); ++i) {
+    for (std::size_t j = i + 1; j < goal.size(); ++j) {
+      const std::int32_t id = pair_id(goal[i], goal[j]);
+      if (id >= 0) goal_pairs_.push_back(id);
+    }
+  }
+
+  for (const Raw& r : raw) {
+    Op op;
+    op.pre_begin = static_cast<std::int32_t>(atoms_.size());
+    atoms_.insert(atoms_.end(), r.pre.begin(), r.pre.end());
+    op.pre_end = static_cast<std::int32_t>(atoms_.size());
+    op.add_begin = op.pre_end;
+    atoms_.insert(atoms_.end(), r.add.begin(), r.add.end());
+    op.add_end = static_cast<std::int32_t>(atoms_.size());
+    op.pre_pairs_begin = static_cast<std::int32_t>(pairs_.size());
+    for (std::size_t i = 0; i < r.pre.size(); ++i) {
+      for (std::size_t j = i + 1; j < r.pre.size(); ++j) {
+        const std::int32_t id = pair_id(r.pre[i], r.pre[j]);
+        if (id >= 0) pairs_.push_back(id);
+      }
+    }
+    op.pre_pairs_end = static_cast<std::int32_t>(pairs_.size());
+    ops_.push_back(op);
+    surely_deleted_.push_back(r.del);
+  }
+
+  const int n = task.num_atoms();
+  pairs_of_begin_.assign(n + 1, 0);
+  for (const auto& [p, q] : pair_atoms_) {
+    ++pairs_of_begin_[p + 1];
+    ++pairs_of_begin_[q + 1];
+  }
+  for (int a = 0; a < n; ++a) pairs_of_begin_[a + 1] += pairs_of_begin_[a];
+  pairs_of_.assign(pairs_of_begin_.back(), 0);
+  std::vector<std::int32_t> fill(pairs_of_begin_.begin(), pairs_of_begin_.end() - 1);
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(pair_atoms_.size()); ++id) {
+    pairs_of_[fill[pair_atoms_[id].first]++] = id;
+    pairs_of_[fill[pair_atoms_[id].second]++] = id;
+  }
+  atom_reached_.assign(n, 0);
+  pair_reached_.assign(pair_atoms_.size(), 0);
+  op_applicable_.assign(ops_.size(), 0);
+}
+
+std::int32_t PairReachability::pair_id(AtomId p, AtomId q) const {
+  if (p == q) return -1;
+  const auto it = pair_index_.find(pair_key(p, q));
+  return it == pair_index_.end() ? -1 : it->second;
+}
+
+bool PairReachability::reaches_pair(std::int32_t o, AtomId q) const {
+  const Op& op = ops_[o];
+  for (std::int32_t i = op.add_begin; i < op.add_end; ++i) {
+    if (atoms_[i] == q) return true;  // adds both
+  }
+  if (!atom_reached_[q] || contains(surely_deleted_[o], q)) return false;
+  // q must be able to hold together with every precondition (q survives the operator).
+  for (std::int32_t i = op.pre_begin; i < op.pre_end; ++i) {
+    const std::int32_t id = pair_id(q, atoms_[i]);
+    if (id >= 0 && !pair_reached_[id]) return false;
+  }
+  return true;
+}
+
+bool PairReachability::goal_reachable(const StateView& state) {
+  if (pair_atoms_.empty()) return true;  // nothing beyond FF's relaxation to check
+  const int n = task_.num_atoms();
+  for (int a = 0; a < n; ++a) atom_reached_[a] = state.atom(a) ? 1 : 0;
+  for (std::size_t id = 0; id < pair_atoms_.size(); ++id) {
+    pair_reached_[id] =
+        atom_reached_[pair_atoms_[id].first] && atom_reached_[pair_atoms_[id].second];
+  }
+  std::fill(op_applicable_.begin(), op_applicable_.end(), 0);
+  auto goal_done = [&] {
+    for (AtomId g : task_.goal_pos) {
+      if (!atom_reached_[g]) return false;
+    }
+    for (std::int32_t id : goal_pairs_) {
+      if (!pair_reached_[id]) return false;
+    }
+    return true;
+  };
+  bool changed = true;
+  while (changed) {
+    if (goal_done()) return true;
+    changed = false;
+    for (std::int32_t o = 0; o < static_cast<std::int32_t>(ops_.size()); ++o) {
+      const Op& op = ops_[o];
+      if (!op_applicable_[o]) {
+        bool ok = true;
+        for (std::int32_t i = op.pre_begin; ok && i < op.pre_end; ++i)
+          ok = atom_reached_[atoms_[i]];
+        for (std::int32_t i = op.pre_pairs_begin; ok && i < op.pre_pairs_end; ++i)
+          ok = pair_reached_[pairs_[i]];
+        if (!ok) continue;
+        op_applicable_[o] = 1;
+        changed = true;
+        for (std::int32_t i = op.add_begin; i < op.add_end; ++i) atom_reached_[atoms_[i]] = 1;
+      }
+      for (std::int32_t i = op.add_begin; i < op.add_end; ++i) {
+        const AtomId p = atoms_[i];
+        for (std::int32_t k = pairs_of_begin_[p]; k < pairs_of_begin_[p + 1]; ++k) {
+          const std::int32_t id = pairs_of_[k];
+          if (pair_reached_[id]) continue;
+          const AtomId q =
+              pair_atoms_[id].first == p ? pair_atoms_[id].second : pair_atoms_[id].first;
+          if (reaches_pair(o, q)) {
+            pair_reached_[id] = 1;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  return goal_done();
+}
+
+double PairFilteredHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {
+  const double h = inner_.evaluate(state, preferred);
+  if (!(h < kInfinity) || pairs_.num_pairs() == 0) return h;
+  ++evaluations_;
+  const bool dense = evaluations_ <= dense_until_;
+  if (!dense && evaluations_ % kSampleEvery != 0) return h;
+  ++checks_;
+  if (pairs_.goal_reachable(state)) return h;
+  ++pruned_;
+  // A dead end FF missed: there are more of its kind nearby (its siblings, its subtree), so
+  // check every state again for a while.
+  dense_until_ = evaluations_ + kDenseWindow;
+  return kInfinity;
+}
+
+}  // namespace attache::symbolic

@@ -1,0 +1,229 @@
+// Pair-reachability dead-end detection (planner/symbolic/pair_reachability.h): it finds the dead
+// ends FF's delete relaxation misses, and it is sound — checked exhaustively on the whole
+// reachable state space of small tasks against the true goal distance.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/pair_reachability.h"
+#include "planner/symbolic/state_registry.h"
+#include "planner/symbolic/successor_generator.h"
+#include "tests/planner/symbolic/search_test_util.h"
+
+namespace attache::symbolic {
+namespace {
+
+using test::find_atom;
+using test::find_operators;
+using test::ground_text;
+
+// A crew member's days in miniature (crew planning's structure): work needs the member
+// available on the current day; sleeping ends availability, which only waking up on the next
+// day gives back. Sleeping before the day's work is a dead end FF does not see.
+const char* kDays = R"(
+(define (domain days)
+  (:requirements :strips :typing)
+  (:types day)
+  (:predicates (available) (today ?d - day) (next ?a ?b - day) (done ?d - day) (slept ?d - day))
+  (:action work
+    :parameters (?d - day)
+    :precondition (and (available) (today ?d))
+    :effect (done ?d))
+  (:action sleep
+    :parameters (?d - day)
+    :precondition (and (available) (today ?d))
+    :effect (and (not (available)) (slept ?d)))
+  (:action wake
+    :parameters (?a ?b - day)
+    :precondition (and (slept ?a) (today ?a) (next ?a ?b))
+    :effect (and (not (today ?a)) (today ?b) (available))))
+)";
+
+const char* kDaysProblem = R"(
+(define (problem p) (:domain days)
+  (:objects d1 d2 d3 - day)
+  (:init (available) (today d1) (next d1 d2) (next d2 d3))
+  (:goal (and (done d1) (done d2) (done d3))))
+)";
+
+// Reversible moves with a one-way door: the pair test must not call a state with a way back a
+// dead end, and must find the one-way dead end only where it is one.
+const char* kRooms = R"(
+(define (domain rooms)
+  (:requirements :strips :typing)
+  (:types room)
+  (:predicates (at ?r - room) (door ?a ?b - room) (oneway ?a ?b - room) (holding) (key-in ?r - room))
+  (:action move
+    :parameters (?a ?b - room)
+    :precondition (and (at ?a) (door ?a ?b))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action drop-through
+    :parameters (?a ?b - room)
+    :precondition (and (at ?a) (oneway ?a ?b))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action take
+    :parameters (?r - room)
+    :precondition (and (at ?r) (key-in ?r))
+    :effect (and (holding) (not (key-in ?r))))
+  (:action put
+    :parameters (?r - room)
+    :precondition (and (at ?r) (holding))
+    :effect (and (key-in ?r) (not (holding)))))
+)";
+
+const char* kRoomsProblem = R"(
+(define (problem p) (:domain rooms)
+  (:objects a b c d - room)
+  (:init (at a) (key-in b) (door a b) (door b a) (door c d) (door d c) (oneway b c))
+  (:goal (and (key-in a) (at d))))
+)";
+
+StateBuffer state_with(const GroundTask& t, const StateLayout& layout,
+                       const std::vector<std::string>& atoms) {
+  StateBuffer s = make_initial_state(t, &layout);
+  for (AtomId a = 0; a < t.num_atoms(); ++a) s.clear_atom(a);
+  for (const std::string& name : atoms) {
+    const AtomId a = find_atom(t, name);
+    EXPECT_GE(a, 0) << name;
+    if (a >= 0) s.set_atom(a);
+  }
+  return s;
+}
+
+TEST(PairReachability, FindsTheDeadEndFFMisses) {
+  const auto g = ground_text(kDays, kDaysProblem);
+  StateLayout layout(g.task);
+  PairReachability pairs(g.task);
+  FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
+  EXPECT_GT(pairs.num_pairs(), 0);
+
+  const StateBuffer init = make_initial_state(g.task, &layout);
+  EXPECT_TRUE(pairs.goal_reachable(init.view()));
+
+  // Slept on day 1 without working: (done d1) needs (available) and (today d1) together again.
+  const StateBuffer dead = state_with(g.task, layout, {"(today d1)", "(slept d1)"});
+  EXPECT_LT(ff.evaluate(dead.view(), nullptr), kInfinity) << "FF is expected to miss this one";
+  EXPECT_FALSE(pairs.goal_reachable(dead.view()));
+
+  // Worked, then slept: waking up on day 2 leads on.
+  const StateBuffer alive = state_with(g.task, layout, {"(today d1)", "(slept d1)", "(done d1)"});
+  EXPECT_TRUE(pairs.goal_reachable(alive.view()));
+
+  PairFilteredHeuristic filtered(ff, pairs);
+  EXPECT_EQ(filtered.evaluate(dead.view(), nullptr), kInfinity);
+  EXPECT_EQ(filtered.evaluate(alive.view(), nullptr), ff.evaluate(alive.view(), nullptr));
+  EXPECT_EQ(filtered.pruned(), 1);
+  EXPECT_EQ(filtered.checks(), 2);
+}
+
+/// Every reachable state of `t` (breadth-first), with whether a goal state is reachable from it.
+struct StateSpace {
+  std::vector<StateBuffer> states;
+  std::vector<char> solvable;
+};
+
+StateSpace explore(const GroundTask& t, const StateLayout& layout) {
+  StateRegistry registry(layout);
+  SuccessorGenerator gen(t);
+  OperatorApplier applier(t, layout, nullptr);
+  StateBuffer init = make_initial_state(t, &layout);
+  StateBuffer next(&layout);
+  std::vector<std::vector<StateId>> succ;
+  std::deque<StateId> queue{registry.insert(init.data()).first};
+  succ.emplace_back();
+  std::vector<OperatorId> ops;
+  while (!queue.empty()) {
+    const StateId id = queue.front();
+    queue.pop_front();
+    const StateView s = registry.view(id);
+    ops.clear();
+    gen.applicable(s, ops);
+    for (OperatorId o : ops) {
+      if (!applier.apply(t.operators[o], s, next, nullptr)) continue;
+      const auto [nid, is_new] = registry.insert(next.data());
+      if (is_new) {
+        succ.emplace_back();
+        queue.push_back(nid);
+      }
+      succ[id].push_back(nid);
+    }
+  }
+  StateSpace space;
+  const int n = registry.size();
+  space.solvable.assign(n, 0);
+  for (StateId id = 0; id < n; ++id) {
+    space.states.emplace_back(&layout);
+    space.states.back().assign(registry.view(id).data());
+    bool goal = true;
+    for (AtomId a : t.goal_pos) goal = goal && registry.view(id).atom(a);
+    space.solvable[id] = goal;
+  }
+  // Backward fixpoint: solvable if some successor is.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (StateId id = 0; id < n; ++id) {
+      if (space.solvable[id]) continue;
+      for (StateId s : succ[id]) {
+        if (space.solvable[s]) {
+          space.solvable[id] = 1;
+          changed = true;
+          break;
+        }
+      }
+    }
+  }
+  return space;
+}
+
+void expect_sound_and_count(const char* domain, const char* problem, int* pruned_dead_ends,
+                            int* dead_ends) {
+  const auto g = ground_text(domain, problem);
+  StateLayout layout(g.task);
+  PairReachability pairs(g.task);
+  const StateSpace space = explore(g.task, layout);
+  ASSERT_GT(space.states.size(), 5u);
+  *pruned_dead_ends = 0;
+  *dead_ends = 0;
+  for (std::size_t i = 0; i < space.states.size(); ++i) {
+    const bool reachable = pairs.goal_reachable(space.states[i].view());
+    if (space.solvable[i]) {
+      EXPECT_TRUE(reachable) << "a solvable state was declared a dead end (state " << i << ")";
+    } else {
+      ++*dead_ends;
+      *pruned_dead_ends += !reachable;
+    }
+  }
+}
+
+TEST(PairReachability, SoundOnEveryReachableStateOfTheDaysTask) {
+  int pruned = 0, dead = 0;
+  expect_sound_and_count(kDays, kDaysProblem, &pruned, &dead);
+  EXPECT_GT(dead, 0);
+  EXPECT_EQ(pruned, dead) << "every dead end of this task is a pair dead end";
+}
+
+TEST(PairReachability, SoundOnEveryReachableStateOfTheRoomsTask) {
+  int pruned = 0, dead = 0;
+  expect_sound_and_count(kRooms, kRoomsProblem, &pruned, &dead);
+  EXPECT_GT(dead, 0);  // through the one-way door without the key
+}
+
+TEST(PairReachability, AdaptiveCheckingSamplesWhenNothingIsPruned) {
+  const auto g = ground_text(kRooms, kRoomsProblem);
+  StateLayout layout(g.task);
+  PairReachability pairs(g.task);
+  FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
+  PairFilteredHeuristic filtered(ff, pairs);
+  const StateBuffer init = make_initial_state(g.task, &layout);
+  const std::int64_t n =
+      PairFilteredHeuristic::kDenseWindow + 10 * PairFilteredHeuristic::kSampleEvery;
+  for (std::int64_t i = 0; i < n; ++i) filtered.evaluate(init.view(), nullptr);
+  EXPECT_EQ(filtered.pruned(), 0);
+  EXPECT_EQ(filtered.checks(), PairFilteredHeuristic::kDenseWindow + 10);
+}
+
+}  // namespace
+}  // namespace attache::symbolic
