@@ -78,16 +78,41 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
     if (!base.add.empty() || !base.del.empty()) raw.push_back(std::move(base));
   }
 
-  // Tracked pairs: those some operator separates (adds one, surely deletes the other). For any
-  // other pair nothing can make the two atoms exclusive beyond what the atoms' own reachability
-  // says. Both orders of every operator's add x delete product: a few per operator.
+  // Tracked pairs: those some operator separates (adds one, surely deletes the other), then
+  // closed breadth-first under what deciding them needs: an operator that adds p and keeps q
+  // reaches {p, q} only if q can hold with each of its preconditions r, so {q, r} is tracked too
+  // (crew planning: {(available c), (currentday c d1)} needs {(currentday c d1),
+  // (currentday c d3)}, which no single operator separates). Any untracked pair counts as
+  // reachable when both its atoms are, so stopping the closure at the cap stays sound.
+  auto track = [&](AtomId a, AtomId b) {
+    const std::uint64_t k = pair_key(a, b);
+    if (a == b || pair_index_.count(k)) return false;
+    pair_index_.emplace(k, static_cast<std::int32_t>(pair_atoms_.size()));
+    pair_atoms_.emplace_back(std::min(a, b), std::max(a, b));
+    return true;
+  };
   for (const Raw& r : raw) {
     for (AtomId a : r.add) {
-      for (AtomId d : r.del) {
-        const std::uint64_t k = pair_key(a, d);
-        if (a == d || pair_index_.count(k)) continue;
-        pair_index_.emplace(k, static_cast<std::int32_t>(pair_atoms_.size()));
-        pair_atoms_.emplace_back(std::min(a, d), std::max(a, d));
+      for (AtomId d : r.del) track(a, d);
+    }
+  }
+  const int num_atoms = task.num_atoms();
+  const std::size_t cap =
+      std::max(pair_atoms_.size(), static_cast<std::size_t>(kClosurePairsPerAtom) * num_atoms);
+  std::vector<std::vector<std::int32_t>> adders(num_atoms);
+  for (std::int32_t o = 0; o < static_cast<std::int32_t>(raw.size()); ++o) {
+    for (AtomId a : raw[o].add) adders[a].push_back(o);
+  }
+  for (std::size_t next = 0; next < pair_atoms_.size() && pair_atoms_.size() < cap; ++next) {
+    const auto [x, y] = pair_atoms_[next];
+    for (const auto& [p, q] : {std::make_pair(x, y), std::make_pair(y, x)}) {
+      for (std::int32_t o : adders[p]) {
+        const Raw& r = raw[o];
+        if (contains(r.add, q) || contains(r.del, q)) continue;
+        for (AtomId pre : r.pre) {
+          if (pair_atoms_.size() >= cap) break;
+          track(q, pre);
+        }
       }
     }
   }
@@ -133,6 +158,37 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
     pairs_of_[fill[pair_atoms_[id].first]++] = id;
     pairs_of_[fill[pair_atoms_[id].second]++] = id;
   }
+  // Support records: for each operator, each tracked pair {p, q} with p among its adds, what
+  // reaching the pair through it needs — precomputed so a check does no hash lookups.
+  support_begin_.assign(ops_.size() + 1, 0);
+  for (std::int32_t o = 0; o < static_cast<std::int32_t>(ops_.size()); ++o) {
+    const Op& op = ops_[o];
+    for (std::int32_t i = op.add_begin; i < op.add_end; ++i) {
+      const AtomId p = atoms_[i];
+      for (std::int32_t k = pairs_of_begin_[p]; k < pairs_of_begin_[p + 1]; ++k) {
+        const std::int32_t id = pairs_of_[k];
+        const AtomId q =
+            pair_atoms_[id].first == p ? pair_atoms_[id].second : pair_atoms_[id].first;
+        Support sup{id, q, static_cast<std::int32_t>(support_needs_.size()), 0, false};
+        bool adds_q = false;
+        for (std::int32_t j = op.add_begin; j < op.add_end; ++j) adds_q = adds_q || atoms_[j] == q;
+        if (adds_q) {
+          sup.free = true;
+        } else if (contains(surely_deleted_[o], q)) {
+          continue;  // this operator never reaches the pair
+        } else {
+          for (std::int32_t j = op.pre_begin; j < op.pre_end; ++j) {
+            const std::int32_t need = pair_id(q, atoms_[j]);
+            if (need >= 0) support_needs_.push_back(need);
+          }
+        }
+        sup.needs_end = static_cast<std::int32_t>(support_needs_.size());
+        supports_.push_back(sup);
+      }
+    }
+    support_begin_[o + 1] = static_cast<std::int32_t>(supports_.size());
+  }
+  work_budget_ = kSweepBudget * static_cast<std::int64_t>(ops_.size() + supports_.size());
   atom_reached_.assign(n, 0);
   pair_reached_.assign(pair_atoms_.size(), 0);
   op_applicable_.assign(ops_.size(), 0);
@@ -142,20 +198,6 @@ std::int32_t PairReachability::pair_id(AtomId p, AtomId q) const {
   if (p == q) return -1;
   const auto it = pair_index_.find(pair_key(p, q));
   return it == pair_index_.end() ? -1 : it->second;
-}
-
-bool PairReachability::reaches_pair(std::int32_t o, AtomId q) const {
-  const Op& op = ops_[o];
-  for (std::int32_t i = op.add_begin; i < op.add_end; ++i) {
-    if (atoms_[i] == q) return true;  // adds both
-  }
-  if (!atom_reached_[q] || contains(surely_deleted_[o], q)) return false;
-  // q must be able to hold together with every precondition (q survives the operator).
-  for (std::int32_t i = op.pre_begin; i < op.pre_end; ++i) {
-    const std::int32_t id = pair_id(q, atoms_[i]);
-    if (id >= 0 && !pair_reached_[id]) return false;
-  }
-  return true;
 }
 
 bool PairReachability::goal_reachable(const StateView& state) {
@@ -177,6 +219,7 @@ bool PairReachability::goal_reachable(const StateView& state) {
     return true;
   };
   bool changed = true;
+  std::int64_t work = 0;
   while (changed) {
     if (goal_done()) return true;
     changed = false;
@@ -193,19 +236,24 @@ bool PairReachability::goal_reachable(const StateView& state) {
         changed = true;
         for (std::int32_t i = op.add_begin; i < op.add_end; ++i) atom_reached_[atoms_[i]] = 1;
       }
-      for (std::int32_t i = op.add_begin; i < op.add_end; ++i) {
-        const AtomId p = atoms_[i];
-        for (std::int32_t k = pairs_of_begin_[p]; k < pairs_of_begin_[p + 1]; ++k) {
-          const std::int32_t id = pairs_of_[k];
-          if (pair_reached_[id]) continue;
-          const AtomId q =
-              pair_atoms_[id].first == p ? pair_atoms_[id].second : pair_atoms_[id].first;
-          if (reaches_pair(o, q)) {
-            pair_reached_[id] = 1;
-            changed = true;
-          }
+      for (std::int32_t k = support_begin_[o]; k < support_begin_[o + 1]; ++k) {
+        const Support& sup = supports_[k];
+        if (pair_reached_[sup.pair]) continue;
+        bool ok = sup.free || atom_reached_[sup.other];
+        for (std::int32_t j = sup.needs_begin; ok && j < sup.needs_end; ++j)
+          ok = pair_reached_[support_needs_[j]];
+        if (ok) {
+          pair_reached_[sup.pair] = 1;
+          changed = true;
         }
       }
+      work += 1 + support_begin_[o + 1] - support_begin_[o];
+    }
+    // Give up (answer "reachable", which is always safe) rather than spend more than a bounded
+    // number of sweeps' worth of work on one state.
+    if (work > work_budget_) {
+      ++gave_up_;
+      return true;
     }
   }
   return goal_done();
@@ -213,7 +261,14 @@ bool PairReachability::goal_reachable(const StateView& state) {
 
 double PairFilteredHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {
   const double h = inner_.evaluate(state, preferred);
-  if (!(h < kInfinity) || pairs_.num_pairs() == 0) return h;
+  if (!(h < kInfinity)) {
+    if (!armed_) {
+      armed_ = true;
+      dense_until_ = evaluations_ + kDenseWindow;
+    }
+    return h;
+  }
+  if (!armed_ || pairs_.num_pairs() == 0) return h;
   ++evaluations_;
   const bool dense = evaluations_ <= dense_until_;
   if (!dense && evaluations_ % kSampleEvery != 0) return h;

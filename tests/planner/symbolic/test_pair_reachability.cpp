@@ -113,6 +113,11 @@ TEST(PairReachability, FindsTheDeadEndFFMisses) {
   EXPECT_TRUE(pairs.goal_reachable(alive.view()));
 
   PairFilteredHeuristic filtered(ff, pairs);
+  // Off until FF itself has seen a dead end (on day 3 with day 1's work undone).
+  EXPECT_EQ(filtered.evaluate(dead.view(), nullptr), ff.evaluate(dead.view(), nullptr));
+  EXPECT_EQ(filtered.checks(), 0);
+  const StateBuffer ff_dead = state_with(g.task, layout, {"(today d3)", "(available)"});
+  EXPECT_EQ(filtered.evaluate(ff_dead.view(), nullptr), kInfinity);
   EXPECT_EQ(filtered.evaluate(dead.view(), nullptr), kInfinity);
   EXPECT_EQ(filtered.evaluate(alive.view(), nullptr), ff.evaluate(alive.view(), nullptr));
   EXPECT_EQ(filtered.pruned(), 1);
@@ -218,6 +223,10 @@ TEST(PairReachability, AdaptiveCheckingSamplesWhenNothingIsPruned) {
   FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
   PairFilteredHeuristic filtered(ff, pairs);
   const StateBuffer init = make_initial_state(g.task, &layout);
+  // Through the one-way door without the key: FF sees this dead end, which arms the check.
+  const StateBuffer ff_dead = state_with(g.task, layout, {"(at c)", "(key-in b)"});
+  EXPECT_EQ(filtered.evaluate(ff_dead.view(), nullptr), kInfinity);
+  EXPECT_EQ(filtered.checks(), 0);
   const std::int64_t n =
       PairFilteredHeuristic::kDenseWindow + 10 * PairFilteredHeuristic::kSampleEvery;
   for (std::int64_t i = 0; i < n; ++i) filtered.evaluate(init.view(), nullptr);
