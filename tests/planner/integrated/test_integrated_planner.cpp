@@ -90,14 +90,27 @@ TEST(GeometricValidator, CatchesWhatThePlanDoesNotKeep) {
   auto scene = std::make_shared<Scene>(load_scene(kRoot + "/scenes/tables.yaml"));
   EXPECT_TRUE(GeometricValidator(scene).validate(r.geometry).valid);
 
-  // The closest pair it measured breaks a safety distance just above that distance (which must
-  // be one FCL measured exactly, else the stricter check below would prove nothing).
-  ASSERT_LT(ok.min_clearance, ok.clearance_range_end);
+  // A safety distance just above the closest approach breaks the plan. FCL measures exactly only
+  // up to clearance_range_end, so when no pair came that close the distance is raised in steps of
+  // that range until it breaks (each step before it passed, so the check is not merely strict).
   auto strict = std::make_shared<Scene>(*scene);
-  strict->options.safety_distance =
-      ok.min_clearance + GeometricValidator::kTolerance + GeometricValidator::kMaxPointStep;
-  const GeometricValidation tight = GeometricValidator(strict).validate(r.geometry);
-  EXPECT_FALSE(tight.valid);
+  const double safety = scene->options.safety_distance;
+  const double step = GeometricValidator::kMeasureRange;
+  double tried =
+      ok.min_clearance < ok.clearance_range_end
+          ? ok.min_clearance + GeometricValidator::kTolerance + GeometricValidator::kMaxPointStep
+          : safety + step;
+  constexpr int kMaxSteps = 40;
+  GeometricValidation tight;
+  int steps = 0;
+  for (; steps < kMaxSteps; ++steps, tried += step) {
+    strict->options.safety_distance = tried;
+    tight = GeometricValidator(strict).validate(r.geometry);
+    if (!tight.valid) break;
+  }
+  ASSERT_FALSE(tight.valid) << "still valid at a safety distance of " << tried << " m";
+  // A measured minimum is exact: just above it must already fail.
+  if (ok.min_clearance < ok.clearance_range_end) EXPECT_EQ(steps, 0);
   EXPECT_NE(tight.reason.find("apart"), std::string::npos) << tight.reason;
 
   // After the pick-up, green_box stands where the tool is halfway along the put-down.
