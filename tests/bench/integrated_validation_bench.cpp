@@ -70,10 +70,13 @@ int main(int argc, char** argv) {
       cpu.push_back(cpu_seconds() - c0);
     }
     std::sort(cpu.begin(), cpu.end());
-    std::printf("| %s | %zu | %.3f | %ld | %ld | %ld | %.1f | %s |\n", p.c_str(),
+    char clearance[32];
+    const bool exact = v.min_clearance < v.clearance_range_end;
+    std::snprintf(clearance, sizeof clearance, "%s%.1f", exact ? "" : "> ",
+                  (exact ? v.min_clearance : v.clearance_range_end) * 1e3);
+    std::printf("| %s | %zu | %.3f | %ld | %ld | %ld | %s | %s |\n", p.c_str(),
                 r.geometry.steps.size(), cpu[cpu.size() / 2], v.samples, v.pair_distances,
-                v.pair_aabb_skips, v.min_clearance * 1e3,
-                v.valid ? "yes" : ("NO: " + v.reason).c_str());
+                v.pair_aabb_skips, clearance, v.valid ? "yes" : ("NO: " + v.reason).c_str());
     std::fflush(stdout);
   }
   return 0;
