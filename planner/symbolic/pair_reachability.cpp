@@ -265,15 +265,16 @@ double PairFilteredHeuristic::evaluate(const StateView& state, std::vector<Opera
     if (!armed_) {
       armed_ = true;
       dense_until_ = evaluations_ + kDenseWindow;
+      pairs_ = std::make_unique<PairReachability>(task_);
     }
     return h;
   }
-  if (!armed_ || pairs_.num_pairs() == 0) return h;
+  if (!armed_ || pairs_->num_pairs() == 0) return h;
   ++evaluations_;
   const bool dense = evaluations_ <= dense_until_;
   if (!dense && evaluations_ % kSampleEvery != 0) return h;
   ++checks_;
-  if (pairs_.goal_reachable(state)) return h;
+  if (pairs_->goal_reachable(state)) return h;
   ++pruned_;
   // A dead end FF missed: there are more of its kind nearby (its siblings, its subtree), so
   // check every state again for a while.

@@ -44,12 +44,10 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
                      bool pair_check) {
   FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
-  std::unique_ptr<PairReachability> pairs;
   std::unique_ptr<PairFilteredHeuristic> filtered;
   std::vector<Heuristic*> hs{&ff};
   if (pair_check) {
-    pairs = std::make_unique<PairReachability>(task);
-    filtered = std::make_unique<PairFilteredHeuristic>(ff, *pairs);
+    filtered = std::make_unique<PairFilteredHeuristic>(ff, task);
     hs[0] = filtered.get();
   }
   if (with_goalcount) hs.push_back(&gc);

@@ -112,7 +112,7 @@ TEST(PairReachability, FindsTheDeadEndFFMisses) {
   const StateBuffer alive = state_with(g.task, layout, {"(today d1)", "(slept d1)", "(done d1)"});
   EXPECT_TRUE(pairs.goal_reachable(alive.view()));
 
-  PairFilteredHeuristic filtered(ff, pairs);
+  PairFilteredHeuristic filtered(ff, g.task);
   // Off until FF itself has seen a dead end (on day 3 with day 1's work undone).
   EXPECT_EQ(filtered.evaluate(dead.view(), nullptr), ff.evaluate(dead.view(), nullptr));
   EXPECT_EQ(filtered.checks(), 0);
@@ -219,9 +219,9 @@ TEST(PairReachability, SoundOnEveryReachableStateOfTheRoomsTask) {
 TEST(PairReachability, AdaptiveCheckingSamplesWhenNothingIsPruned) {
   const auto g = ground_text(kRooms, kRoomsProblem);
   StateLayout layout(g.task);
-  PairReachability pairs(g.task);
+  ASSERT_GT(PairReachability(g.task).num_pairs(), 0);
   FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
-  PairFilteredHeuristic filtered(ff, pairs);
+  PairFilteredHeuristic filtered(ff, g.task);
   const StateBuffer init = make_initial_state(g.task, &layout);
   // Through the one-way door without the key: FF sees this dead end, which arms the check.
   const StateBuffer ff_dead = state_with(g.task, layout, {"(at c)", "(key-in b)"});
