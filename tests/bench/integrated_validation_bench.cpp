@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf(
-      "| problem | steps | check CPU median [s] | samples | FCL queries | AABB skips | "
+      "| problem | steps | CPU: FCL models + check median [s] | samples | FCL queries | AABB skips "
+      "| "
       "min clearance [mm] | valid |\n|---|---|---|---|---|---|---|---|\n");
   for (const std::string& p : problems) {
     integrated::IntegratedOptions o;
@@ -61,7 +62,9 @@ int main(int argc, char** argv) {
       continue;
     }
     auto scene = std::make_shared<Scene>(load_scene(r.scene_file));
+    const double c_build = cpu_seconds();
     const integrated::GeometricValidator validator(scene);
+    const double build_seconds = cpu_seconds() - c_build;
     std::vector<double> cpu;
     integrated::GeometricValidation v;
     for (int k = 0; k < repeat; ++k) {
@@ -74,9 +77,10 @@ int main(int argc, char** argv) {
     const bool exact = v.min_clearance < v.clearance_range_end;
     std::snprintf(clearance, sizeof clearance, "%s%.1f", exact ? "" : "> ",
                   (exact ? v.min_clearance : v.clearance_range_end) * 1e3);
-    std::printf("| %s | %zu | %.3f | %ld | %ld | %ld | %s | %s |\n", p.c_str(),
-                r.geometry.steps.size(), cpu[cpu.size() / 2], v.samples, v.pair_distances,
-                v.pair_aabb_skips, clearance, v.valid ? "yes" : ("NO: " + v.reason).c_str());
+    std::printf("| %s | %zu | %.3f + %.3f | %ld | %ld | %ld | %s | %s |\n", p.c_str(),
+                r.geometry.steps.size(), build_seconds, cpu[cpu.size() / 2], v.samples,
+                v.pair_distances, v.pair_aabb_skips, clearance,
+                v.valid ? "yes" : ("NO: " + v.reason).c_str());
     std::fflush(stdout);
   }
   return 0;
