@@ -11,8 +11,26 @@ bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out) {
   return true;
 }
 
+namespace {
+
+/// [m] Segment ends (shortcuts, direct segments, tree edges) are resolved at most this far above
+/// the safety distance: |Δq| is scaled down so that max_P λ_P / 2 <= this. For a long segment
+/// s + λ_P / 2 lies past most pairs' distance, so every pair would get its exact distance at
+/// both ends (two full evaluations), while the bisection of a segment that fails — most long
+/// ones do — stops at its first blocked midpoint, and one that is free bisects only where the
+/// bounds are short. Bounds stay lower bounds, so certification is unchanged; only the split of
+/// work between ends and midpoints moves. Measured (bench_motion, tables, 2 seeds, load ~6):
+/// no cap 0.022-0.033 s median CPU per query, 0.25 m 0.014-0.022 s, 0.1 m 0.015-0.020 s, the
+/// same paths.
+constexpr double kMaxEndResolution = 0.1;
+
+}  // namespace
+
 bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out,
-                            const Eigen::VectorXd& abs_dq) {
+                            const Eigen::VectorXd& abs_dq_in) {
+  Eigen::VectorXd abs_dq = abs_dq_in;
+  const double lambda = roadmap_.certifier().max_motion_bound(abs_dq);
+  if (lambda > 2 * kMaxEndResolution) abs_dq *= 2 * kMaxEndResolution / lambda;
   out.eta.resize(factors_.size() + 1);
   // Dynamic groups first: few pairs, and near the handled objects they fail most often.
   for (std::size_t f = 0; f < factors_.size(); ++f) {

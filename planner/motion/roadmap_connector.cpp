@@ -69,7 +69,11 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     }
     const Eigen::VectorXd abs_dq = (goals[nearest] - start).cwiseAbs();
     GroupClearance a, b;
-    if (checker.clearance(start, a, abs_dq) && checker.clearance(goals[nearest], b, abs_dq)) {
+    // Quick reject first (validity of the midpoint only, as the shortcutter does): a blocked
+    // direct segment is the common case for queries that need the roadmap, and resolving both
+    // ends for it costs more than the rest of an easy query.
+    if (checker.clearance(0.5 * (start + goals[nearest]), a, Eigen::VectorXd::Zero(start.size())) &&
+        checker.clearance(start, a, abs_dq) && checker.clearance(goals[nearest], b, abs_dq)) {
       tried_direct = static_cast<int>(nearest);
       if (checker.certify(start, a, goals[nearest], b)) {
         result.status = PlanStatus::Success;

@@ -32,7 +32,9 @@ struct ConnectorOptions {
   /// blocks most roadmap edges makes the lazy search drop them one at a time). The seed is
   /// replaced by each query's seed; trees.max_samples = 0 disables them.
   TreeOptions trees;
-  int searches_before_trees = 8;
+  /// 1: after the first candidate path the lazy checks reject (integrated tables/dexterity
+  /// runs, 2026-12-16: 8 cost 1.5-2x the geometry CPU of 0-2).
+  int searches_before_trees = 1;
 };
 
 struct ConnectResult {
