@@ -192,14 +192,24 @@ TEST_F(CliBounds, MemoryLimitNotReachedChangesNothing) {
 
 #ifdef ATTACHE_CLI_EXECUTABLE
 TEST_F(CliBounds, MemoryLimitStopsIntegratedPlanningWithoutAnOutputFile) {
-  // attache-cli holds ~42 MB once the scene and the initial roadmap are loaded (Release; more
-  // under sanitizers, where the limit trips at once), ~49 MB after this problem's search and
-  // ~65 MB during its validation: 45 MB is reached either way, before plan.json is written.
+  // A fixed limit goes stale as the planner's memory changes (45 MB was 20 MB below this
+  // problem's peak once and 1 MB above it later), so the limit is half of what an unlimited run
+  // of the same problem peaks at: planning has to cross it before plan.json is written (the peak
+  // comes before the output), and under sanitizers, where start-up alone may cross it, the
+  // limit trips at once, which is the same outcome.
+  const std::string calibration = path("unlimited.json");
+  const auto unlimited =
+      run_exe({"plan", "--problem", source(kSlowProblem), "--seed", "1", "--out", calibration});
+  ASSERT_EQ(unlimited.code, 0) << unlimited.output;
+  std::ifstream calibration_file(calibration);
+  const auto stats = nlohmann::json::parse(calibration_file)["stats"];
+  const double peak_mb = stats["peak_memory_bytes"].get<double>() / kBytesPerMegabyte;
+  const std::string limit = std::to_string(static_cast<long>(peak_mb / 2));
+
   const std::string out = path("plan.json");
-  const std::string limit = "45";
-  const auto r = run_exe({"plan", "--problem", source(kSlowProblem), "--no-informed",
+  const auto r = run_exe({"plan", "--problem", source(kSlowProblem), "--seed", "1",
                           "--memory-limit", limit, "--time-limit", "300", "--out", out});
-  EXPECT_EQ(r.code, kExitResourceLimit) << r.output;
+  EXPECT_EQ(r.code, kExitResourceLimit) << "limit " << limit << " MB: " << r.output;
   EXPECT_NE(r.output.find("memory limit of " + limit + " MB reached"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(out)) << "a partial plan.json was written";
