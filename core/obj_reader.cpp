@@ -30,8 +30,15 @@ bool plain_lines(const std::string& text) {
     std::istringstream tokens(line);
     std::string key;
     if (!(tokens >> key) || key[0] == '#') continue;
-    if (key == "f" || key == "vt" || key == "vn" || key == "g" || key == "o" || key == "s")
+    if (key == "f") {
+      // tinyobjloader keeps a face's corner count in an unsigned char: a 259-corner face would
+      // read as a triangle whose other corners shift into the next faces.
+      int corners = 0;
+      for (std::string token; tokens >> token;) ++corners;
+      if (corners != kTriangle) return false;
       continue;
+    }
+    if (key == "vt" || key == "vn" || key == "g" || key == "o" || key == "s") continue;
     if (key != "v") return false;
     int n = 0;
     for (std::string token; tokens >> token; ++n) {
@@ -83,6 +90,7 @@ std::optional<ObjSurface> read_plain_obj(const std::string& path) {
       }
       out.triangles.push_back(t);
     }
+    if (next != mesh.indices.size()) return std::nullopt;  // faces and indices disagree
   }
   if (out.triangles.empty()) return std::nullopt;
   return out;

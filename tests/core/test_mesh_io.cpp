@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -159,6 +160,20 @@ TEST_F(MeshIoTest, PlainObjIsReadLikeAssimpReadsIt) {
   EXPECT_FALSE(read_plain_obj(write("index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n")));
   EXPECT_FALSE(read_plain_obj(write("nan.obj", "v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n")));
   EXPECT_FALSE(read_plain_obj(write("empty.obj", "# nothing\n")));
+  // 259 corners wrap to 3 in tinyobjloader's unsigned char count: the polygon must go to assimp,
+  // not come back as one triangle plus shifted garbage.
+  std::string big;
+  constexpr int kCorners = 259;
+  for (int i = 0; i < kCorners; ++i) {
+    const double a = 2 * M_PI * i / kCorners;
+    big += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+  }
+  big += "f";
+  for (int i = 1; i <= kCorners; ++i) big += " " + std::to_string(i);
+  big += "\n";
+  const std::string big_path = write("big.obj", big);
+  EXPECT_FALSE(read_plain_obj(big_path));
+  EXPECT_EQ(load_mesh(big_path).num_triangles(), static_cast<std::size_t>(kCorners - 2));
   EXPECT_THROW(load_mesh(path("index.obj")), ParseError);
   EXPECT_THROW(load_mesh(path("empty.obj")), ParseError);
 }
