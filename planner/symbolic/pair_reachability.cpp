@@ -31,18 +31,32 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
   std::vector<Raw> raw;
   for (const GroundOperator& op : task.operators) {
     Raw base;
+    // Everything the start phase may add, conditionally or not: conditions evaluated after the
+    // start (at end, over all, at-end `when` conditions) on these atoms may hold only because of
+    // the start, so they are not required before the operator (dropping a condition is sound).
+    std::vector<AtomId> start_may_add = op.start.unconditional.add;
+    for (const EffectGroup& g : op.start.conditional)
+      start_may_add.insert(start_may_add.end(), g.add.begin(), g.add.end());
+    sort_unique(start_may_add);
+    // Conditions taken as preconditions of the transition: atoms that must hold in the state the
+    // operator is applied in. Negative, numeric and module conditions are not represented, i.e.
+    // taken as satisfiable.
+    auto require = [&](std::vector<AtomId>& pre, const std::vector<AtomId>& atoms,
+                       bool after_start) {
+      for (AtomId a : atoms) {
+        if (!after_start || !contains(start_may_add, a)) pre.push_back(a);
+      }
+    };
     base.pre.assign(op.pre_pos.begin(), op.pre_pos.end());
-    base.pre.insert(base.pre.end(), op.start.check.pos.begin(), op.start.check.pos.end());
+    require(base.pre, op.start.check.pos, false);
+    require(base.pre, op.end.check.pos, op.durative);
+    sort_unique(base.pre);
     std::vector<AtomId> sadd = op.start.unconditional.add, sdel = op.start.unconditional.del;
     std::vector<AtomId> eadd = op.end.unconditional.add, edel = op.end.unconditional.del;
     sort_unique(sadd);
     sort_unique(sdel);
     sort_unique(eadd);
     sort_unique(edel);
-    for (AtomId a : op.end.check.pos) {
-      if (!contains(sadd, a)) base.pre.push_back(a);
-    }
-    sort_unique(base.pre);
     base.add = eadd;
     for (AtomId a : sadd) {
       if (!contains(edel, a)) base.add.push_back(a);
@@ -63,16 +77,27 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
       if (!contains(sadd, x) && surely(x)) base.del.push_back(x);
     }
     sort_unique(base.del);
+    // One transition per conditional group g, applicable under base.pre plus g's condition. The
+    // real effect, when g fires, adds base.add, g.add and whatever other groups fire too; the
+    // transition adds base.add and every group's adds, so it adds at least as much as any real
+    // application in which g fires (an over-approximated add only makes more pairs reachable,
+    // a missing one could prune a solvable state), and it deletes only base.del, which every
+    // application deletes. With no group firing, the base transition covers the application.
+    std::vector<AtomId> all_add = base.add;
+    all_add.insert(all_add.end(), cond_add.begin(), cond_add.end());
+    sort_unique(all_add);
     for (const Phase* ph : {&op.start, &op.end}) {
       for (const EffectGroup& g : ph->conditional) {
+        if (g.add.empty()) continue;  // adds nothing beyond the base transition
         Raw c;
         c.pre = base.pre;
-        c.pre.insert(c.pre.end(), g.condition.pos.begin(), g.condition.pos.end());
+        // End-phase conditions are evaluated after the start effects unless `(at start c)`.
+        const bool after_start = op.durative && ph == &op.end && !g.condition_at_start;
+        require(c.pre, g.condition.pos, after_start);
         sort_unique(c.pre);
-        c.add.assign(g.add.begin(), g.add.end());
-        sort_unique(c.add);
+        c.add = all_add;
         c.del = base.del;
-        if (!c.add.empty()) raw.push_back(std::move(c));
+        raw.push_back(std::move(c));
       }
     }
     if (!base.add.empty() || !base.del.empty()) raw.push_back(std::move(base));

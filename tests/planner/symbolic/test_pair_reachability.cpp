@@ -81,6 +81,96 @@ const char* kRoomsProblem = R"(
   (:goal (and (key-in a) (at d))))
 )";
 
+// The reviewer's counterexample for conditional effects: applying o from the initial state
+// adds b and (because c holds) a, which is the goal. A relaxation that splits o into "o adds b"
+// and "o with c adds a" never adds the tracked pair {a, b} together and declared the initial
+// state a dead end.
+const char* kWhen = R"(
+(define (domain when)
+  (:requirements :strips :conditional-effects)
+  (:predicates (r) (c) (a) (b))
+  (:action o
+    :parameters ()
+    :precondition (r)
+    :effect (and (not (r)) (b) (when (c) (a))))
+  (:action sep
+    :parameters ()
+    :precondition (b)
+    :effect (and (a) (not (b))))
+  (:action drop
+    :parameters ()
+    :precondition (c)
+    :effect (not (c))))
+)";
+
+const char* kWhenProblem = R"(
+(define (problem p) (:domain when)
+  (:init (r) (c))
+  (:goal (and (a) (b))))
+)";
+
+// A durative action whose at-end condition (m) only its own at-start conditional effect adds, and
+// whose at-end conditional effect (a) needs m in the state after the start: the end conditions
+// hold in that mid state, not before the action, so they must not be required before it.
+const char* kDurative = R"(
+(define (domain dur)
+  (:requirements :strips :durative-actions :conditional-effects)
+  (:predicates (r) (c) (m) (a) (b))
+  (:durative-action o
+    :parameters ()
+    :duration (= ?duration 1)
+    :condition (and (at start (r)) (at end (m)))
+    :effect (and (at start (not (r))) (at start (when (c) (m)))
+                 (at end (b)) (at end (when (m) (a)))))
+  (:action sep
+    :parameters ()
+    :precondition (b)
+    :effect (and (a) (not (b))))
+  (:action drop
+    :parameters ()
+    :precondition (c)
+    :effect (not (c))))
+)";
+
+const char* kDurativeProblem = R"(
+(define (problem p) (:domain dur)
+  (:init (r) (c))
+  (:goal (and (a) (b))))
+)";
+
+// Durative actions with an over-all condition the start adds, start effects the end undoes and a
+// one-way step: `go` moves the robot while carrying (over all (moving)); `fetch` is the only
+// way to (have) and needs the robot in the far room, which `go` leaves behind for good.
+const char* kDurativeRooms = R"(
+(define (domain durrooms)
+  (:requirements :strips :typing :durative-actions)
+  (:types room)
+  (:predicates (at ?r - room) (link ?a ?b - room) (moving) (have) (stored ?r - room) (far ?r - room))
+  (:durative-action go
+    :parameters (?a ?b - room)
+    :duration (= ?duration 2)
+    :condition (and (at start (at ?a)) (at start (link ?a ?b)) (over all (moving)))
+    :effect (and (at start (moving)) (at start (not (at ?a)))
+                 (at end (at ?b)) (at end (not (moving)))))
+  (:durative-action fetch
+    :parameters (?r - room)
+    :duration (= ?duration 1)
+    :condition (and (at start (at ?r)) (at start (far ?r)) (at end (at ?r)))
+    :effect (and (at end (have))))
+  (:durative-action store
+    :parameters (?r - room)
+    :duration (= ?duration 1)
+    :condition (and (at start (at ?r)) (over all (have)))
+    :effect (and (at start (stored ?r)) (at end (not (have))))))
+)";
+
+const char* kDurativeRoomsProblem = R"(
+(define (problem p) (:domain durrooms)
+  (:objects a b c - room)
+  (:init (at a) (link a b) (link b a) (link b c) (far b))
+  (:goal (and (stored a) (stored c))))
+)";
+
 StateBuffer state_with(const GroundTask& t, const StateLayout& layout,
                        const std::vector<std::string>& atoms) {
   StateBuffer s = make_initial_state(t, &layout);
@@ -214,6 +304,30 @@ TEST(PairReachability, SoundOnEveryReachableStateOfTheRoomsTask) {
   int pruned = 0, dead = 0;
   expect_sound_and_count(kRooms, kRoomsProblem, &pruned, &dead);
   EXPECT_GT(dead, 0);  // through the one-way door without the key
+}
+
+TEST(PairReachability, SoundWithConditionalEffects) {
+  int pruned = 0, dead = 0;
+  expect_sound_and_count(kWhen, kWhenProblem, &pruned, &dead);
+  const auto g = ground_text(kWhen, kWhenProblem);
+  EXPECT_GT(PairReachability(g.task).num_pairs(), 0) << "{a, b} is separated by sep";
+  EXPECT_GT(dead, 0);  // (drop) before (o): a is gone for good
+}
+
+TEST(PairReachability, SoundWithDurativeEndConditionsOnStartEffects) {
+  int pruned = 0, dead = 0;
+  expect_sound_and_count(kDurative, kDurativeProblem, &pruned, &dead);
+  const auto g = ground_text(kDurative, kDurativeProblem);
+  EXPECT_GT(PairReachability(g.task).num_pairs(), 0);
+  EXPECT_GT(dead, 0);  // (drop) before (o): the end condition (m) fails
+}
+
+TEST(PairReachability, SoundOnEveryReachableStateOfADurativeTask) {
+  int pruned = 0, dead = 0;
+  expect_sound_and_count(kDurativeRooms, kDurativeRoomsProblem, &pruned, &dead);
+  const auto g = ground_text(kDurativeRooms, kDurativeRoomsProblem);
+  EXPECT_GT(PairReachability(g.task).num_pairs(), 0);
+  EXPECT_GT(dead, 0);  // on to c before storing in a
 }
 
 TEST(PairReachability, AdaptiveCheckingSamplesWhenNothingIsPruned) {
