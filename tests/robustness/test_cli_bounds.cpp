@@ -3,6 +3,7 @@
 // is byte-identical across runs (and thread counts), batch results do not depend on --jobs, and
 // the integrated planner honours its time limit and cancellation.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -120,6 +121,30 @@ ExeResult run_exe(const std::vector<std::string>& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+/// Peak resident set (MB) of one attache-cli run, output discarded; negative if it did not run.
+double peak_resident_mb(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text{ATTACHE_CLI_EXECUTABLE};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::FILE* null = std::freopen("/dev/null", "w", stdout);
+    null = std::freopen("/dev/null", "w", stderr);
+    (void)null;
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0)
+    return -1;
+  constexpr double kKilobytesPerMegabyte = 1024.0;
+  return static_cast<double>(usage.ru_maxrss) / kKilobytesPerMegabyte;  // Linux: kilobytes
+}
 #endif
 
 class CliBounds : public ::testing::Test {
@@ -193,18 +218,17 @@ TEST_F(CliBounds, MemoryLimitNotReachedChangesNothing) {
 #ifdef ATTACHE_CLI_EXECUTABLE
 TEST_F(CliBounds, MemoryLimitStopsIntegratedPlanningWithoutAnOutputFile) {
   // A fixed limit goes stale as the planner's memory changes (45 MB was 20 MB below this
-  // problem's peak once and 1 MB above it later), so the limit is half of what an unlimited run
-  // of the same problem peaks at: planning has to cross it before plan.json is written (the peak
-  // comes before the output), and under sanitizers, where start-up alone may cross it, the
-  // limit trips at once, which is the same outcome.
-  const std::string calibration = path("unlimited.json");
-  const auto unlimited =
-      run_exe({"plan", "--problem", source(kSlowProblem), "--seed", "1", "--out", calibration});
-  ASSERT_EQ(unlimited.code, 0) << unlimited.output;
-  std::ifstream calibration_file(calibration);
-  const auto stats = nlohmann::json::parse(calibration_file)["stats"];
-  const double peak_mb = stats["peak_memory_bytes"].get<double>() / kBytesPerMegabyte;
-  const std::string limit = std::to_string(static_cast<long>(peak_mb / 2));
+  // problem's peak once and 1 MB above it later), so the limit lies halfway between what
+  // attache-cli holds before planning (its libraries: `--version`) and what an unlimited run of
+  // the problem peaks at. Planning itself has to grow across it, and does so before plan.json is
+  // written (the peak comes before the output).
+  const std::vector<std::string> plan_args{"plan", "--problem", source(kSlowProblem), "--seed",
+                                           "1"};
+  const double idle_mb = peak_resident_mb({"--version"});
+  const double peak_mb = peak_resident_mb(plan_args);
+  ASSERT_GT(idle_mb, 0);
+  ASSERT_GT(peak_mb, idle_mb);
+  const std::string limit = std::to_string(static_cast<long>((idle_mb + peak_mb) / 2));
 
   const std::string out = path("plan.json");
   const auto r = run_exe({"plan", "--problem", source(kSlowProblem), "--seed", "1",
