@@ -62,12 +62,10 @@ std::string statistics(const integrated::IntegratedResult& r, double safety_dist
     << "Safety distance: " << safety_distance * kMetresToMm << " mm";
   if (r.geometric.samples > 0) {
     o << "\nMin clearance: ";
-    if (r.geometric.min_clearance <
-        safety_distance + integrated::GeometricValidator::kClearanceRange)
+    if (r.geometric.min_clearance < r.geometric.clearance_range_end)
       o << r.geometric.min_clearance * kMetresToMm << " mm";
     else
-      o << "> " << (safety_distance + integrated::GeometricValidator::kClearanceRange) * kMetresToMm
-        << " mm";
+      o << "> " << r.geometric.clearance_range_end * kMetresToMm << " mm";
     o << " (" << r.geometric.samples << " samples)";
   }
   if (r.stats.roadmap_nodes > 0)
@@ -109,12 +107,11 @@ class IntegratedPlanning final : public PlanningBackend {
           integrated::plan_scene_goal(scene->source_path, goal_formula(goals), o);
       out.statistics = statistics(r, options.safety_distance);
       out.safety_distance = options.safety_distance;
-      out.clearance_range = integrated::GeometricValidator::kClearanceRange;
+      out.clearance_range = r.geometric.clearance_range_end - options.safety_distance;
       if (r.geometric.samples > 0)
-        out.min_clearance =
-            r.geometric.min_clearance < options.safety_distance + out.clearance_range
-                ? r.geometric.min_clearance
-                : std::numeric_limits<double>::infinity();
+        out.min_clearance = r.geometric.min_clearance < r.geometric.clearance_range_end
+                                ? r.geometric.min_clearance
+                                : std::numeric_limits<double>::infinity();
       switch (r.status) {
         case symbolic::SearchStatus::Solved:
           if (!r.valid) {

@@ -39,9 +39,9 @@ struct GeometricValidation {
   bool valid = true;
   int failed_step = -1;  ///< 0-based; -1 if none
   std::string reason;    ///< "step 3 (put-down ...) t=1.23 s: link_4 and table2 ..."
-  /// Smallest measured distance of a pair held to the safety distance [m]; pairs are measured
-  /// exactly up to kClearanceRange beyond it, so a value at or above safety + kClearanceRange
-  /// (1e9 when no pair came that close) means "at least that".
+  /// Smallest measured distance of a pair held to the safety distance [m]; exact below
+  /// clearance_range_end, while a value at or above it (1e9 when no pair came that close) means
+  /// "at least clearance_range_end".
   double min_clearance = 1e9;
   /// Where min_clearance stops being exact: every pair measured farther than this counted only
   /// as "beyond" (safety − kTolerance + kMeasureRange) [m].
@@ -67,8 +67,6 @@ class GeometricValidator {
   /// 4–6x less CPU for the same plans (class1-01 0.155 → 0.026 s, class3-02 0.60 → 0.10 s;
   /// docs/benchmarks.md), at more but much cheaper queries.
   static constexpr double kMeasureRange = 0.005;
-  /// min_clearance covers the pairs up to this much beyond the safety distance [m].
-  static constexpr double kClearanceRange = kMeasureRange;
   /// Slack on the safety distance for sampling and engine differences [m].
   static constexpr double kTolerance = 1e-3;
   /// Held object vs. support: contact allowed this close to the lift-off or placing pose [m].
