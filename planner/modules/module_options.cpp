@@ -1,8 +1,11 @@
 #include "planner/modules/module_options.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace attache::manipulation {
 namespace {
@@ -16,14 +19,22 @@ double parse_double(const std::string& key, const std::string& value) {
   return v;
 }
 
-std::uint64_t parse_unsigned(const std::string& key, const std::string& value) {
+std::uint64_t parse_unsigned(const std::string& key, const std::string& value,
+                             std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) {
   char* end = nullptr;
+  errno = 0;
   const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
   if (value.empty() || value[0] == '-' || end == nullptr || *end != '\0')
     throw std::invalid_argument("module option " + key + "=" + value +
                                 ": expected a non-negative integer");
+  // strtoull saturates on overflow; a count cast to int must not wrap to 0 or negative.
+  if (errno == ERANGE || v > max)
+    throw std::invalid_argument("module option " + key + "=" + value + ": at most " +
+                                std::to_string(max));
   return v;
 }
+
+constexpr std::uint64_t kMaxCount = std::numeric_limits<int>::max();
 
 }  // namespace
 
@@ -48,11 +59,11 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
     } else if (key == "work") {
       o.call_work = parse_unsigned(key, value);
     } else if (key == "threads") {
-      o.threads = static_cast<unsigned>(parse_unsigned(key, value));
+      o.threads = static_cast<unsigned>(parse_unsigned(key, value, kMaxCount));
     } else if (key == "nodes") {
-      o.initial_nodes = static_cast<int>(parse_unsigned(key, value));
+      o.initial_nodes = static_cast<int>(parse_unsigned(key, value, kMaxCount));
     } else if (key == "grow") {
-      const std::uint64_t n = parse_unsigned(key, value);
+      const std::uint64_t n = parse_unsigned(key, value, kMaxCount);
       if (n == 0) throw std::invalid_argument("module option grow=0: expected at least 1 node");
       o.growth_batch = static_cast<int>(n);
     } else if (key == "knowledge" || key == "home") {

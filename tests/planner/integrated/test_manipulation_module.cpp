@@ -94,6 +94,11 @@ TEST_F(ManipulationModule, RejectsBadOptions) {
   EXPECT_THROW(init({"seed=1"}), std::invalid_argument);  // no scene
   EXPECT_THROW(init({"scene=scenes/tables.yaml", "speed=3"}), std::invalid_argument);
   EXPECT_THROW(init({"scene=scenes/tables.yaml", "seed=x"}), std::invalid_argument);
+  // Counts that would wrap when stored as int (4294967296 -> 0 nodes, 3000000000 -> negative)
+  // or overflow strtoull are refused, not silently replaced by a default.
+  for (const char* bad : {"nodes=4294967296", "nodes=2147483648", "grow=3000000000", "grow=0",
+                          "threads=99999999999", "seed=99999999999999999999999"})
+    EXPECT_THROW(init({"scene=scenes/tables.yaml", bad}), std::invalid_argument) << bad;
   EXPECT_THROW(init({"scene=scenes/no_such_scene.yaml"}), std::exception);
 }
 
