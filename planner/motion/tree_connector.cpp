@@ -1,6 +1,7 @@
 #include "planner/motion/tree_connector.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -107,6 +108,8 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
                               const std::vector<Eigen::VectorXd>& goals, const TreeOptions& options,
                               const PlanControl& control) {
   TreeResult result;
+  // A step that is not positive would never get closer in the connect loop below.
+  assert(options.step > 0 && "TreeOptions::step must be positive");
   if (options.max_samples <= 0 || goals.empty()) return result;
   constexpr int kStart = 0, kGoal = 1;
   Trees trees(roadmap, factors, options.step);
@@ -134,7 +137,8 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     const Eigen::VectorXd target = trees.node(a, fresh).q;
     int from = trees.nearest(b, target);
     Extend e = Extend::Advanced;
-    while (e == Extend::Advanced) {
+    // A long connect is dozens of certified edges: honour a stop between them, too.
+    while (e == Extend::Advanced && !control.should_stop()) {
       e = trees.extend(b, from, target);
       from = trees.size(b) - 1;
     }
