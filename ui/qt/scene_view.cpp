@@ -23,6 +23,11 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 SceneView::~SceneView() {
+  // ~QOpenGLWidget destroys the context after this destructor has run, and its
+  // aboutToBeDestroyed signal would call releaseGl on a SceneView that no longer exists (UBSan:
+  // "downcast of address ... which does not point to an object of type 'SceneView'").
+  if (QOpenGLContext* ctx = context())
+    disconnect(ctx, &QOpenGLContext::aboutToBeDestroyed, this, &SceneView::releaseGl);
   // GL objects must be deleted with this widget's context current.
   releaseGl();
 }
