@@ -34,6 +34,7 @@ attache_library(attache_symbolic
           lazy_search.cpp
           eager_search.cpp
           pair_reachability.cpp
+          pair_filtered_heuristic.cpp
           module_cache.cpp
           planner.cpp
   PUBLIC_DEPS attache_core

@@ -86,7 +86,21 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
     std::vector<AtomId> all_add = base.add;
     all_add.insert(all_add.end(), cond_add.begin(), cond_add.end());
     sort_unique(all_add);
+    std::size_t adding_groups = 0;
     for (const Phase* ph : {&op.start, &op.end}) {
+      for (const EffectGroup& g : ph->conditional) adding_groups += !g.add.empty();
+    }
+    if (adding_groups > kMaxGroupTransitions) {
+      // One coarser transition for all groups: no condition required, every add.
+      Raw c;
+      c.pre = base.pre;
+      c.add = all_add;
+      c.del = base.del;
+      raw.push_back(std::move(c));
+      adding_groups = 0;
+    }
+    for (const Phase* ph : {&op.start, &op.end}) {
+      if (adding_groups == 0) break;
       for (const EffectGroup& g : ph->conditional) {
         if (g.add.empty()) continue;  // adds nothing beyond the base transition
         Raw c;
@@ -101,6 +115,26 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
       }
     }
     if (!base.add.empty() || !base.del.empty()) raw.push_back(std::move(base));
+  }
+
+  std::size_t entries = 0;
+  for (const Raw& r : raw) entries += r.pre.size() + r.add.size() + r.del.size();
+  // Over the construction budget: no pairs, so every check answers "reachable" (sound).
+  auto give_up_building = [&] {
+    over_budget_ = true;
+    pair_index_.clear();
+    pair_atoms_.clear();
+    ops_.clear();
+    atoms_.clear();
+    pairs_.clear();
+    surely_deleted_.clear();
+    goal_pairs_.clear();
+    supports_.clear();
+    support_needs_.clear();
+  };
+  if (entries > kMaxTableEntries) {
+    give_up_building();
+    return;
   }
 
   // Tracked pairs: those some operator separates (adds one, surely deletes the other), then
@@ -119,6 +153,10 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
   for (const Raw& r : raw) {
     for (AtomId a : r.add) {
       for (AtomId d : r.del) track(a, d);
+    }
+    if (entries + pair_atoms_.size() > kMaxTableEntries) {
+      give_up_building();
+      return;
     }
   }
   const int num_atoms = task.num_atoms();
@@ -212,6 +250,11 @@ PairReachability::PairReachability(const GroundTask& task) : task_(task) {
       }
     }
     support_begin_[o + 1] = static_cast<std::int32_t>(supports_.size());
+    if (entries + pair_atoms_.size() + supports_.size() + support_needs_.size() >
+        kMaxTableEntries) {
+      give_up_building();
+      return;
+    }
   }
   work_budget_ = kSweepBudget * static_cast<std::int64_t>(ops_.size() + supports_.size());
   atom_reached_.assign(n, 0);
@@ -282,29 +325,6 @@ bool PairReachability::goal_reachable(const StateView& state) {
     }
   }
   return goal_done();
-}
-
-double PairFilteredHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {
-  const double h = inner_.evaluate(state, preferred);
-  if (!(h < kInfinity)) {
-    if (!armed_) {
-      armed_ = true;
-      dense_until_ = evaluations_ + kDenseWindow;
-      pairs_ = std::make_unique<PairReachability>(task_);
-    }
-    return h;
-  }
-  if (!armed_ || pairs_->num_pairs() == 0) return h;
-  ++evaluations_;
-  const bool dense = evaluations_ <= dense_until_;
-  if (!dense && evaluations_ % kSampleEvery != 0) return h;
-  ++checks_;
-  if (pairs_->goal_reachable(state)) return h;
-  ++pruned_;
-  // A dead end FF missed: there are more of its kind nearby (its siblings, its subtree), so
-  // check every state again for a while.
-  dense_until_ = evaluations_ + kDenseWindow;
-  return kInfinity;
 }
 
 }  // namespace attache::symbolic

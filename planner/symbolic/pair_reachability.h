@@ -13,16 +13,29 @@
 // both atoms is taken as reachability of the pair, which keeps the test optimistic. An operator
 // reaches pair {p, q} when it adds both, or adds p, does not surely delete q, and q can hold
 // together with each of its preconditions (pair-wise). An operator is usable when its preconditions
-// are reachable atom-wise and pair-wise. Negative, numeric and module conditions are ignored and
-// conditional effects only add: every answer "dead end" is a proof that no plan exists from the
-// state.
+// are reachable atom-wise and pair-wise.
+//
+// Soundness (a "dead end" answer proves that no plan exists from the state) rests on every real
+// application of an operator being covered by a transition that requires no more, adds no less
+// and deletes no more than it does:
+//  * negative, numeric and module conditions are not represented (taken as satisfiable);
+//  * conditional effects: besides the unconditional transition, one transition per `when` group,
+//    requiring the group's condition and adding the unconditional adds and every group's adds
+//    (any subset of the groups may fire together); deletes are only the sure ones (deleted
+//    unconditionally and re-added by no effect);
+//  * durative actions (sequential semantics, one transition from the state the action starts in
+//    to the state after its end): at-end and over-all conditions, and the conditions of at-end
+//    `when` groups, hold in the state after the start effects, so those on atoms the start phase
+//    may add (conditionally or not) are dropped; the rest held before the start.
+// Checked on every reachable state of small STRIPS, conditional-effect and durative tasks in
+// tests/planner/symbolic/test_pair_reachability.cpp. Tables larger than kMaxTableEntries are not
+// built (the check then answers "reachable" for every state).
 
+#include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <unordered_map>
 #include <vector>
 
-#include "planner/symbolic/heuristic.h"
 #include "planner/symbolic/state.h"
 #include "planner/symbolic/task.h"
 
@@ -40,13 +53,23 @@ class PairReachability {
   /// False when the goal (its atoms and tracked goal pairs) cannot be reached from `state`.
   /// Not thread-safe (scratch).
   bool goal_reachable(const StateView& state);
+  /// 0 when no pair is tracked or the tables would exceed kMaxTableEntries (check disabled).
   int num_pairs() const { return static_cast<int>(pair_atoms_.size()); }
+  /// True when the construction stopped at kMaxTableEntries (num_pairs() is then 0).
+  bool over_budget() const { return over_budget_; }
   /// Checks that stopped at the work budget (kSweepBudget sweeps over all operators and their
   /// pair supports) and answered "reachable".
   std::int64_t gave_up() const { return gave_up_; }
 
   /// Work budget of one check, in sweeps over every operator and pair support.
   static constexpr std::int64_t kSweepBudget = 24;
+  /// Construction budget: transitions' atoms, tracked pairs and support records together
+  /// (about 16 bytes each); beyond it the check is disabled rather than built.
+  static constexpr std::size_t kMaxTableEntries = std::size_t{1} << 22;
+  /// An operator with more conditional groups than this gets one transition adding all of its
+  /// conditional adds under the unconditional preconditions instead of one per group (sound,
+  /// coarser; keeps forall-when operators from costing groups x adds).
+  static constexpr std::size_t kMaxGroupTransitions = 16;
 
  private:
   struct Op {
@@ -82,43 +105,11 @@ class PairReachability {
   std::vector<std::int32_t> support_needs_;
   std::int64_t work_budget_ = 0;
   std::int64_t gave_up_ = 0;
+  bool over_budget_ = false;
 
   std::vector<char> atom_reached_;
   std::vector<char> pair_reached_;
   std::vector<char> op_applicable_;
-};
-
-/// `inner`'s estimate, but kInfinity for states whose goal PairReachability rules out. The pair
-/// test costs several FF evaluations on large tasks, so it is gated and adaptive: it stays off
-/// until `inner` has recognised a first dead end (tasks whose delete relaxation never sees one —
-/// most IPC domains, transport — pay nothing; where FF finds some, as in crew planning, it misses
-/// others); then every state is checked during kDenseWindow evaluations, and again for
-/// kDenseWindow evaluations after each state it pruned, otherwise only every kSampleEvery-th
-/// state. Deterministic (counts, not clocks). Runs only on states `inner` does not reject.
-class PairFilteredHeuristic final : public Heuristic {
- public:
-  static constexpr std::int64_t kDenseWindow = 256;
-  static constexpr std::int64_t kSampleEvery = 64;
-
-  /// Keeps references to both. The pair tables are built when the check is armed, so tasks
-  /// without recognised dead ends never pay for them (visitall problem30: 0.4 s).
-  PairFilteredHeuristic(Heuristic& inner, const GroundTask& task) : inner_(inner), task_(task) {}
-  double evaluate(const StateView& state, std::vector<OperatorId>* preferred) override;
-  const char* name() const override { return inner_.name(); }
-  /// States the pair test turned into dead ends so far.
-  std::int64_t pruned() const { return pruned_; }
-  /// States the pair test ran on.
-  std::int64_t checks() const { return checks_; }
-
- private:
-  Heuristic& inner_;
-  const GroundTask& task_;
-  std::unique_ptr<PairReachability> pairs_;  ///< built when armed
-  bool armed_ = false;                       ///< inner_ has reported a dead end
-  std::int64_t evaluations_ = 0;             ///< finite estimates of inner_ since armed_
-  std::int64_t dense_until_ = 0;
-  std::int64_t checks_ = 0;
-  std::int64_t pruned_ = 0;
 };
 
 }  // namespace attache::symbolic

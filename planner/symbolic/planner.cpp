@@ -14,7 +14,7 @@
 #include "planner/symbolic/module_cache.h"
 #include "planner/symbolic/module_runtime.h"
 #include "planner/symbolic/packed_state_accessor.h"
-#include "planner/symbolic/pair_reachability.h"
+#include "planner/symbolic/pair_filtered_heuristic.h"
 #include "planner/symbolic/successor_generator.h"
 
 namespace attache::symbolic {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/pair_filtered_heuristic.h"
 #include "planner/symbolic/pair_reachability.h"
 #include "planner/symbolic/state_registry.h"
 #include "planner/symbolic/successor_generator.h"
@@ -171,6 +172,36 @@ const char* kDurativeRoomsProblem = R"(
   (:goal (and (stored a) (stored c))))
 )";
 
+// The counterexample with a forall-when over more objects than kMaxGroupTransitions: the
+// operator then gets one coarser transition for all its groups.
+const char* kForallWhen = R"(
+(define (domain forallwhen)
+  (:requirements :strips :typing :conditional-effects)
+  (:types thing)
+  (:predicates (r) (c ?x - thing) (a ?x - thing) (b))
+  (:action o
+    :parameters ()
+    :precondition (r)
+    :effect (and (not (r)) (b) (forall (?x - thing) (when (c ?x) (a ?x)))))
+  (:action sep
+    :parameters (?x - thing)
+    :precondition (b)
+    :effect (and (a ?x) (not (b))))
+  (:action drop-all
+    :parameters ()
+    :precondition (r)
+    :effect (forall (?x - thing) (not (c ?x)))))
+)";
+
+const char* kForallWhenProblem = R"(
+(define (problem p) (:domain forallwhen)
+  (:objects t01 t02 t03 t04 t05 t06 t07 t08 t09 t10 t11 t12 t13 t14 t15 t16 t17 t18 - thing)
+  (:init (r) (c t01) (c t02) (c t03) (c t04) (c t05) (c t06) (c t07) (c t08) (c t09) (c t10)
+         (c t11) (c t12) (c t13) (c t14) (c t15) (c t16) (c t17) (c t18))
+  (:goal (and (b) (a t01) (a t02) (a t03) (a t04) (a t05) (a t06) (a t07) (a t08) (a t09)
+              (a t10) (a t11) (a t12) (a t13) (a t14) (a t15) (a t16) (a t17) (a t18))))
+)";
+
 StateBuffer state_with(const GroundTask& t, const StateLayout& layout,
                        const std::vector<std::string>& atoms) {
   StateBuffer s = make_initial_state(t, &layout);
@@ -328,6 +359,19 @@ TEST(PairReachability, SoundOnEveryReachableStateOfADurativeTask) {
   const auto g = ground_text(kDurativeRooms, kDurativeRoomsProblem);
   EXPECT_GT(PairReachability(g.task).num_pairs(), 0);
   EXPECT_GT(dead, 0);  // on to c before storing in a
+}
+
+TEST(PairReachability, SoundWithManyConditionalGroups) {
+  const auto g = ground_text(kForallWhen, kForallWhenProblem);
+  std::size_t groups = 0;
+  for (const GroundOperator& op : g.task.operators) {
+    if (op.name == "(o)") groups = op.start.conditional.size();
+  }
+  ASSERT_GT(groups, PairReachability::kMaxGroupTransitions);
+  EXPECT_GT(PairReachability(g.task).num_pairs(), 0);
+  int pruned = 0, dead = 0;
+  expect_sound_and_count(kForallWhen, kForallWhenProblem, &pruned, &dead);
+  EXPECT_GT(dead, 0);  // (drop-all) first
 }
 
 TEST(PairReachability, AdaptiveCheckingSamplesWhenNothingIsPruned) {
