@@ -61,7 +61,9 @@ struct PlannerOptions {
   /// Let the FF heuristic of every search also declare dead ends that the delete relaxation
   /// misses but pair reachability finds (planner/symbolic/pair_reachability.h; crew planning
   /// p18: 134 expansions instead of none solved in 220 000). Sound: no solvable state is
-  /// pruned; adaptive, so tasks without such dead ends pay ~1/64 of its cost. Off by default
+  /// pruned, also with conditional effects and durative actions (the argument is in
+  /// pair_reachability.h); adaptive, so tasks without such dead ends pay ~1/64 of its cost
+  /// (nothing until FF sees a first dead end). Off by default
   /// like distance_first (the integrated planner keeps its search); "portfolio" turns it on.
   bool pair_dead_end_check = false;
   std::int64_t improve_min_expansions = 1000;
