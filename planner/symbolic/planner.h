@@ -60,8 +60,8 @@ struct PlannerOptions {
   bool distance_first = false;
   /// Let the FF heuristic of every search also declare dead ends that the delete relaxation
   /// misses but pair reachability finds (planner/symbolic/pair_reachability.h; crew planning
-  /// p18: 134 expansions instead of none solved in 220 000). Sound: no solvable state is
-  /// pruned, also with conditional effects and durative actions (the argument is in
+  /// p18: 282 expansions with the portfolio instead of none solved in 220 000). Sound: no solvable
+  /// state is pruned, also with conditional effects and durative actions (the argument is in
   /// pair_reachability.h); adaptive, so tasks without such dead ends pay ~1/64 of its cost
   /// (nothing until FF sees a first dead end). Off by default
   /// like distance_first (the integrated planner keeps its search); "portfolio" turns it on.
