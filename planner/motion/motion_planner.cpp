@@ -293,6 +293,7 @@ void MotionPlanner::finish(QueryContext& ctx, const Eigen::VectorXd& start,
   ConnectorOptions connector = options_.connector;
   connector.max_new_nodes = ctx.options.max_new_nodes;
   connector.trees.seed = ctx.options.seed;
+  connector.work_budget = ctx.options.work_budget;
   ConnectResult cr = connect_through_roadmap(*roadmap_, factors, start, goals, connector,
                                              ctx.control, result.stats);
   result.stats.search_seconds = seconds_since(t_search);

@@ -47,6 +47,28 @@ bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
   return true;
 }
 
+/// Configuration evaluations of this query's groups so far (what the work budget counts).
+std::uint64_t evaluations(const Roadmap& roadmap, const std::vector<DynamicFactor*>& factors) {
+  std::uint64_t total = roadmap.stats().certifier.configurations;
+  for (const DynamicFactor* f : factors) total += f->stats().configurations;
+  return total;
+}
+
+/// The query's control, stopping also once the trees have used their share of the work budget.
+/// Deterministic like the budget itself: it counts evaluations, not time.
+PlanControl tree_control(const Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
+                         const ConnectorOptions& options, const PlanControl& control) {
+  PlanControl c = control;
+  if (options.work_budget == 0 || options.tree_work_fraction >= 1.0) return c;
+  const auto share = static_cast<std::uint64_t>(
+      std::max(1.0, options.tree_work_fraction * static_cast<double>(options.work_budget)));
+  const std::uint64_t before = evaluations(roadmap, factors);
+  c.out_of_work = [&roadmap, &factors, share, before, parent = control.out_of_work] {
+    return (parent && parent()) || evaluations(roadmap, factors) - before >= share;
+  };
+  return c;
+}
+
 }  // namespace
 
 ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
@@ -158,8 +180,8 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
       tried_trees = true;
       std::vector<Eigen::VectorXd> tree_goals;
       for (int g : valid) tree_goals.push_back(goals[g]);
-      TreeResult tr =
-          connect_with_trees(roadmap, factors, start, tree_goals, options.trees, control);
+      TreeResult tr = connect_with_trees(roadmap, factors, start, tree_goals, options.trees,
+                                         tree_control(roadmap, factors, options, control));
       stats.tree_samples += tr.samples;
       stats.tree_nodes += tr.nodes;
       if (tr.status == PlanStatus::Success) {

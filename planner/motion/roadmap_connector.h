@@ -35,6 +35,15 @@ struct ConnectorOptions {
   /// 1: after the first candidate path the lazy checks reject (integrated tables/dexterity
   /// runs, 2026-12-16: 8 cost 1.5-2x the geometry CPU of 0-2).
   int searches_before_trees = 1;
+  /// Share of the query's work budget the trees may use (0 < f <= 1; the rest is left for
+  /// roadmap growth). Tree nodes are thrown away after the query, roadmap growth is kept for
+  /// every later query: a goal no tree reaches (a rear cube's top grasp without the board) must
+  /// not spend the whole budget there, else the roadmap never grows and each retry of that pick
+  /// starts from zero (dexterity-11 without the board, 2026-12-16, 10 seeds: 1.0 -> 0/10 in
+  /// 60 s; 0.5 -> 10/10, CPU median 15 s; 0.25 as fast there but 8-10 s on some board runs).
+  double tree_work_fraction = 0.5;
+  /// The query's work budget (configuration evaluations; 0: none); set per query by the planner.
+  std::uint64_t work_budget = 0;
 };
 
 struct ConnectResult {

@@ -1,7 +1,8 @@
 // Certified trees (planner/motion/tree_connector.h): a pick from under the dexterity scene's
 // board, which a small roadmap does not connect, succeeds through them; every edge of the path
 // they produce is clear under an independent dense FCL check (steps of at most 1 mm of robot
-// motion, same safety distance); they are deterministic for a seed and off with 0 samples.
+// motion, same safety distance); they are deterministic for a seed and off with 0 samples; they
+// use only their share of a query's work budget, leaving the rest for roadmap growth.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include "core/scene_loader.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/proximity_clearance_world.h"
+#include "planner/motion/roadmap_connector.h"
 #include "planner/motion/scene_bodies.h"
 #include "planner/motion/tree_connector.h"
 #include "tests/planner/motion/support/fcl_clearance_world.h"
@@ -109,6 +111,36 @@ TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
   const TreeResult off = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
   EXPECT_EQ(off.status, PlanStatus::NoPath);
   EXPECT_EQ(off.samples, 0);
+}
+
+/// A rear cube's top grasp in the scene without the board: the trees do not reach it within a
+/// small budget. With the whole budget they leave none for the roadmap (whose growth later
+/// queries keep); with their default share the roadmap works on in the same query.
+TEST(TreeConnector, TreesLeaveRoadmapGrowthTheRestOfTheWorkBudget) {
+  constexpr std::uint64_t kSmallBudget = 2000;
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+  QueryOptions q;
+  q.time_budget = 120;
+  q.work_budget = kSmallBudget;
+  const auto plan = [&](double fraction) {
+    PlannerOptions o = tiny(true);
+    o.connector.tree_work_fraction = fraction;
+    MotionPlanner planner(scene, make_proximity_clearance_world(scene), o);
+    return planner.plan_transit(planner.initial_state(), "cube_rear1", "top_3", q);
+  };
+  const MotionResult all = plan(1.0);
+  ASSERT_FALSE(all.ok()) << "the trees reached the top grasp: pick another unreachable query";
+  EXPECT_GT(all.stats.tree_samples, 0);
+  EXPECT_EQ(all.stats.nodes_added, 0) << all.message;
+
+  const MotionResult share = plan(ConnectorOptions{}.tree_work_fraction);
+  EXPECT_GT(share.stats.tree_samples, 0);
+  EXPECT_LT(share.stats.tree_samples, all.stats.tree_samples);
+  // The rest went to the roadmap: its lazy search (on the candidates the trees interrupted) or
+  // its growth; here (seed 1) the roadmap then finds the path the full-budget trees missed.
+  EXPECT_TRUE(share.ok() || share.stats.nodes_added > 0) << share.message;
+  EXPECT_LE(share.stats.work, kSmallBudget + kSmallBudget / 10);
 }
 
 }  // namespace
