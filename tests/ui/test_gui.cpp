@@ -51,7 +51,14 @@ using namespace attache::ui;
 namespace {
 
 constexpr int kPlanTimeoutMs = 120000;
-constexpr int kCancelBoundMs = 200;
+#if defined(__SANITIZE_ADDRESS__)
+// ASan+UBSan builds run the planner several times slower (docs/robustness.md: 406 ms measured
+// at load ~6), so the latency bound scales by that build's slowdown instead of being dropped.
+constexpr int kSanitizerSlowdown = 4;
+#else
+constexpr int kSanitizerSlowdown = 1;
+#endif
+constexpr int kCancelBoundMs = 200 * kSanitizerSlowdown;
 constexpr int kCancelGuiBoundMs = 5000;
 constexpr int kRealPlannerRunMs = 1500;
 
@@ -286,12 +293,17 @@ class GuiTest : public QObject {
     QSignalSpy finished(&w, &MainWindow::planningFinished);
     w.startPlanning();
     QVERIFY(w.planning());
-    QTest::qWait(kRealPlannerRunMs);
+    // Cancel at the planner's first progress report, not after a fixed wait: the three goals
+    // take well under a second now, so a 1.5 s wait found the plan already made.
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !w.planning() || w.goalPanel()->progressLabel()->text().contains("expanded"),
+        kRealPlannerRunMs);
     if (!w.planning()) QSKIP("the planner finished before it could be cancelled");
+    const QString cancelled_during = w.goalPanel()->progressLabel()->text();
     w.cancelPlanning();
     QVERIFY(finished.wait(kCancelGuiBoundMs));
     const double latency = w.planWorker()->lastCancelLatencyMs();
-    qInfo("real planner cancelled after %.1f ms", latency);
+    qInfo("real planner cancelled after %.1f ms (at '%s')", latency, qPrintable(cancelled_during));
     QVERIFY(latency >= 0);
     // The bound. The module library's cancel flag now stops motion queries too
     // (measured 39 ms); on a machine at load 20 it was 1.3-2.9 s, so a failure here under heavy
