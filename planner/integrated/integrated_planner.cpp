@@ -263,7 +263,9 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   const symbolic::PlanResult r = [&] {
     // Geometric calls stop at the deadline or on cancel; validation below keeps only the
     // caller's flag, so a plan found just before the deadline is still checked in full.
-    const ModuleStopper stopper(o.cancel, o.time_limit_seconds, t0);
+    // The search sees the caller's flag within the stopper's poll, not only at its progress
+    // reports (every kProgressInterval): a GUI cancel waited up to 0.25 s for the next one.
+    const ModuleStopper stopper(o.cancel, o.time_limit_seconds, t0, [&token] { token.cancel(); });
     library.set_cancel(stopper.flag());
     // Grounding, then the module library's init builds the initial roadmap.
     if (o.progress) o.progress({"roadmap", 0, 0, seconds_since(t0)});

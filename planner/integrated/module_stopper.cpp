@@ -1,5 +1,7 @@
 #include "planner/integrated/module_stopper.h"
 
+#include <utility>
+
 namespace attache::integrated {
 namespace {
 
@@ -9,11 +11,12 @@ constexpr std::chrono::milliseconds kPollInterval{10};
 }  // namespace
 
 ModuleStopper::ModuleStopper(const std::atomic<bool>* cancel, double time_limit_seconds,
-                             Clock::time_point start)
+                             Clock::time_point start, std::function<void()> on_cancel)
     : cancel_(cancel),
       has_deadline_(time_limit_seconds > 0),
       deadline_(start + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(has_deadline_ ? time_limit_seconds : 0))),
+      on_cancel_(std::move(on_cancel)),
       watcher_([this] { watch(); }) {}
 
 ModuleStopper::~ModuleStopper() {
@@ -28,7 +31,10 @@ ModuleStopper::~ModuleStopper() {
 void ModuleStopper::watch() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!finished_) {
-    if (cancel_ != nullptr && cancel_->load()) stop_.store(true);
+    if (cancel_ != nullptr && cancel_->load()) {
+      stop_.store(true);
+      if (on_cancel_) on_cancel_();
+    }
     if (has_deadline_ && Clock::now() >= deadline_) {
       deadline_passed_.store(true);
       stop_.store(true);

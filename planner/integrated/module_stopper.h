@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -23,8 +24,11 @@ class ModuleStopper {
   /// @param cancel  caller's flag (may be null); it must outlive this object.
   /// @param time_limit_seconds  <= 0: no deadline.
   /// @param start  the moment the time limit counts from.
-  ModuleStopper(const std::atomic<bool>* cancel, double time_limit_seconds,
-                Clock::time_point start);
+  /// @param on_cancel  called once, from the watcher thread, when the caller's flag is seen
+  ///   (e.g. to cancel the symbolic search, which otherwise looks at the caller's flag only at
+  ///   its progress reports, every 0.25 s); must be thread-safe.
+  ModuleStopper(const std::atomic<bool>* cancel, double time_limit_seconds, Clock::time_point start,
+                std::function<void()> on_cancel = {});
   ~ModuleStopper();
   ModuleStopper(const ModuleStopper&) = delete;
   ModuleStopper& operator=(const ModuleStopper&) = delete;
@@ -39,6 +43,7 @@ class ModuleStopper {
   const std::atomic<bool>* cancel_;
   const bool has_deadline_;
   const Clock::time_point deadline_;
+  const std::function<void()> on_cancel_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> deadline_passed_{false};
   std::mutex mutex_;

@@ -293,17 +293,19 @@ class GuiTest : public QObject {
     QSignalSpy finished(&w, &MainWindow::planningFinished);
     w.startPlanning();
     QVERIFY(w.planning());
-    QTest::qWait(kRealPlannerRunMs);
-    // Open point (docs/robustness.md): the three goals now plan in well under kRealPlannerRunMs,
-    // so this usually skips; cancelled at the first progress report instead, the latency was
-    // 9-123 ms at most points but 237-257 ms at "6 nodes expanded, 12 geometric calls" in 4 of 9
-    // runs (2026-12-17), which the 200 ms bound would reject. Not yet explained: the CLI's
-    // --time-limit, which stops through the same flag, overshoots by <= 35 ms at every point.
+    // Cancel at the planner's first progress report, not after a fixed wait: the three goals
+    // take well under a second now, so a 1.5 s wait found the plan already made. Cancelled
+    // there, the search waited for its next progress report (0.25 s) before it saw the flag:
+    // 237-257 ms in 4 of 9 runs, until the module stopper forwarded it (2026-12-17).
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !w.planning() || w.goalPanel()->progressLabel()->text().contains("expanded"),
+        kRealPlannerRunMs);
     if (!w.planning()) QSKIP("the planner finished before it could be cancelled");
+    const QString cancelled_during = w.goalPanel()->progressLabel()->text();
     w.cancelPlanning();
     QVERIFY(finished.wait(kCancelGuiBoundMs));
     const double latency = w.planWorker()->lastCancelLatencyMs();
-    qInfo("real planner cancelled after %.1f ms", latency);
+    qInfo("real planner cancelled after %.1f ms (at '%s')", latency, qPrintable(cancelled_during));
     QVERIFY(latency >= 0);
     // The bound. The module library's cancel flag now stops motion queries too
     // (measured 39 ms); on a machine at load 20 it was 1.3-2.9 s, so a failure here under heavy
