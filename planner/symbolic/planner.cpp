@@ -167,26 +167,26 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
       (base.node_limit <= 0 || run.stats.expanded < base.node_limit)) {
     // The first configuration stalled: search again without the preferred-operator queues,
     // which are what holds greedy search in a deep local minimum, with the rest of the budget.
-    // If the first search dropped the goal count because most states were dead ends (crew
-    // planning), the preferred operators are what steers around them: keep them, search with
-    // FF alone and without a further restart.
-    // With eager_restart (unit-cost search on a task with varied costs) the second search is
-    // eager GBFS instead: it evaluates every successor before queueing it, where lazy search
-    // queues them under the parent's value and then pops long runs of dead ends or plateau
-    // states (crew planning p16: lazy FF + goal count does not solve it in 230 000
-    // expansions, eager in about 100; transport p24: 1 400).
+    // With eager_restart (unit-cost search on a task with varied costs), and when the first
+    // search dropped the goal count because most states were dead ends, the second search is
+    // eager GBFS with the preferred operators: it evaluates every successor before queueing
+    // it, where lazy search queues them under the parent's value and then pops long runs of
+    // dead ends or plateau states (crew planning p16: lazy FF + goal count does not solve it in
+    // 230 000 expansions, eager in about 100; transport p24: 1 400; peg solitaire p29, where
+    // 93 % of the evaluated states are dead ends: lazy FF alone not in 200 000, eager FF + goal
+    // count in 22 000).
     const bool dead_end_heavy = run.stats.retired_heuristics > 0;
     SearchLimits second = base;
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
     const SearchRun again =
-        eager_restart
+        eager_restart || dead_end_heavy
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
                          options.pair_dead_end_check)
             : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
-                         options.weight, dead_end_heavy, options.goal_count && !dead_end_heavy,
-                         cost_type, options.pair_dead_end_check);
+                         options.weight, false, options.goal_count, cost_type,
+                         options.pair_dead_end_check);
     add(run.stats, again.stats);
     run.stats.restarts = 1;
     run.status = again.status;

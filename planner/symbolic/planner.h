@@ -46,8 +46,9 @@ struct PlannerOptions {
   /// start again with the same heuristics but without preferred operators (the helpful actions
   /// are what keeps greedy search in a deep local minimum, e.g. depot p05), with what is left of
   /// the limits. If the first search dropped the goal count for dead ends
-  /// (LazySearchOptions::retire_dead_end_fraction), the restart keeps the preferred operators
-  /// and uses FF alone instead. 0 disables.
+  /// (LazySearchOptions::retire_dead_end_fraction), the restart is eager GBFS with the same
+  /// heuristics and the preferred operators instead: evaluating successors before queueing
+  /// them keeps the dead ends out of the open lists (peg solitaire p29). 0 disables.
   std::int64_t restart_after_expansions = kDefaultRestartAfterExpansions;
   /// When operator costs differ (durations, :metric costs): search first with unit-cost FF
   /// (LAMA's first iteration: cost-sensitive greedy search finds plans far later, e.g. crew

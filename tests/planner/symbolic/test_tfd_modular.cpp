@@ -142,8 +142,8 @@ TEST(TfdModularAll, EveryPlanFoundIsValid) {
 TEST(TfdModularPortfolio, DeadEndHeavyCrewPlanningDropsTheGoalCount) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   // Half of crew planning's states are FF dead ends: the portfolio must drop the goal count and
-  // restart with FF and preferred operators, which solves p06 (~49 000 expansions, ~1 s); the
-  // goal-count alternation and the restart without preferred operators do not within 30 s.
+  // restart eagerly with the preferred operators, which solves p06; the goal-count alternation
+  // and the lazy restart without preferred operators do not within 30 s.
   const Solved crew =
       solve_and_validate(dir, {"crewplanning-modules", "domain-modules.pddl", "p06.pddl"});
   ASSERT_EQ(crew.result.status, SearchStatus::Solved) << to_string(crew.result.status);
@@ -155,6 +155,23 @@ TEST(TfdModularPortfolio, DeadEndHeavyCrewPlanningDropsTheGoalCount) {
       solve_and_validate(dir, {"transport-modules", "domain.pddl", "p03.pddl"});
   ASSERT_EQ(transport.result.status, SearchStatus::Solved);
   EXPECT_EQ(transport.result.search.retired_heuristics, 0);
+}
+
+TEST(TfdModularPortfolio, DeadEndHeavyPegSolitaireRestartsEager) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // Peg solitaire p29: over 90 % of the evaluated boards are FF dead ends, and the counters of
+  // countIt keep boards reached by different jump orders apart. Lazy search pops the dead ends
+  // it queued under their parents' values (FF alone did not solve it in 200 000 expansions);
+  // the eager restart evaluates successors before queueing them (~16 000 expansions).
+  const Solved s =
+      solve_and_validate(dir, {"modules-test", "domain-modules.pddl", "p29.pddl"}, portfolio());
+  ASSERT_EQ(s.result.status, SearchStatus::Solved) << to_string(s.result.status);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_EQ(s.result.steps.size(), 27u);  // 28 pegs, one left
+  EXPECT_EQ(s.result.search.restarts, 1);
+  EXPECT_EQ(s.result.search.retired_heuristics, 1);
+  EXPECT_NE(s.result.algorithm.find("then gbfs(ff,goalcount)"), std::string::npos)
+      << s.result.algorithm;
 }
 
 TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
