@@ -6,13 +6,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/output_file.h"
+#include "tests/robustness/file_size_limit.h"
 #include "tests/robustness/scratch_dir_test.h"
 
 namespace attache {
@@ -85,20 +85,16 @@ TEST_F(OutputFileTest, AWriteFailingHalfWayLeavesNoTruncatedFile) {
   // A file size limit makes write(2) fail with EFBIG after 4 KB, as a full disk would with ENOSPC.
   constexpr rlim_t kLimitBytes = 4096;
   std::ofstream(path("plan.json")) << "previous plan\n";
-  struct rlimit saved {};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
-  struct rlimit small = saved;
-  small.rlim_cur = kLimitBytes;
-  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
-  try {
-    write_file_atomically(path("plan.json"), std::string(64 * 1024, 'x'));
-  } catch (const OutputError& e) {
-    message = e.what();
+  {
+    const test::FileSizeLimit limit(kLimitBytes);
+    ASSERT_TRUE(limit.active());
+    try {
+      write_file_atomically(path("plan.json"), std::string(64 * 1024, 'x'));
+    } catch (const OutputError& e) {
+      message = e.what();
+    }
   }
-  ::setrlimit(RLIMIT_FSIZE, &saved);
-  std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(message.find("plan.json: cannot write: write failed: File too large"),
             std::string::npos)
       << message;

@@ -7,7 +7,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +18,7 @@
 
 #include "core/error.h"
 #include "tests/app/cli_runner.h"
+#include "tests/robustness/file_size_limit.h"
 #include "tests/robustness/scratch_dir_test.h"
 #include "ui/image.h"
 
@@ -50,20 +50,16 @@ TEST_F(RenderOutputTest, AWriteFailingHalfWayLeavesTheOldImageAndNoTemporaryFile
   const std::string out = path("shot.png");
   std::ofstream(out) << "previous image\n";
   const ui::Image image = noise_image(128, 1);
-  struct rlimit saved {};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
-  struct rlimit small = saved;
-  small.rlim_cur = kLimitBytes;
-  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
-  try {
-    ui::write_png(image, out);
-  } catch (const OutputError& e) {
-    message = e.what();
+  {
+    const test::FileSizeLimit limit(kLimitBytes);
+    ASSERT_TRUE(limit.active());
+    try {
+      ui::write_png(image, out);
+    } catch (const OutputError& e) {
+      message = e.what();
+    }
   }
-  ::setrlimit(RLIMIT_FSIZE, &saved);
-  std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(message.find("shot.png: cannot write: write failed: File too large"), std::string::npos)
       << message;
   EXPECT_EQ(read(out), "previous image\n");

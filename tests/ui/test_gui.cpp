@@ -30,9 +30,9 @@
 #include <QtTest>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <thread>
 
+#include "tests/robustness/file_size_limit.h"
 #include "tests/ui/screenshot_fixtures.h"
 #include "ui/planning_backend.h"
 #include "ui/qt/goal_panel.h"
@@ -349,15 +349,12 @@ class GuiTest : public QObject {
       QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
       f.write(previous);
     }
-    struct rlimit saved {};
-    QVERIFY(::getrlimit(RLIMIT_FSIZE, &saved) == 0);
-    struct rlimit small = saved;
-    small.rlim_cur = kLimitBytes;
-    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-    QVERIFY(::setrlimit(RLIMIT_FSIZE, &small) == 0);
-    const bool saved_ok = w.exportScreenshot(path);
-    ::setrlimit(RLIMIT_FSIZE, &saved);
-    std::signal(SIGXFSZ, old_handler);
+    bool saved_ok = false;
+    {
+      const attache::test::FileSizeLimit limit(kLimitBytes);
+      QVERIFY(limit.active());
+      saved_ok = w.exportScreenshot(path);
+    }
     QVERIFY(!saved_ok);
     QVERIFY(w.lastError().contains("view.png"));
     QFile f(path);
