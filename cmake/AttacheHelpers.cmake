@@ -3,6 +3,9 @@
 if(ATTACHE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Tests scale latency bounds by the sanitizers' slowdown; GCC defines __SANITIZE_ADDRESS__ but
+  # clang 14 does not, so the build says it itself.
+  add_compile_definitions(ATTACHE_SANITIZED=1)
 endif()
 
 # Fuzzing: every library gets libFuzzer's coverage instrumentation plus ASan/UBSan; only the

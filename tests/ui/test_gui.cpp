@@ -51,7 +51,7 @@ using namespace attache::ui;
 namespace {
 
 constexpr int kPlanTimeoutMs = 120000;
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ATTACHE_SANITIZED) || defined(__SANITIZE_ADDRESS__)
 // ASan+UBSan builds run the planner several times slower (docs/robustness.md: 406 ms measured
 // at load ~6), so the latency bound scales by that build's slowdown instead of being dropped.
 constexpr int kSanitizerSlowdown = 4;
