@@ -245,6 +245,65 @@ TEST(PairReachability, FindsTheDeadEndFFMisses) {
   EXPECT_EQ(filtered.checks(), 2);
 }
 
+/// `t` plus `num_ops` operators that can never apply (each needs an atom nothing adds) and add
+/// and delete `atoms_per_list` fresh atoms each: no effect on which states are solvable, only on
+/// the size of the pair check's tables. The new atoms come after t's, so t's states keep their
+/// bits.
+GroundTask padded(const GroundTask& t, int num_ops, int atoms_per_list) {
+  GroundTask p = t;
+  const AtomId never = p.num_atoms();
+  const AtomId first_add = never + 1;
+  const AtomId first_del = first_add + atoms_per_list;
+  for (int i = 0; i < 1 + 2 * atoms_per_list; ++i) p.atoms.push_back(GroundName{0, {}});
+  for (int o = 0; o < num_ops; ++o) {
+    GroundOperator op;
+    op.name = "(padding " + std::to_string(o) + ")";
+    op.pre_pos = {never};
+    for (int i = 0; i < atoms_per_list; ++i) {
+      op.start.unconditional.add.push_back(first_add + i);
+      op.start.unconditional.del.push_back(first_del + i);
+    }
+    p.operators.push_back(std::move(op));
+  }
+  return p;
+}
+
+TEST(PairReachability, TablesOverTheBudgetAreNotBuiltAndTheCheckAnswersReachable) {
+  const auto g = ground_text(kDays, kDaysProblem);
+  // Just enough padding operators that their preconditions, adds and deletes alone exceed the
+  // construction budget.
+  constexpr int kAtomsPerList = 2048;
+  const int over =
+      static_cast<int>(PairReachability::kMaxTableEntries / (2 * kAtomsPerList + 1)) + 1;
+  // Below the budget the padding changes nothing: the dead end is still found.
+  {
+    const GroundTask small = padded(g.task, 1, 64);
+    StateLayout layout(small);
+    PairReachability pairs(small);
+    EXPECT_FALSE(pairs.over_budget());
+    EXPECT_GT(pairs.num_pairs(), 0);
+    const StateBuffer dead = state_with(small, layout, {"(today d1)", "(slept d1)"});
+    EXPECT_FALSE(pairs.goal_reachable(dead.view()));
+  }
+  const GroundTask big = padded(g.task, over, kAtomsPerList);
+  StateLayout layout(big);
+  PairReachability pairs(big);
+  EXPECT_TRUE(pairs.over_budget());
+  EXPECT_EQ(pairs.num_pairs(), 0);
+  // Not built, the check cannot prove anything: every state, the dead end too, is "reachable".
+  const StateBuffer dead = state_with(big, layout, {"(today d1)", "(slept d1)"});
+  EXPECT_TRUE(pairs.goal_reachable(dead.view()));
+  EXPECT_TRUE(pairs.goal_reachable(make_initial_state(big, &layout).view()));
+  // And the filtered heuristic falls back to FF's value once armed.
+  FFHeuristic ff(big, HeuristicCost::One, nullptr);
+  PairFilteredHeuristic filtered(ff, big);
+  const StateBuffer ff_dead = state_with(big, layout, {"(today d3)", "(available)"});
+  EXPECT_EQ(filtered.evaluate(ff_dead.view(), nullptr), kInfinity);
+  EXPECT_EQ(filtered.evaluate(dead.view(), nullptr), ff.evaluate(dead.view(), nullptr));
+  EXPECT_LT(filtered.evaluate(dead.view(), nullptr), kInfinity);
+  EXPECT_EQ(filtered.pruned(), 0);
+}
+
 /// Every reachable state of `t` (breadth-first), with whether a goal state is reachable from it.
 struct StateSpace {
   std::vector<StateBuffer> states;
