@@ -33,6 +33,7 @@ attache_library(attache_symbolic
           search_engine.cpp
           lazy_search.cpp
           eager_search.cpp
+          novelty_table.cpp
           pair_reachability.cpp
           pair_filtered_heuristic.cpp
           module_cache.cpp

@@ -15,6 +15,7 @@ EagerSearch::EagerSearch(const GroundTask& task, const SuccessorGenerator& gener
     regular_list_.push_back(open_.add_list(false));
     preferred_list_.push_back(options_.preferred_operators ? open_.add_list(true) : -1);
   }
+  if (options_.novelty_list && greedy_) novelty_list_ = open_.add_list(false);
   best_.assign(options_.heuristics.size(), kInfinity);
   preferred_mark_.assign(task.num_operators(), 0);
 }
@@ -46,6 +47,11 @@ void EagerSearch::push(StateId id, bool preferred) {
                 : BucketOpenList<Entry>::Key{g_[id] + options_.weight * h, h};
     open_.push(regular_list_[i], key, {id, g_[id]});
     if (preferred && preferred_list_[i] >= 0) open_.push(preferred_list_[i], key, {id, g_[id]});
+  }
+  if (novelty_list_ >= 0) {
+    const double h0 = h_[std::size_t(id) * n];
+    const double novelty = static_cast<double>(novelty_.novelty(registry_.view(id), h0));
+    open_.push(novelty_list_, {novelty, h0}, {id, g_[id]});
   }
   if (progress) {
     note_h(best_[0]);

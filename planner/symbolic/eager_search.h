@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/symbolic/heuristic.h"
+#include "planner/symbolic/novelty_table.h"
 #include "planner/symbolic/open_list.h"
 #include "planner/symbolic/search_engine.h"
 
@@ -16,6 +17,12 @@ struct EagerSearchOptions {
   bool preferred_operators = true;
   int boost = 0;         ///< Fast Downward's eager default
   double weight = -1.0;  ///< < 0: greedy; otherwise weighted A* with this weight
+  /// Greedy only: one more open list, ranked by (novelty, h) of the first heuristic — novelty 1
+  /// when the state makes an atom true that no earlier state with the same h had (Lipovetzky &
+  /// Geffner's h-partitioned width-1 novelty, BFWS), 2 otherwise. Alternated with the others,
+  /// it keeps exploring states that differ from what the plateau has seen, where FF's own lists
+  /// expand the same plateau breadth-first.
+  bool novelty_list = false;
 };
 
 class EagerSearch final : public SearchEngine {
@@ -44,6 +51,8 @@ class EagerSearch final : public SearchEngine {
   std::vector<std::uint32_t> preferred_mark_;
   std::uint32_t mark_epoch_ = 0;
   std::vector<OperatorId> ops_;
+  int novelty_list_ = -1;
+  NoveltyTable novelty_;
 };
 
 }  // namespace attache::symbolic

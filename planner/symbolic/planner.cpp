@@ -40,8 +40,8 @@ struct SearchRun {
 
 SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
                      const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
-                     bool preferred, bool with_goalcount, HeuristicCost cost_type,
-                     bool pair_check) {
+                     bool preferred, bool with_goalcount, HeuristicCost cost_type, bool pair_check,
+                     bool novelty = false) {
   FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
   std::unique_ptr<PairFilteredHeuristic> filtered;
@@ -63,6 +63,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     EagerSearchOptions o;
     o.heuristics = hs;
     o.preferred_operators = preferred;
+    o.novelty_list = novelty && algorithm == SearchAlgorithm::EagerGreedy;
     if (algorithm == SearchAlgorithm::WeightedAStar) {
       o.weight = weight;
       char buf[64];
@@ -80,6 +81,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
   } else if (cost_type == HeuristicCost::One) {
     run.name += "(ff-unit)";
   }
+  if (novelty && algorithm == SearchAlgorithm::EagerGreedy) run.name += "+novelty";
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
@@ -162,7 +164,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
   }
   SearchRun run = run_search(task, generator, oracle, limits, options.algorithm, options.weight,
                              options.preferred_operators, options.goal_count, cost_type,
-                             options.pair_dead_end_check);
+                             options.pair_dead_end_check, options.novelty_list);
   if (restart && run.status == SearchStatus::NodeLimit &&
       (base.node_limit <= 0 || run.stats.expanded < base.node_limit)) {
     // The first configuration stalled: search again without the preferred-operator queues,
@@ -183,7 +185,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
         eager_restart || dead_end_heavy
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
-                         options.pair_dead_end_check)
+                         options.pair_dead_end_check, options.novelty_list)
             : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
                          options.weight, false, options.goal_count, cost_type,
                          options.pair_dead_end_check);
@@ -199,7 +201,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
 }  // namespace
 
 void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
-  if (text_in == "portfolio") {
+  if (text_in == "portfolio" || text_in == "portfolio(novelty)") {
     const PlannerOptions defaults;
     o.algorithm = defaults.algorithm;
     o.preferred_operators = defaults.preferred_operators;
@@ -207,18 +209,28 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
     o.restart_after_expansions = defaults.restart_after_expansions;
     o.distance_first = true;
     o.pair_dead_end_check = true;
+    o.novelty_list = text_in != "portfolio";
     return;
   }
   std::string text = text_in;
   bool goal_count = false;
+  bool novelty = false;
   const std::size_t paren = text.find('(');
   if (paren != std::string::npos) {
-    const std::string hs = text.substr(paren);
+    std::string hs = text.substr(paren);
+    const std::string kNovelty = ",novelty)";
+    if (hs.size() > kNovelty.size() &&
+        hs.compare(hs.size() - kNovelty.size(), kNovelty.size(), kNovelty) == 0 &&
+        text.rfind("gbfs(", 0) == 0) {
+      novelty = true;
+      hs = hs.substr(0, hs.size() - kNovelty.size()) + ")";
+    }
     if (hs == "(ff,goalcount)") {
       goal_count = true;
     } else if (hs != "(ff)") {
-      throw UsageError("--search: unknown heuristics '" + hs +
-                       "' (expected (ff) or (ff,goalcount), e.g. lazy-gbfs(ff,goalcount))");
+      throw UsageError("--search: unknown heuristics '" + text.substr(paren) +
+                       "' (expected (ff) or (ff,goalcount), e.g. lazy-gbfs(ff,goalcount); gbfs "
+                       "also takes (ff,novelty) and (ff,goalcount,novelty))");
     }
     text = text.substr(0, paren);
   }
@@ -246,6 +258,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
                      "optionally with (ff,goalcount))");
   }
   o.goal_count = goal_count;
+  o.novelty_list = novelty;
   o.preferred_operators = true;
   o.restart_after_expansions = 0;
   o.distance_first = false;

@@ -67,6 +67,13 @@ struct PlannerOptions {
   /// (nothing until FF sees a first dead end). Off by default
   /// like distance_first (the integrated planner keeps its search); "portfolio" turns it on.
   bool pair_dead_end_check = false;
+  /// Eager greedy searches (gbfs, and the portfolio's eager restart) alternate one more open
+  /// list, ranked by width-1 novelty within the FF value (planner/symbolic/novelty_table.h).
+  /// Off by default: it lets the restart leave FF's plateaus on transport (p27: best h 71
+  /// after 20 000 eager expansions without it; solved in ~40 s of CPU with it, not in 30 s),
+  /// but on dead-end-heavy peg solitaire it explores novel dead boards (p29: 2 s without, not
+  /// solved in 30 s of CPU with it).
+  bool novelty_list = false;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
@@ -78,7 +85,9 @@ struct PlannerOptions {
 ///  * "portfolio": the defaults above with distance_first and pair_dead_end_check on;
 ///  * "lazy-gbfs", "gbfs", "wastar:W" (W > 0): one search with FF and preferred operators, no
 ///    restart, optionally followed by the heuristics, "(ff)" or "(ff,goalcount)", e.g.
-///    "lazy-gbfs(ff,goalcount)".
+///    "lazy-gbfs(ff,goalcount)"; gbfs also takes "(ff,novelty)" and "(ff,goalcount,novelty)"
+///    (PlannerOptions::novelty_list);
+///  * "portfolio(novelty)": the portfolio with novelty_list on (its eager restart).
 /// Throws UsageError otherwise.
 void parse_search_algorithm(const std::string& text, PlannerOptions& options);
 

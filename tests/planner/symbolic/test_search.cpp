@@ -8,6 +8,7 @@
 #include "planner/symbolic/eager_search.h"
 #include "planner/symbolic/ff_heuristic.h"
 #include "planner/symbolic/lazy_search.h"
+#include "planner/symbolic/novelty_table.h"
 #include "planner/symbolic/planner.h"
 #include "planner/symbolic/successor_generator.h"
 #include "tests/planner/symbolic/search_test_util.h"
@@ -223,6 +224,65 @@ TEST(Planner, PortfolioIsTheDefaultAndExplicitSearchesDoNotRestart) {
   EXPECT_EQ(o.algorithm, SearchAlgorithm::LazyGreedy);
   EXPECT_TRUE(o.goal_count);
   EXPECT_EQ(o.restart_after_expansions, kDefaultRestartAfterExpansions);
+}
+
+TEST(NoveltyTable, NovelIffAnAtomIsNewWithinTheSameHeuristicValue) {
+  const auto g = ground_text(kGripper, gripper_problem(2));
+  StateLayout layout(g.task);
+  const StateBuffer init = make_initial_state(g.task, &layout);
+  StateBuffer other = init;
+  AtomId absent = -1;  // an atom false initially
+  for (AtomId a = 0; a < g.task.num_atoms() && absent < 0; ++a) {
+    if (!init.atom(a)) absent = a;
+  }
+  ASSERT_GE(absent, 0);
+  other.set_atom(absent);
+  NoveltyTable t;
+  EXPECT_TRUE(t.unseen(5.0, absent));
+  EXPECT_EQ(t.novelty(init.view(), 5.0), NoveltyTable::kNovel);
+  EXPECT_EQ(t.novelty(init.view(), 5.0), NoveltyTable::kNotNovel);  // nothing new
+  EXPECT_EQ(t.novelty(init.view(), 4.0), NoveltyTable::kNovel);     // other partition
+  EXPECT_TRUE(t.unseen(5.0, absent));
+  EXPECT_EQ(t.novelty(other.view(), 5.0), NoveltyTable::kNovel);  // one new atom
+  EXPECT_FALSE(t.unseen(5.0, absent));
+  EXPECT_EQ(t.novelty(other.view(), 5.0), NoveltyTable::kNotNovel);
+  EXPECT_TRUE(t.unseen(4.0, absent));
+}
+
+TEST(Planner, NoveltyListTakesPartInEagerSearch) {
+  PlannerOptions o;
+  parse_search_algorithm("gbfs(ff,goalcount,novelty)", o);
+  EXPECT_EQ(o.algorithm, SearchAlgorithm::EagerGreedy);
+  EXPECT_TRUE(o.goal_count);
+  EXPECT_TRUE(o.novelty_list);
+  EXPECT_THROW(parse_search_algorithm("lazy-gbfs(ff,novelty)", o), UsageError);
+  EXPECT_THROW(parse_search_algorithm("gbfs(novelty)", o), UsageError);
+  parse_search_algorithm("portfolio(novelty)", o);
+  EXPECT_TRUE(o.novelty_list);
+  EXPECT_TRUE(o.pair_dead_end_check);
+  parse_search_algorithm("portfolio", o);
+  EXPECT_FALSE(o.novelty_list);
+
+  const auto g = ground_text(kGripper, gripper_problem(8));
+  PlannerOptions with;
+  parse_search_algorithm("gbfs(ff,novelty)", with);
+  PlannerOptions without;
+  parse_search_algorithm("gbfs(ff)", without);
+  const PlanResult a = plan_ground(g.domain, g.problem, g.task, with);
+  const PlanResult b = plan_ground(g.domain, g.problem, g.task, without);
+  ASSERT_EQ(a.status, SearchStatus::Solved);
+  ASSERT_EQ(b.status, SearchStatus::Solved);
+  EXPECT_EQ(a.algorithm, "gbfs+novelty");
+  EXPECT_EQ(b.algorithm, "gbfs");
+  // Every third pick comes from the novelty list, so the expansion order differs.
+  EXPECT_NE(a.search.expanded, b.search.expanded);
+  EXPECT_TRUE(replay_reaches_goal(g.task, [&] {
+    std::vector<OperatorId> ops;
+    for (const PlannedStep& s : a.steps) ops.push_back(s.op);
+    return ops;
+  }()));
+  // Deterministic.
+  EXPECT_EQ(plan_ground(g.domain, g.problem, g.task, with).search.expanded, a.search.expanded);
 }
 
 TEST(Planner, PortfolioRestartsWithoutPreferredOperatorsAndStillSolves) {
