@@ -19,16 +19,24 @@ attache_test(test_ui_render_command SOURCES test_render_command.cpp DEPS attache
 if(TARGET attache_ui_qt)
   find_package(Qt5 COMPONENTS Test QUIET)
 endif()
+find_program(ATTACHE_XVFB_RUN xvfb-run)
 if(TARGET attache_ui_qt AND Qt5Test_FOUND)
   set(CMAKE_AUTOMOC ON)
   add_executable(test_ui_gui test_gui.cpp screenshot_fixtures.cpp)
   target_link_libraries(test_ui_gui PRIVATE attache_ui_qt Qt5::Test)
   target_include_directories(test_ui_gui PRIVATE "${ATTACHE_SOURCE_ROOT}")
   target_compile_definitions(test_ui_gui PRIVATE ATTACHE_SCREENSHOT_OUT="${ATTACHE_SCREENSHOT_OUT}")
-  find_program(ATTACHE_XVFB_RUN xvfb-run)
   add_test(NAME ui_gui
            COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh" "${ATTACHE_XVFB_RUN}"
                    $<TARGET_FILE:test_ui_gui>
            WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}")
   set_tests_properties(ui_gui PROPERTIES LABELS "ui;gui" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+if(TARGET attache)
+  add_test(NAME ui_gui_exit_codes
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh" "${ATTACHE_XVFB_RUN}"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_exit_codes.sh" $<TARGET_FILE:attache>
+                   "${ATTACHE_SOURCE_ROOT}/scenes/tables.yaml"
+           WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}")
+  set_tests_properties(ui_gui_exit_codes PROPERTIES LABELS "ui;gui" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
