@@ -15,6 +15,7 @@ attache_library(attache_manipulation SHARED
           geometric_snapshot.cpp
           manipulation_session.cpp
           geometric_knowledge.cpp
+          failure_memo.cpp
           manipulation_module.cpp
   PRIVATE_DEPS attache_manipulation_domain attache_motion attache_core
                nlohmann_json::nlohmann_json)

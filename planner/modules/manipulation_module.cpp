@@ -200,6 +200,8 @@ json stats_json(const ManipulationSession& s) {
           {"quick_rejects", st.quick_rejects},
           {"occupancy_rejects", st.occupancy_rejects},
           {"learned_rejects", st.learned_rejects},
+          {"budget_retries", st.budget_retries},
+          {"restarts", st.restarts},
           {"relaxed_rejects", st.relaxed_rejects},
           {"home_returns", st.home_returns},
           {"occupancy_seconds", s.knowledge_stats().seconds},

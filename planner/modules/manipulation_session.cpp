@@ -41,6 +41,30 @@ class CpuTimer {
   double start_;
 };
 
+/// Sums the per-query statistics of a call's attempts; sizes are the last attempt's.
+void add_stats(motion::MotionStats& sum, const motion::MotionStats& s) {
+  sum.seconds += s.seconds;
+  sum.roadmap_seconds += s.roadmap_seconds;
+  sum.ik_seconds += s.ik_seconds;
+  sum.search_seconds += s.search_seconds;
+  sum.shortcut_seconds += s.shortcut_seconds;
+  sum.shortcut_attempts += s.shortcut_attempts;
+  sum.shortcuts_accepted += s.shortcuts_accepted;
+  sum.roadmap_nodes = s.roadmap_nodes;
+  sum.roadmap_edges = s.roadmap_edges;
+  sum.nodes_added += s.nodes_added;
+  sum.searches += s.searches;
+  sum.tree_samples += s.tree_samples;
+  sum.tree_nodes += s.tree_nodes;
+  sum.ik_solutions = s.ik_solutions;
+  sum.goal_candidates = s.goal_candidates;
+  sum.pair_queries += s.pair_queries;
+  sum.work += s.work;
+  sum.factor_cache_hits += s.factor_cache_hits;
+  sum.path_length_raw = s.path_length_raw;
+  sum.path_length = s.path_length;
+}
+
 }  // namespace
 
 ManipulationSession::ManipulationSession(const ModuleOptions& options) : options_(options) {
@@ -117,33 +141,45 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   motion::QueryOptions q;
   q.seed = call_seed(options_.seed, key);
   // The work budget bounds the call deterministically (same seed, same result under any load);
-  // the wall clock is only an outer safety limit.
+  // the wall clock is only an outer safety limit, shared by the call's attempts.
   q.work_budget = options_.call_work > 0 ? options_.call_work : kDefaultCallWork;
-  q.time_budget =
-      options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget;
+  q.control = motion::PlanControl{}.with_budget(
+      options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget);
+  q.time_budget = 0;
   q.control.cancel = cancel_;
   motion::WorldState world = state.world_state();
-  motion::MotionResult mr;
-  const auto t0 = Clock::now();
   if (kind == CallKind::Transit) {
     world.held = -1;
     world.held_grasp.clear();
-    mr = planner_->plan_transit(world, scene_->movables[m].name, grasp_name, q);
   } else {
-    const int scene_place = encoding_->places()[place].scene_place;
     world.held = m;
     world.held_grasp = grasp_name;
-    mr = planner_->plan_transfer(world, scene_->places[scene_place].name, q);
-    if (mr.ok() && options_.home) return_home(world, m, q, mr);
   }
+  const GoalId goal{static_cast<char>(kind), target, place, grasp};
+  int attempts = options_.attempts;
+  const double share = memo_.retry_work_share(goal, state, grown_nodes_);
+  if (share < 1.0 && q.work_budget > 0) {
+    // The same goal ran out of work with these object poses and the roadmap has not grown
+    // since: not a proof, so it is tried again, but with one short attempt.
+    ++stats_.budget_retries;
+    q.work_budget = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(share * static_cast<double>(q.work_budget)));
+    attempts = 1;
+  }
+  const auto t0 = Clock::now();
+  motion::MotionResult mr =
+      query_with_restarts(kind, world, m, place, grasp_name, key, attempts, q);
+  if (kind == CallKind::Transfer && mr.ok() && options_.home) return_home(world, m, q, mr);
+  grown_nodes_ += mr.stats.nodes_added;
   const double took = seconds_since(t0);
   stats_.motion_seconds += took;
   if (trace_) {
-    std::fprintf(stderr, "[manipulation] %s %s %s %s: %s (%.3f s, roadmap %d nodes, +%d) %s\n",
-                 kind == CallKind::Transit ? "transit" : "transfer",
-                 encoding_->movables()[m].c_str(), encoding_->places()[place].name.c_str(),
-                 grasp_name.c_str(), motion::to_string(mr.status), took, mr.stats.roadmap_nodes,
-                 mr.stats.nodes_added, mr.message.c_str());
+    std::fprintf(
+        stderr, "[manipulation] %s %s %s %s: %s (%.3f s, roadmap %d nodes, +%d, work %llu) %s\n",
+        kind == CallKind::Transit ? "transit" : "transfer", encoding_->movables()[m].c_str(),
+        encoding_->places()[place].name.c_str(), grasp_name.c_str(), motion::to_string(mr.status),
+        took, mr.stats.roadmap_nodes, mr.stats.nodes_added,
+        static_cast<unsigned long long>(mr.stats.work), mr.message.c_str());
   }
   r.ok = mr.ok();
   r.status = mr.status;
@@ -155,9 +191,59 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     r.q_goal.assign(mr.q_goal.data(), mr.q_goal.data() + mr.q_goal.size());
     r.pose_after = encode_pose(mr.X_WO_final);
   } else {
-    learn_from_failure(kind, state, target, place, grasp, r);
+    memo_.record(goal, state, r.status, grown_nodes_);
   }
   return r;
+}
+
+motion::MotionResult ManipulationSession::query_with_restarts(
+    CallKind kind, const motion::WorldState& world, int target, int place,
+    const std::string& grasp_name, const std::string& key, int attempts, motion::QueryOptions q) {
+  // A call that runs out of work is retried with a fresh seed (other IK goals, other tree
+  // samples) on the roadmap the earlier attempts grew; the budgets sum to the call's. The
+  // work a query needs is heavy-tailed: the first side_0 pick of a rear cube under the board
+  // (dexterity_board, seed 10) used its whole 8000 evaluations in one attempt, while the same
+  // pick from the next state, with another seed, took 720 (docs/benchmarks.md, Table II).
+  const std::vector<double> shares = attempt_shares(attempts);
+  const std::uint64_t total = q.work_budget;
+  motion::MotionResult mr;
+  motion::MotionStats sum;
+  std::string budgets;
+  for (std::size_t attempt = 0; attempt < shares.size(); ++attempt) {
+    if (attempt > 0) {
+      q.seed = call_seed(q.seed, key);
+      ++stats_.restarts;
+    }
+    q.work_budget =
+        total == 0
+            ? 0
+            : std::max<std::uint64_t>(
+                  1, static_cast<std::uint64_t>(shares[attempt] * static_cast<double>(total)));
+    if (kind == CallKind::Transit) {
+      mr = planner_->plan_transit(world, scene_->movables[target].name, grasp_name, q);
+    } else {
+      const int scene_place = encoding_->places()[place].scene_place;
+      mr = planner_->plan_transfer(world, scene_->places[scene_place].name, q);
+    }
+    add_stats(sum, mr.stats);
+    budgets += (budgets.empty() ? "" : "+") + std::to_string(q.work_budget);
+    if (trace_ && shares.size() > 1)
+      std::fprintf(stderr,
+                   "[manipulation]   attempt %zu: %s (%.3f s, +%d nodes, work %llu of %llu, %d "
+                   "searches, %d tree rounds)\n",
+                   attempt + 1, motion::to_string(mr.status), mr.stats.seconds,
+                   mr.stats.nodes_added, static_cast<unsigned long long>(mr.stats.work),
+                   static_cast<unsigned long long>(q.work_budget), mr.stats.searches,
+                   mr.stats.tree_samples);
+    // Only a budget failure is worth another seed: the others are decided at the goal (IK,
+    // clearance), by the start, or by the caller (cancel, wall clock).
+    if (mr.status != motion::PlanStatus::NoPath || total == 0) break;
+  }
+  mr.stats = sum;
+  if (mr.status == motion::PlanStatus::NoPath && shares.size() > 1)
+    mr.message = "no path in " + std::to_string(shares.size()) + " attempts (work " + budgets +
+                 " configuration evaluations); last: " + mr.message;
+  return mr;
 }
 
 void ManipulationSession::return_home(const motion::WorldState& world, int target,
@@ -189,21 +275,6 @@ void ManipulationSession::return_home(const motion::WorldState& world, int targe
   ++stats_.home_returns;
 }
 
-std::string ManipulationSession::goal_key(CallKind kind, const GeometricSnapshot& state, int target,
-                                          int place, int grasp) const {
-  std::string key = grasp_key(kind, target, place, grasp);
-  for (const auto& pose : state.poses)
-    key.append(reinterpret_cast<const char*>(pose.data()), sizeof(double) * pose.size());
-  return key;
-}
-
-std::string ManipulationSession::grasp_key(CallKind kind, int target, int place, int grasp) const {
-  std::string key(1, static_cast<char>(kind));
-  const int ids[3] = {target, place, grasp};
-  key.append(reinterpret_cast<const char*>(ids), sizeof ids);
-  return key;
-}
-
 bool ManipulationSession::fail_fast(CallKind kind, const GeometricSnapshot& state, int target,
                                     int place, int grasp, GeometricResult& r) {
   const EncodedPlace& p = encoding_->places()[place];
@@ -226,28 +297,18 @@ bool ManipulationSession::fail_fast(CallKind kind, const GeometricSnapshot& stat
       }
     }
   }
-  auto it = failed_goals_.find(goal_key(kind, state, target, place, grasp));
-  if (it != failed_goals_.end()) {
+  const motion::PlanStatus proven =
+      memo_.proven_failure(GoalId{static_cast<char>(kind), target, place, grasp}, state);
+  if (proven != motion::PlanStatus::Success) {
     ++stats_.learned_rejects;
-    r.status = it->second;
-    r.message =
-        "no usable goal configuration with these object poses (learnt from an earlier call)";
+    r.status = proven;
+    r.message = proven == motion::PlanStatus::NoIkSolution
+                    ? "no arm configuration reaches this tool pose (learnt from an earlier call)"
+                    : "no usable goal configuration with these object poses (learnt from an "
+                      "earlier call)";
     return true;
   }
   return false;
-}
-
-void ManipulationSession::learn_from_failure(CallKind kind, const GeometricSnapshot& state,
-                                             int target, int place, int grasp,
-                                             const GeometricResult& r) {
-  // Only failures at the goal (IK, clearance of the grasp/placing configurations and their
-  // straight approach) are learnt: they depend on the object poses, not on where the arm starts.
-  // A missing path or an exhausted budget is not.
-  if (r.status != motion::PlanStatus::NoIkSolution &&
-      r.status != motion::PlanStatus::GoalInCollision)
-    return;
-  failed_goals_.emplace(goal_key(kind, state, target, place, grasp), r.status);
-  failed_grasps_.insert(grasp_key(kind, target, place, grasp));
 }
 
 bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, int grasp) {
@@ -255,12 +316,13 @@ bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, in
   if (encoding_->grasp_of(target, grasp) < 0) return false;
   if (kind == CallKind::Transfer && encoding_->places()[place].scene_place < 0) return false;
   if (!options_.knowledge) return true;
-  if (failed_grasps_.count(grasp_key(kind, target, place, grasp)) == 0) return true;
+  const char k = static_cast<char>(kind);
+  if (!memo_.failed_somewhere(GoalId{k, target, place, grasp})) return true;
   // This grasp failed here before. Steer the relaxed plan (and so the preferred operators) to
   // one that has not — but never make the heuristic call a state a dead end by that alone: if
   // every grasp failed here, they all count as possible.
   for (int g : encoding_->grasp_ids(target)) {
-    if (failed_grasps_.count(grasp_key(kind, target, place, g)) == 0) {
+    if (!memo_.failed_somewhere(GoalId{k, target, place, g})) {
       ++stats_.relaxed_rejects;
       return false;
     }

@@ -19,6 +19,7 @@
 
 #include "core/scene.h"
 #include "planner/modules/domain_encoding.h"
+#include "planner/modules/failure_memo.h"
 #include "planner/modules/geometric_knowledge.h"
 #include "planner/modules/geometric_snapshot.h"
 #include "planner/modules/module_options.h"
@@ -58,7 +59,9 @@ struct SessionStats {
   long relaxed_calls = 0;      ///< heuristic (relaxed) checker calls
   long quick_rejects = 0;      ///< transfers refused without motion planning (place not in scene)
   long occupancy_rejects = 0;  ///< transfers refused: another movable stands at the place
-  long learned_rejects = 0;    ///< calls refused: the same goal failed before with the same poses
+  long learned_rejects = 0;    ///< calls refused: the memo holds the failure as proven (no IK, ...)
+  long budget_retries = 0;     ///< calls given a short budget: same goal ran out of work before
+  long restarts = 0;           ///< attempts after a call's first (ModuleOptions::attempts)
   long relaxed_rejects = 0;    ///< relaxed calls answered "no" from what was learnt
   long home_returns = 0;       ///< put-downs that end back at the initial configuration
   double motion_seconds = 0;
@@ -131,30 +134,27 @@ class ManipulationSession {
  private:
   GeometricResult plan(CallKind kind, const GeometricSnapshot& state, int target, int place,
                        int grasp, const std::string& key);
-  /// Refusals that need no motion query (start place, occupied place, a goal that failed with
-  /// the same object poses); true and `r` filled if the call is refused.
+  /// Refusals that need no motion query (start place, occupied place, a failure the memo holds
+  /// as proven); true and `r` filled if the call is refused.
   bool fail_fast(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
                  GeometricResult& r);
-  /// Remembers a failure at the goal stage (see the .cpp for why only those).
-  void learn_from_failure(CallKind kind, const GeometricSnapshot& state, int target, int place,
-                          int grasp, const GeometricResult& r);
+  /// The motion query of a call, restarted with a new seed while it ends NoPath for want of
+  /// work, within `attempts` shares of q.work_budget (attempt_shares()).
+  motion::MotionResult query_with_restarts(CallKind kind, const motion::WorldState& world,
+                                           int target, int place, const std::string& grasp_name,
+                                           const std::string& key, int attempts,
+                                           motion::QueryOptions q);
   /// Appends the way back to the scene's initial (home) configuration to a put-down.
   void return_home(const motion::WorldState& world, int target, const motion::QueryOptions& q,
                    motion::MotionResult& mr);
-  /// (kind, target, place, grasp) and every object pose — not the arm configuration.
-  std::string goal_key(CallKind kind, const GeometricSnapshot& state, int target, int place,
-                       int grasp) const;
-  /// (kind, target, place, grasp) only.
-  std::string grasp_key(CallKind kind, int target, int place, int grasp) const;
-
   ModuleOptions options_;
   std::shared_ptr<Scene> scene_;
   std::unique_ptr<DomainEncoding> encoding_;
   std::shared_ptr<const motion::ClearanceWorld> world_;
   std::unique_ptr<motion::MotionPlanner> planner_;
   std::unique_ptr<GeometricKnowledge> knowledge_;
-  std::unordered_map<std::string, motion::PlanStatus> failed_goals_;  ///< goal_key() → failure
-  std::unordered_set<std::string> failed_grasps_;  ///< grasp_key()s that failed at least once
+  FailureMemo memo_;
+  long grown_nodes_ = 0;  ///< roadmap nodes added by growth in all calls (FailureMemo's clock)
   std::unordered_map<std::string, GeometricResult> cache_;
   SessionStats stats_;
   bool prepared_ = false;

@@ -38,6 +38,18 @@ constexpr std::uint64_t kMaxCount = std::numeric_limits<int>::max();
 
 }  // namespace
 
+std::vector<double> attempt_shares(int attempts) {
+  if (attempts <= 1) return {1.0};
+  std::vector<double> shares;
+  double share = std::ldexp(1.0, -(attempts - 1));
+  shares.push_back(share);
+  for (int i = 1; i < attempts; ++i) {
+    shares.push_back(share);
+    share *= 2;
+  }
+  return shares;
+}
+
 ModuleOptions parse_module_options(const std::vector<std::string>& args) {
   ModuleOptions o;
   for (std::size_t i = 1; i < args.size(); ++i) {
@@ -66,6 +78,11 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       const std::uint64_t n = parse_unsigned(key, value, kMaxCount);
       if (n == 0) throw std::invalid_argument("module option grow=0: expected at least 1 node");
       o.growth_batch = static_cast<int>(n);
+    } else if (key == "attempts") {
+      const std::uint64_t n = parse_unsigned(key, value, kMaxAttempts);
+      if (n == 0)
+        throw std::invalid_argument("module option attempts=0: expected at least 1 attempt");
+      o.attempts = static_cast<int>(n);
     } else if (key == "knowledge" || key == "home") {
       if (value != "0" && value != "1")
         throw std::invalid_argument("module option " + key + "=" + value + ": expected 0 or 1");
@@ -76,7 +93,7 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       throw std::invalid_argument(
           "module option '" + key +
           "' is unknown (known: scene, seed, safety, budget, work, threads, "
-          "nodes, grow, knowledge, home, dir)");
+          "nodes, grow, attempts, knowledge, home, dir)");
     }
   }
   if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");

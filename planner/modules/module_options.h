@@ -12,6 +12,15 @@
 
 namespace attache::manipulation {
 
+/// Attempts of a geometric call when the problem sets none: the budget as 1/4 + 1/4 + 1/2.
+/// Dexterity rear-cube problems (docs/benchmarks.md, Table II, 2026-12-17): board runs with a
+/// first pick that used the whole budget in one attempt 5.0-5.8 s CPU -> 1.2-1.3 s; dexterity-11
+/// without the board 6.9-14.8 s -> 4.3-7.3 s (seeds 1-4). Four attempts (1/8 1/8 1/4 1/2) left
+/// one of those runs unsolved in 60 s; 4 x 1/4 was as good as three.
+inline constexpr int kDefaultAttempts = 3;
+/// More attempts than this would give the first ones almost no budget.
+inline constexpr int kMaxAttempts = 8;
+
 struct ModuleOptions {
   std::string scene;                      ///< scene file as written (required)
   std::uint64_t seed = 1;                 ///< roadmap and per-call seeds derive from it
@@ -26,6 +35,9 @@ struct ModuleOptions {
   /// Nodes added per growth step when a query's roadmap search connects no goal (grow=N);
   /// 0: the motion planner's default (motion::ConnectorOptions::growth_batch).
   int growth_batch = 0;
+  /// Attempts of a geometric call (attempts=N): one that ends NoPath for want of work is retried
+  /// with a new seed, the work budget split as attempt_shares(N); 1: one attempt with all of it.
+  int attempts = kDefaultAttempts;
   std::string base_dir;  ///< folder relative scene paths are tried against first
   /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
   /// learnt statically unreachable. Off: they always answer "yes", as in the paper.
@@ -52,6 +64,11 @@ inline constexpr std::uint64_t kDefaultCallWork = 8000;
 /// limit: a call it cuts (timed_out) depends on the load, so it sits well above what
 /// kDefaultCallWork takes.
 inline constexpr double kDefaultCallBudget = 30.0;
+
+/// Shares of a call's work budget per attempt, summing to 1: attempts = 1 -> {1}; n > 1 ->
+/// {2^-(n-1), 2^-(n-1), 2^-(n-2), ..., 1/2} (3 -> 1/4 1/4 1/2): each failure doubles the next
+/// attempt's budget, so a call that needs the whole budget in one go still gets half of it.
+std::vector<double> attempt_shares(int attempts);
 
 /// Parses `key=value` arguments (argv[0] is the function@library and is skipped). Unknown keys,
 /// malformed numbers and a missing scene throw std::invalid_argument naming the argument; the

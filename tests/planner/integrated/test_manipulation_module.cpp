@@ -96,8 +96,9 @@ TEST_F(ManipulationModule, RejectsBadOptions) {
   EXPECT_THROW(init({"scene=scenes/tables.yaml", "seed=x"}), std::invalid_argument);
   // Counts that would wrap when stored as int (4294967296 -> 0 nodes, 3000000000 -> negative)
   // or overflow strtoull are refused, not silently replaced by a default.
-  for (const char* bad : {"nodes=4294967296", "nodes=2147483648", "grow=3000000000", "grow=0",
-                          "threads=99999999999", "seed=99999999999999999999999"})
+  for (const char* bad :
+       {"nodes=4294967296", "nodes=2147483648", "grow=3000000000", "grow=0", "threads=99999999999",
+        "seed=99999999999999999999999", "attempts=0", "attempts=9"})
     EXPECT_THROW(init({"scene=scenes/tables.yaml", bad}), std::invalid_argument) << bad;
   EXPECT_THROW(init({"scene=scenes/no_such_scene.yaml"}), std::exception);
 }
@@ -203,27 +204,37 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
                                   fake_predicates, fake_fluents, 1),
                 0.0);
   }
-  // blue_box moved right beside red_box (1.5 cm gap along x): grasps whose fingers come down on
-  // that side fail, the others still work.
+  // blue_box moved right beside red_box (1.5 cm gap): grasps whose fingers come down on that
+  // side fail, the others still work. Which grasps fail depends on the IK samples the motion
+  // planner draws, so the four sides are tried until one gives both kinds (one fixed side skipped
+  // the test in some builds: every grasp worked there).
   const std::string object = "red_box";
   const int red = enc.find_movable(object);
   const int blue = enc.find_movable("blue_box");
   ASSERT_GE(red, 0);
   ASSERT_GE(blue, 0);
   const std::string place = enc.places()[enc.initial_place(red)].name;
-  Isometry3 X_WB = scene.movables[red].X_WO;
-  X_WB.translation().x() += kBesideOffset;
-  const auto blue_pose = manipulation::encode_pose(X_WB);
-  for (int k = 0; k < manipulation::kPoseFluents; ++k)
-    state.fluents["(p" + std::to_string(k) + " blue_box)"] = blue_pose[k];
   std::vector<std::string> failed, worked;
-  for (int g : enc.grasp_ids(red)) {
-    const auto c = call(object, place, enc.grasps()[g]);
-    (lib.check_transit(c, fake_predicates, fake_fluents, 0) == 0.0 ? worked : failed)
-        .push_back(enc.grasps()[g]);
+  const double sides[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  for (const auto& side : sides) {
+    Isometry3 X_WB = scene.movables[red].X_WO;
+    X_WB.translation().x() += side[0] * kBesideOffset;
+    X_WB.translation().y() += side[1] * kBesideOffset;
+    const auto blue_pose = manipulation::encode_pose(X_WB);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      state.fluents["(p" + std::to_string(k) + " blue_box)"] = blue_pose[k];
+    failed.clear();
+    worked.clear();
+    for (int g : enc.grasp_ids(red)) {
+      const auto c = call(object, place, enc.grasps()[g]);
+      (lib.check_transit(c, fake_predicates, fake_fluents, 0) == 0.0 ? worked : failed)
+          .push_back(enc.grasps()[g]);
+    }
+    // A side where every grasp failed has marked them all as failed here: stop there.
+    if (!failed.empty()) break;
   }
   if (failed.empty() || worked.empty())
-    GTEST_SKIP() << "red_box beside blue_box has " << failed.size() << " failing and "
+    GTEST_SKIP() << "red_box beside blue_box on any side has " << failed.size() << " failing and "
                  << worked.size() << " working grasps";
   // Failed grasps are refused by the relaxed check while others remain; those still answer yes.
   for (const std::string& g : failed)
@@ -241,8 +252,96 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
       modules::INFINITE_COST);
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
-  EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), 1);
+  EXPECT_GE(report["stats"]["learned_rejects"].get<long>(), 1);
   EXPECT_GE(report["stats"]["relaxed_rejects"].get<long>(), static_cast<long>(failed.size()));
+  current_state() = nullptr;
+}
+
+TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc.find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = enc.places()[enc.initial_place(red)].name;
+  const auto move = [&](const std::string& object, double dx, double dy) {
+    Isometry3 X = scene.movables[enc.find_movable(object)].X_WO;
+    X.translation().x() += dx;
+    X.translation().y() += dy;
+    const auto pose = manipulation::encode_pose(X);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+  };
+  // red_box far out of the arm's reach: no grasp has an IK solution.
+  constexpr double kOutOfReach = 4.0;  // [m] beyond the arm's ~1 m reach
+  move("red_box", kOutOfReach, 0);
+  const std::vector<int> grasps = enc.grasp_ids(red);
+  for (int g : grasps)
+    EXPECT_EQ(lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+                                fake_fluents, 0),
+              modules::INFINITE_COST);
+  // Another object moved and the arm elsewhere: IK never looked at either, so every grasp is
+  // refused from what was learnt, without a motion query.
+  move("blue_box", 0, 0.2);
+  state.fluents["(q0)"] += 1e-3;
+  for (int g : grasps)
+    EXPECT_EQ(lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+                                fake_fluents, 0),
+              modules::INFINITE_COST);
+  // red_box itself moved (back into reach): the tool pose is new, nothing is refused.
+  move("red_box", 0, 0);
+  bool reachable = false;
+  for (int g : grasps)
+    reachable |= lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+                                   fake_fluents, 0) == 0.0;
+  EXPECT_TRUE(reachable);
+  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), static_cast<long>(grasps.size()));
+  current_state() = nullptr;
+}
+
+TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused) {
+  // work=1: every query that needs more than its first configuration evaluation runs out of
+  // work — a budget failure, which proves nothing.
+  init({"scene=scenes/dexterity.yaml", "seed=1", "nodes=0", "work=1", "knowledge=1"});
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int rear = enc.find_movable("cube_rear1");
+  ASSERT_GE(rear, 0);
+  const std::string place = enc.places()[enc.initial_place(rear)].name;
+  const auto pick = call("cube_rear1", place, "side_0");
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  // The same goal with the same object poses from another arm configuration: tried again (one
+  // short attempt), not refused as if proven.
+  state.fluents["(q0)"] += 1e-3;
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  // Nor does the heuristic treat the grasp as failed.
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 1), 0.0);
+  // Another object moved: a different world, the whole budget again.
+  Isometry3 X = scene.movables[enc.find_movable("cube_front")].X_WO;
+  X.translation().y() += 0.05;
+  const auto pose = manipulation::encode_pose(X);
+  for (int k = 0; k < manipulation::kPoseFluents; ++k)
+    state.fluents["(p" + std::to_string(k) + " cube_front)"] = pose[k];
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  const auto& st = report["stats"];
+  EXPECT_EQ(st["transit_failures"].get<long>(), 3);
+  EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
+  EXPECT_EQ(st["relaxed_rejects"].get<long>(), 0);
+  EXPECT_EQ(st["budget_retries"].get<long>(), 1);
+  // Default attempts=3: two restarts for each call with the whole budget, none for the retry.
+  EXPECT_EQ(st["restarts"].get<long>(), 4);
   current_state() = nullptr;
 }
 

@@ -1,0 +1,70 @@
+#pragma once
+// What a session learns from failed geometric calls, each failure keyed by exactly what decides
+// it, so the symbolic search does not pay for the same failure again from every new state:
+//
+//  * NoIkSolution: the tool pose alone decides it — the target's pose and the grasp for a pick-up,
+//    the place and the grasp for a put-down (solve_ik sees no obstacle). Refused from then on,
+//    whatever the other objects' poses and the arm's start.
+//  * GoalInCollision: no IK solution, or none with a clear straight approach/lowering and retreat:
+//    decided by the tool pose and every obstacle — keyed by all object poses (not the arm's start).
+//  * NoPath for want of work (the budget ran out): NOT a proof — another seed or a grown roadmap
+//    may succeed (dexterity-11 without the board: a rear cube's top_3 pick that failed in one
+//    state succeeded in the next). It never refuses a call. It only lowers the budget of a retry of
+//    the same goal in a world with the same object poses while the roadmap has not grown since
+//    (retry_work_share()); the relaxed check does not see it (failed_somewhere: proofs only).
+//
+// IK is a sampled search (motion::QueryOptions::ik_attempts restarts): "no IK" after all of them
+// is taken as a proof here, as the module always has; docs/integration.md states it.
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "planner/modules/geometric_snapshot.h"
+#include "planner/motion/motion_types.h"
+
+namespace attache::manipulation {
+
+/// A geometric call's identity without the state: kind ('t' transit / 'f' transfer) and the
+/// encoded (target, place, grasp).
+struct GoalId {
+  char kind = 't';
+  int target = -1, place = -1, grasp = -1;
+};
+
+/// Not thread-safe; one per session.
+class FailureMemo {
+ public:
+  /// Records a failed call in `state`; `roadmap_growth` counts the nodes roadmap growth has added
+  /// in the session so far (not the start/goal nodes every query inserts). Statuses
+  /// other than NoIkSolution, GoalInCollision and NoPath (start invalid, cancelled, timed out)
+  /// are not learnt: they depend on the start or on the caller.
+  void record(const GoalId& goal, const GeometricSnapshot& state, motion::PlanStatus status,
+              long roadmap_growth);
+
+  /// The proven failure of `goal` in `state`, if one was learnt (NoIkSolution or
+  /// GoalInCollision); else Success.
+  motion::PlanStatus proven_failure(const GoalId& goal, const GeometricSnapshot& state) const;
+
+  /// Share of the call's work budget a new call of `goal` in `state` gets: 1, or
+  /// kBudgetRetryShare if the same goal already ran out of work with these object poses and the
+  /// roadmap has not grown since (`roadmap_growth` as in record()) — the retry differs only in
+  /// its seed and its start, so it gets one short attempt instead of the whole budget again.
+  double retry_work_share(const GoalId& goal, const GeometricSnapshot& state,
+                          long roadmap_growth) const;
+
+  /// True if `goal` failed with a proof (NoIkSolution, GoalInCollision) at least once, in any
+  /// state (the relaxed check's "tried here and failed").
+  bool failed_somewhere(const GoalId& goal) const;
+
+  /// Share of the budget for a retry that repeats a budget failure (see retry_work_share).
+  static constexpr double kBudgetRetryShare = 0.25;
+
+ private:
+  std::unordered_map<std::string, motion::PlanStatus> proofs_;  ///< proof key → status
+  std::unordered_map<std::string, long> budget_failures_;       ///< world key → growth then
+  std::unordered_set<std::string> failed_goals_;                ///< goal key, proofs only
+};
+
+}  // namespace attache::manipulation
