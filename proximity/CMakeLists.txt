@@ -2,6 +2,8 @@
 # FCL is a private dependency: its headers appear only in fcl_distance_engine.cpp.
 attache_library(attache_proximity
   SOURCES triangle_distance.cpp
+          exact_predicates.cpp
+          convex_hull.cpp
           gjk.cpp
           spatial_hash.cpp
           distance_mesh.cpp
