@@ -6,6 +6,13 @@
 #include <numeric>
 
 namespace attache::proximity {
+namespace {
+
+/// Nodes with fewer vertices get no hull: GJK scans them directly, and on sets this small a
+/// hull would cost more to build than it saves (tests/bench/bench_proximity.cpp).
+constexpr std::size_t kHullMinVertices = 32;
+
+}  // namespace
 
 void bound_vertices(const TriangleMesh& mesh, const std::uint32_t* vertices, std::size_t count,
                     Aabb& box, Vec3& center, double& radius) {
@@ -71,6 +78,15 @@ const DecompositionNode* DecompositionNode::child(int i, const TriangleMesh& mes
     split_done_.store(true, std::memory_order_release);
   });
   return children_[i].get();
+}
+
+const ConvexHull* DecompositionNode::hull(const TriangleMesh& mesh) const {
+  if (vertices.size() < kHullMinVertices) return nullptr;
+  std::call_once(hull_once_, [&] {
+    hull_ = std::make_unique<ConvexHull>(mesh.vertices().data(), vertices.data(),
+                                         static_cast<std::uint32_t>(vertices.size()));
+  });
+  return hull_.get();
 }
 
 std::size_t DecompositionNode::built_nodes() const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "proximity/convex_hull.h"
 
 namespace attache::proximity {
 
@@ -29,8 +30,13 @@ struct DecompositionNode {
   const DecompositionNode* child(int i, const TriangleMesh& mesh) const;
   /// Number of nodes below (and including) this one that exist now.
   std::size_t built_nodes() const;
+  /// Convex hull of `vertices`, built on first call (GJK's support mapping climbs it); null for
+  /// nodes so small that scanning their vertices is as fast. Thread-safe.
+  const ConvexHull* hull(const TriangleMesh& mesh) const;
 
  private:
+  mutable std::once_flag hull_once_;
+  mutable std::unique_ptr<ConvexHull> hull_;
   mutable std::once_flag split_once_;
   mutable std::atomic<bool> split_done_{false};
   mutable std::unique_ptr<DecompositionNode> children_[2];

@@ -166,12 +166,20 @@ GjkResult gjk_distance(const VertexSet& a, const VertexSet& b, const Isometry3& 
                        const GjkOptions& options) {
   const Eigen::Matrix3d R_BA = X_AB.linear().transpose();
   GjkResult result;
+  // Hull vertices of the previous support: consecutive directions are close, so the next
+  // climb starts next to its answer.
+  std::uint32_t warm_a = ConvexHull::kColdStart, warm_b = ConvexHull::kColdStart;
+  auto vertex = [](const VertexSet& set, const Vec3& d, std::uint32_t& warm) {
+    if (set.hull) {
+      warm = set.hull->support(d, warm);
+      return set.hull->mesh_index(warm);
+    }
+    return set.indices[support_index(set, d)];
+  };
   auto support = [&](const Vec3& d_A) {  // support of D = A - B in direction d (frame A)
     SimplexPoint sp;
-    const std::uint32_t i = support_index(a, d_A);
-    const std::uint32_t j = support_index(b, R_BA * (-d_A));
-    sp.ia = a.indices[i];
-    sp.ib = b.indices[j];
+    sp.ia = vertex(a, d_A, warm_a);
+    sp.ib = vertex(b, R_BA * (-d_A), warm_b);
     sp.a = a.vertices[sp.ia];
     sp.b = X_AB * b.vertices[sp.ib];
     sp.w = sp.a - sp.b;

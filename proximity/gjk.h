@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/mesh.h"
+#include "proximity/convex_hull.h"
 
 namespace attache::proximity {
 
@@ -15,6 +16,9 @@ struct VertexSet {
   const Vec3* vertices = nullptr;
   const std::uint32_t* indices = nullptr;
   std::uint32_t count = 0;
+  /// Optional: the convex hull of exactly these vertices. With it support mapping climbs the
+  /// hull's edge graph (warm-started per GJK call) instead of scanning every vertex.
+  const ConvexHull* hull = nullptr;
 };
 
 struct GjkOptions {
@@ -55,7 +59,8 @@ struct GjkResult {
 GjkResult gjk_distance(const VertexSet& a, const VertexSet& b, const Isometry3& X_AB,
                        const GjkOptions& options = {});
 
-/// Index (into set.indices) of the vertex maximising d·v. Linear scan.
+/// Index (into set.indices) of the vertex maximising d·v (the first one on ties). Linear scan
+/// over every vertex; ignores set.hull (the reference the hull's support is tested against).
 std::uint32_t support_index(const VertexSet& set, const Vec3& d);
 
 }  // namespace attache::proximity

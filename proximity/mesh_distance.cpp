@@ -34,6 +34,8 @@ struct SubMesh {
   Vec3 center = Vec3::Zero();
   double radius = 0;
   const DecompositionNode* node = nullptr;
+  /// Whose hull GJK may use: `node`, or the root's even when splitting in scratch.
+  const DecompositionNode* hull_node = nullptr;
 };
 
 SubMesh view(const DecompositionNode& n) {
@@ -46,6 +48,7 @@ SubMesh view(const DecompositionNode& n) {
   s.center = n.center;
   s.radius = n.radius;
   s.node = &n;
+  s.hull_node = &n;
   return s;
 }
 
@@ -119,7 +122,9 @@ class Search {
   void run(const DistanceMesh& a, const DistanceMesh& b, const Vec3& initial_dir) {
     initial_dir_ = initial_dir;
     SubMesh ra = view(a.root()), rb = view(b.root());
-    if (!options_.use_cache) ra.node = rb.node = nullptr;  // split in scratch, keep nothing
+    // Without the cache, split in scratch and keep nothing but the roots' hulls (GJK on the
+    // whole meshes' hulls, as the paper's stage 1).
+    if (!options_.use_cache) ra.node = rb.node = nullptr;
     visit(ra, rb, cheap_bound(ra, rb), true);
   }
 
@@ -266,8 +271,11 @@ class Search {
         go.absolute_tolerance = std::max(go.absolute_tolerance, kGjkToleranceShare * eps_);
       go.initial_direction_A =
           root && initial_dir_.squaredNorm() > 0 ? initial_dir_ : Vec3(X_AB_ * b.center - a.center);
-      const GjkResult g = gjk_distance({A_.vertices().data(), a.verts, a.nverts},
-                                       {B_.vertices().data(), b.verts, b.nverts}, X_AB_, go);
+      const ConvexHull* hull_a = a.hull_node ? a.hull_node->hull(A_) : nullptr;
+      const ConvexHull* hull_b = b.hull_node ? b.hull_node->hull(B_) : nullptr;
+      const GjkResult g =
+          gjk_distance({A_.vertices().data(), a.verts, a.nverts, hull_a},
+                       {B_.vertices().data(), b.verts, b.nverts, hull_b}, X_AB_, go);
       ++stats_.gjk_calls;
       offer_vertices(g);
       if (root && !g.overlap && g.lower_bound > 0) root_dir_ = g.direction_A;
@@ -345,6 +353,7 @@ class Search {
       c[i].verts = v;
       c[i].nverts = nv;
       c[i].node = nullptr;
+      c[i].hull_node = nullptr;
       bound_vertices(m, v, nv, c[i].box, c[i].center, c[i].radius);
     }
   }
