@@ -15,7 +15,7 @@ reported as "timeout (cpu)".
 
   nice -n 10 python3 tests/bench/symbolic_tfdm.py --cli build/app/attache-cli \\
       --modules build/tests/planner/modules --time-limit 30 [--sets transport-modules,...] \\
-      [--problems p20,p24]
+      [--problems p20,p24] [--search 'portfolio(novelty)']
 """
 import argparse
 import json
@@ -61,6 +61,8 @@ def main():
     ap.add_argument("--time-limit", type=float, default=30.0)
     ap.add_argument("--sets", default=",".join(DOMAINS))
     ap.add_argument("--problems", default="")
+    ap.add_argument("--search", default="",
+                    help="passed to attache-cli plan --search (default: its own, the portfolio)")
     ap.add_argument("--cpu-limit", type=float, default=0.0,
                     help="RLIMIT_CPU per planner process in seconds (0 = none)")
     args = ap.parse_args()
@@ -82,7 +84,8 @@ def main():
                 continue
             path = os.path.join(folder, prob)
             proc, cpu, wall = run([args.cli, "plan", domain, path, "--module-path", args.modules,
-                                   "--time-limit", str(args.time_limit), "--json"],
+                                   "--time-limit", str(args.time_limit), "--json"] +
+                                  (["--search", args.search] if args.search else []),
                                   args.time_limit + 60, args.cpu_limit)
             try:
                 j = json.loads(proc.stdout)
