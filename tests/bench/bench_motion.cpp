@@ -10,7 +10,8 @@
 //
 //   bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] [--scenes a,b,..]
 //                [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] [--nodes N]
-//                [--tree-step R] [--tree-samples N] [--verbose 0|1]
+//                [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1]
+//                [--query-cache DIR] [--kinds a,b] [--keep-paths 0|1]
 //
 // --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them); --trees 0
 // runs ours without the certified trees (ablation); --nodes N builds
@@ -69,6 +70,9 @@ constexpr double kManipulationTimeLimit = 30.0;
 
 /// --verbose 1: one stderr line of MotionStats per query of ours (where the time goes).
 bool g_verbose = false;
+/// --referee 0: skip the dense FCL check of returned paths (profiling only: no colliding-edge
+/// counts then; the check costs more CPU than the planners and drowns their profile).
+bool g_referee = true;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -218,6 +222,7 @@ Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclC
   double length = 0;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) length += (path[i + 1] - path[i]).norm();
   r.length = length;
+  if (!g_referee) return r;
   Referee referee(scene, fcl, q.state);
   r.colliding_edges = referee.colliding_edges(path);
   return r;
@@ -252,6 +257,7 @@ Run run_ours(MotionPlanner& planner, const Scene& scene, const testing::FclClear
   }
   if (!r.ok) return r;
   r.length = m.stats.path_length;
+  if (!g_referee) return r;
   Referee referee(scene, fcl, q.state);
   r.colliding_edges = referee.colliding_edges(m.path);
   return r;
@@ -432,11 +438,82 @@ std::vector<Query> hard_queries(const Scene& scene, const testing::FclClearanceW
   return out;
 }
 
+/// --query-cache DIR: the hard queries of scene S are read from DIR/S.txt if it exists (no
+/// derivation run, no manipulation table), else derived and written there. For before/after
+/// comparisons of planner changes on the same queries (a change in the planner also changes
+/// which queries the derivation produces).
+std::string g_query_cache;
+/// --kinds a,b: time only queries of these kinds (transit, transfer, home; default all).
+std::string g_kinds;
+
+void write_vector(std::ostream& out, const Eigen::VectorXd& v) {
+  out << v.size();
+  for (int i = 0; i < v.size(); ++i) out << ' ' << v[i];
+  out << '\n';
+}
+
+Eigen::VectorXd read_vector(std::istream& in) {
+  int n = 0;
+  in >> n;
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) in >> v[i];
+  return v;
+}
+
+void save_queries(const std::string& path, const std::vector<Query>& queries) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << queries.size() << '\n';
+  for (const Query& q : queries) {
+    out << q.name << '\n'
+        << q.kind << '\n'
+        << q.state.held << '\n'
+        << (q.state.held_grasp.empty() ? "-" : q.state.held_grasp) << '\n';
+    write_vector(out, q.start);
+    write_vector(out, q.goal);
+    out << q.state.X_WM.size() << '\n';
+    for (const Isometry3& X : q.state.X_WM) {
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) out << X.matrix()(r, c) << ' ';
+      }
+      out << '\n';
+    }
+  }
+}
+
+bool load_queries(const std::string& path, std::vector<Query>& queries) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::size_t n = 0;
+  in >> n;
+  for (std::size_t k = 0; k < n; ++k) {
+    Query q;
+    in >> q.name >> q.kind >> q.state.held >> q.state.held_grasp;
+    if (q.state.held_grasp == "-") q.state.held_grasp.clear();
+    q.start = read_vector(in);
+    q.goal = read_vector(in);
+    std::size_t poses = 0;
+    in >> poses;
+    for (std::size_t i = 0; i < poses; ++i) {
+      Isometry3 X = Isometry3::Identity();
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) in >> X.matrix()(r, c);
+      }
+      q.state.X_WM.push_back(X);
+    }
+    q.state.q = q.start;
+    queries.push_back(std::move(q));
+  }
+  return static_cast<bool>(in);
+}
+
 /// --nodes: initial roadmap size (0: the planner's default; the modules use 60-100).
 int g_initial_nodes = 0;
 /// --tree-step / --tree-samples: TreeOptions (0: the planner's defaults).
 double g_tree_step = 0;
 int g_tree_samples = 0;
+/// --keep-paths 0: found paths are not added to the roadmap (PlannerOptions::keep_paths).
+bool g_keep_paths = true;
 
 PlannerOptions planner_options(std::uint64_t roadmap_seed, bool trees) {
   PlannerOptions o;
@@ -445,6 +522,7 @@ PlannerOptions planner_options(std::uint64_t roadmap_seed, bool trees) {
   if (g_tree_step > 0) o.connector.trees.step = g_tree_step;
   if (g_tree_samples > 0) o.connector.trees.max_samples = g_tree_samples;
   if (!trees) o.connector.trees.max_samples = 0;
+  o.keep_paths = g_keep_paths;
   return o;
 }
 
@@ -470,6 +548,14 @@ int main(int argc, char** argv) {
       manipulation = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--verbose"))
       g_verbose = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--keep-paths"))
+      g_keep_paths = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--kinds"))
+      g_kinds = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--query-cache"))
+      g_query_cache = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--referee"))
+      g_referee = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--ompl"))
       ompl = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--nodes"))
@@ -484,7 +570,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] "
                    "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
-                   "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1]\n");
+                   "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
+                   "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1]\n");
       return 64;
     }
   }
@@ -504,15 +591,26 @@ int main(int argc, char** argv) {
     const auto scene = std::make_shared<const Scene>(
         load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
     const testing::FclClearanceWorld fcl(*scene);
-    std::vector<Query> all;
-    {
+    std::vector<Query> all, queries;
+    const std::string cache = g_query_cache.empty() ? "" : g_query_cache + "/" + name + ".txt";
+    if (cache.empty() || !load_queries(cache, queries)) {
+      queries.clear();
       MotionPlanner deriver(scene, make_proximity_clearance_world(scene),
                             planner_options(kDerivationSeed, trees));
       deriver.prepare();
       const std::string lines = manipulation_queries(deriver, name, all);
       if (manipulation) manipulation_lines.push_back(lines);
+      queries = hard_queries(*scene, fcl, all, per_kind);
+      if (!cache.empty()) save_queries(cache, queries);
     }
-    const std::vector<Query> queries = hard_queries(*scene, fcl, all, per_kind);
+    if (!g_kinds.empty()) {
+      std::vector<Query> kept;
+      for (Query& q : queries) {
+        if (("," + g_kinds + ",").find("," + q.kind + ",") != std::string::npos)
+          kept.push_back(std::move(q));
+      }
+      queries = std::move(kept);
+    }
     std::fprintf(stderr, "%s: %zu queries from the manipulation run, %zu hard ones used\n",
                  name.c_str(), all.size(), queries.size());
     std::map<std::string, std::map<std::string, std::vector<Run>>> runs;  // kind -> planner
