@@ -46,6 +46,21 @@ EdgeState DynamicFactor::edge_state(const Roadmap& roadmap, int edge) {
   return verdict;
 }
 
+void DynamicFactor::mark_edge_free(const Roadmap& roadmap, int edge) {
+  if (trivial()) return;
+  if (edge >= static_cast<int>(edge_state_.size())) {
+    edge_state_.resize(roadmap.num_edges(), EdgeState::Unknown);
+  }
+  if (edge_state_[edge] == EdgeState::Unknown) edge_state_[edge] = EdgeState::Free;
+}
+
+const std::vector<double>* DynamicFactor::node_eta(const Roadmap& roadmap, int node) {
+  static const std::vector<double> kNone;
+  if (trivial()) return &kNone;
+  if (!node_valid(roadmap, node)) return nullptr;
+  return &node_eta_.at(node);
+}
+
 bool DynamicFactor::clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {
   return clearance(q, eta, margin_);
 }

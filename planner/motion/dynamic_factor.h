@@ -37,6 +37,15 @@ class DynamicFactor {
     return edge < static_cast<int>(edge_state_.size()) && edge_state_[edge] == EdgeState::Blocked;
   }
 
+  bool edge_known_free(int edge) const {
+    return edge < static_cast<int>(edge_state_.size()) && edge_state_[edge] == EdgeState::Free;
+  }
+  /// Records that roadmap edge `edge` was certified free in this factor's geometry outside the
+  /// cache (a query's tree or shortcut segment that became a roadmap edge).
+  void mark_edge_free(const Roadmap& roadmap, int edge);
+  /// Bounds of node n resolved to the factor's margin (cached), or nullptr if it is not valid.
+  const std::vector<double>* node_eta(const Roadmap& roadmap, int node);
+
   /// Uncached checks for configurations and segments that are not in the roadmap. Bounds are
   /// resolved up to s + margin (default: the factor's clearance margin).
   bool clearance(const Eigen::VectorXd& q, std::vector<double>& eta);

@@ -303,6 +303,7 @@ void MotionPlanner::finish(QueryContext& ctx, const Eigen::VectorXd& start,
     return;
   }
   std::vector<Eigen::VectorXd> path = std::move(cr.path);
+  const std::size_t raw_vertices = path.size();
   const GoalCandidate& goal = candidates[cr.goal];
   result.stats.path_length_raw = path_length(head) + path_length(path) + path_length(goal.tail);
   if (!goal.tail.empty()) result.stats.path_length_raw += (goal.tail.front() - path.back()).norm();
@@ -315,6 +316,14 @@ void MotionPlanner::finish(QueryContext& ctx, const Eigen::VectorXd& start,
     result.stats.shortcut_attempts = ss.attempts;
     result.stats.shortcuts_accepted = ss.accepted;
     result.stats.shortcut_seconds = seconds_since(t_short);
+  }
+  if (options_.keep_paths && raw_vertices > 2) {
+    // Every vertex was proven clear and every segment certified in the static group and in
+    // each of `factors` (roadmap edges, tree edges, shortcuts alike).
+    for (int e : roadmap_->add_certified_path(path)) {
+      if (e < 0) continue;
+      for (DynamicFactor* f : factors) f->mark_edge_free(*roadmap_, e);
+    }
   }
   // head ends at start, path starts at start: join without repeating it.
   std::vector<Eigen::VectorXd> full = head;

@@ -39,7 +39,11 @@ struct PlannerOptions {
   int initial_nodes = 600;  ///< roadmap size built before the first query
   ConnectorOptions connector;
   CartesianPathOptions cartesian;
-  ShortcutOptions shortcut;       ///< seed is replaced by each query's seed
+  ShortcutOptions shortcut;  ///< seed is replaced by each query's seed
+  /// Certified paths that needed the roadmap or the trees become part of the roadmap (vertices
+  /// as nodes, segments as Free edges, also in the query's cached dynamic factors), so later
+  /// queries between nearby ends find them already certified (Roadmap::add_certified_path).
+  bool keep_paths = true;
   double lift_distance = 0.05;    ///< held object lifted / lowered this far along its z axis [m]
   double default_velocity = 1.0;  ///< for joints without a URDF limit [rad/s]
   double acceleration_per_velocity = 2.0;  ///< acceleration limit = this × velocity limit [1/s]

@@ -11,6 +11,17 @@ bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out) {
   return true;
 }
 
+bool PathChecker::node_clearance(int node, GroupClearance& out) {
+  out.eta.resize(factors_.size() + 1);
+  if (include_static_) out.eta[0] = roadmap_.resolved_eta(node);
+  for (std::size_t f = 0; f < factors_.size(); ++f) {
+    const std::vector<double>* eta = factors_[f]->node_eta(roadmap_, node);
+    if (eta == nullptr) return false;
+    out.eta[f + 1] = *eta;
+  }
+  return true;
+}
+
 namespace {
 
 /// [m] Segment ends (shortcuts, direct segments, tree edges) are resolved at most this far above

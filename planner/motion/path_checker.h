@@ -30,6 +30,10 @@ class PathChecker {
   /// A zero abs_dq checks validity only (every pair > s), which is far cheaper near obstacles
   /// than resolving a 0.25 m margin.
   bool clearance(const Eigen::VectorXd& q, GroupClearance& out, const Eigen::VectorXd& abs_dq);
+  /// clearance(q, out) for the roadmap node at q: its static bounds and each factor's cached
+  /// node bounds, computed only where not known yet (a start or goal that earlier queries made
+  /// a node, e.g. the scene's initial configuration).
+  bool node_clearance(int node, GroupClearance& out);
   /// Certifies the straight segment in every group (clearances from clearance()).
   bool certify(const Eigen::VectorXd& q_a, const GroupClearance& c_a, const Eigen::VectorXd& q_b,
                const GroupClearance& c_b);

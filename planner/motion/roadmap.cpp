@@ -113,12 +113,16 @@ int Roadmap::add_samples(std::vector<Eigen::VectorXd>& candidates, int count,
   std::vector<char> valid(batch, 0), done(batch, 0);
   std::vector<std::vector<double>> eta(batch);
   std::vector<CertifierStats> worker_stats(workers);
+  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(dof_);
   parallel_for(
       batch, workers,
       [&](std::size_t i, unsigned w) {
         query(w).reset_warm_start();
-        valid[i] = certifier_->clearance(query(w), candidates[i], options_.clearance_margin, eta[i],
-                                         worker_stats[w]);
+        valid[i] = options_.lazy_node_bounds
+                       ? certifier_->clearance_for_motion(query(w), candidates[i], validity_only,
+                                                          eta[i], worker_stats[w])
+                       : certifier_->clearance(query(w), candidates[i], options_.clearance_margin,
+                                               eta[i], worker_stats[w]);
         done[i] = 1;
       },
       [&control] { return control.should_stop(); });
@@ -132,6 +136,7 @@ int Roadmap::add_samples(std::vector<Eigen::VectorXd>& candidates, int count,
     if (!valid[i]) continue;
     ++stats_.valid_samples;
     const int n = insert_node(std::move(candidates[i]), std::move(eta[i]));
+    nodes_[n].resolved = !options_.lazy_node_bounds;
     connect(n, options_.neighbours);
     ++added;
   }
@@ -170,6 +175,10 @@ bool Roadmap::certify_all(const PlanControl& control) {
   std::vector<int> unknown_edges;
   for (int e = 0; e < num_edges(); ++e) {
     if (edges_[e].state == EdgeState::Unknown) unknown_edges.push_back(e);
+  }
+  for (int e : unknown_edges) {
+    resolved_eta(edges_[e].a);
+    resolved_eta(edges_[e].b);
   }
   const unsigned workers = static_cast<unsigned>(queries_.size());
   std::vector<EdgeStatus> result(unknown_edges.size(), EdgeStatus::Unproven);
@@ -235,9 +244,70 @@ int Roadmap::add_configuration(const Eigen::VectorXd& q, const std::vector<doubl
   return n;
 }
 
+int Roadmap::find_node(const Eigen::VectorXd& q) const {
+  if (impl_->nn.size() == 0) return -1;
+  const int n = nearest(q, 1).front();
+  return (nodes_[n].q - q).norm() == 0.0 ? n : -1;
+}
+
+const std::vector<double>& Roadmap::resolved_eta(int n) {
+  RoadmapNode& node = nodes_[n];
+  if (node.resolved) return node.eta;
+  std::vector<double> eta;
+  certifier_->clearance(query(0), node.q, options_.clearance_margin, eta, stats_.certifier);
+  // Both are lower bounds of the same distances (the node is proven valid), so their maximum is
+  // one too, even where a bounded answer came out lower than the proof's.
+  for (std::size_t p = 0; p < eta.size(); ++p) node.eta[p] = std::max(node.eta[p], eta[p]);
+  node.resolved = true;
+  return node.eta;
+}
+
+std::vector<int> Roadmap::add_certified_path(const std::vector<Eigen::VectorXd>& path) {
+  std::vector<int> ids;
+  ids.reserve(path.size());
+  for (const Eigen::VectorXd& q : path) {
+    int n = find_node(q);
+    if (n < 0) {
+      // Proven valid: every pair is farther apart than s, so s is a lower bound of each.
+      n = insert_node(q, std::vector<double>(model_->num_pairs(), scene_.options.safety_distance));
+      nodes_[n].resolved = false;
+      connect(n, options_.neighbours);
+    }
+    ids.push_back(n);
+  }
+  std::vector<int> edges;
+  for (std::size_t i = 1; i < ids.size(); ++i) {
+    const int a = ids[i - 1], b = ids[i];
+    if (a == b) {
+      edges.push_back(-1);
+      continue;
+    }
+    int id = -1;
+    for (const auto& [m, e] : nodes_[a].adjacent) {
+      if (m == b) id = e;
+    }
+    if (id < 0) {
+      RoadmapEdge e;
+      e.a = a;
+      e.b = b;
+      e.length = (nodes_[b].q - nodes_[a].q).norm();
+      id = static_cast<int>(edges_.size());
+      edges_.push_back(e);
+      nodes_[a].adjacent.emplace_back(b, id);
+      nodes_[b].adjacent.emplace_back(a, id);
+    }
+    // The same segment as the one certified (edge ends are exactly the path's vertices).
+    if (edges_[id].state == EdgeState::Unknown) edges_[id].state = EdgeState::Free;
+    edges.push_back(id);
+  }
+  return edges;
+}
+
 EdgeState Roadmap::certify_edge(int id) {
   RoadmapEdge& e = edges_[id];
   if (e.state != EdgeState::Unknown) return e.state;
+  resolved_eta(e.a);
+  resolved_eta(e.b);
   const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
                                            nodes_[e.b].eta, stats_.certifier);
   ++stats_.edges_certified;

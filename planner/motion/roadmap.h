@@ -35,6 +35,10 @@ struct RoadmapOptions {
   double clearance_margin = 0.25;
   /// Candidate samples drawn per batch per requested node (valid fraction is unknown a priori).
   int oversampling = 2;
+  /// Samples are only checked valid (every pair > s, bounded queries that stop early) and get
+  /// their bounds resolved to the margin the first time an edge of theirs is certified: lazy
+  /// searches use few of a roadmap's nodes, so most are never resolved.
+  bool lazy_node_bounds = true;
 };
 
 enum class EdgeState : std::uint8_t { Unknown, Free, Blocked };
@@ -42,6 +46,10 @@ enum class EdgeState : std::uint8_t { Unknown, Free, Blocked };
 struct RoadmapNode {
   Eigen::VectorXd q;
   std::vector<double> eta;  ///< static clearance lower bounds, one per static pair
+  /// eta resolved up to s + clearance_margin. Nodes taken over from a query's certified path
+  /// (add_certified_path) start with eta = s (they are proven valid, nothing more) and are
+  /// resolved the first time an edge of theirs is certified.
+  bool resolved = true;
   /// (neighbour node, edge index)
   std::vector<std::pair<int, int>> adjacent;
 };
@@ -84,6 +92,17 @@ class Roadmap {
   /// The same linked to its `k` nearest (queries link their start and goals more widely: their
   /// edges are checked lazily, and an end in a cluttered spot needs more candidates).
   int add_configuration(const Eigen::VectorXd& q, const std::vector<double>& eta, int k);
+  /// Takes over a query's path whose every vertex is proven valid and every segment certified
+  /// free against the static geometry: vertices become nodes (an existing node at exactly the
+  /// same q is reused; new ones are linked to their k nearest like samples and resolved lazily),
+  /// consecutive vertices get a Free edge. Later queries then find the route already certified
+  /// (statically; dynamic groups are cached per factor). Returns the edge of every segment (-1
+  /// for a segment of zero length).
+  std::vector<int> add_certified_path(const std::vector<Eigen::VectorXd>& path);
+  /// Index of the node at exactly q, or -1.
+  int find_node(const Eigen::VectorXd& q) const;
+  /// Node n's bounds resolved to the roadmap's margin (a no-op for sampled nodes).
+  const std::vector<double>& resolved_eta(int n);
   /// Certifies edge e against the static geometry if still Unknown; returns its state. Uses the
   /// calling thread's query slot 0 (call from one thread at a time).
   EdgeState certify_edge(int e);

@@ -23,14 +23,19 @@ int edge_between(const Roadmap& roadmap, int a, int b) {
 /// the objects at the start and the goal). Returns false at the first failure, which is cached.
 bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
               const std::vector<int>& nodes) {
-  for (int n : nodes) {
-    for (DynamicFactor* f : factors) {
-      if (!f->node_valid(roadmap, n)) return false;
-    }
-  }
   std::vector<int> edges;
   for (std::size_t i = 1; i < nodes.size(); ++i)
     edges.push_back(edge_between(roadmap, nodes[i - 1], nodes[i]));
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    for (DynamicFactor* f : factors) {
+      // An edge known free in f proves both its ends valid in f (an earlier query's path).
+      if ((i > 0 && f->edge_known_free(edges[i - 1])) ||
+          (i < edges.size() && f->edge_known_free(edges[i]))) {
+        continue;
+      }
+      if (!f->node_valid(roadmap, nodes[i])) return false;
+    }
+  }
   std::vector<int> order;
   for (std::size_t lo = 0, hi = edges.size(); lo < hi;) {
     order.push_back(edges[lo++]);
@@ -105,8 +110,14 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
       }
     }
   }
+  // Ends that are roadmap nodes already (the scene's initial configuration, an earlier query's
+  // path) reuse the bounds kept there instead of a full evaluation at the roadmap's margin.
+  const auto end_clearance = [&roadmap, &checker](const Eigen::VectorXd& q, GroupClearance& c) {
+    const int n = roadmap.find_node(q);
+    return n >= 0 ? checker.node_clearance(n, c) : checker.clearance(q, c);
+  };
   GroupClearance c_start;
-  if (!checker.clearance(start, c_start)) {
+  if (!end_clearance(start, c_start)) {
     result.status = PlanStatus::StartInvalid;
     result.message = "the start configuration is not clear by the safety distance";
     return result;
@@ -114,7 +125,7 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   std::vector<int> valid;
   std::vector<GroupClearance> c_goal(goals.size());
   for (std::size_t g = 0; g < goals.size(); ++g) {
-    if (checker.clearance(goals[g], c_goal[g])) valid.push_back(static_cast<int>(g));
+    if (end_clearance(goals[g], c_goal[g])) valid.push_back(static_cast<int>(g));
   }
   if (valid.empty()) {
     result.status = PlanStatus::GoalInCollision;
@@ -165,6 +176,34 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
                         [e](const DynamicFactor* f) { return f->edge_known_blocked(e); });
   };
 
+  const auto succeed = [&](const std::vector<int>& nodes) {
+    const auto it = std::find(goal_nodes.begin(), goal_nodes.end(), nodes.back());
+    result.goal = goal_of_node[static_cast<std::size_t>(it - goal_nodes.begin())];
+    result.path.reserve(nodes.size());
+    result.path.push_back(start);
+    for (std::size_t i = 1; i + 1 < nodes.size(); ++i)
+      result.path.push_back(roadmap.node(nodes[i]).q);
+    result.path.push_back(goals[result.goal]);
+    result.status = PlanStatus::Success;
+    return result;
+  };
+
+  // A route certified in every group already (paths kept from earlier queries, edges earlier
+  // searches certified) needs no check at all; the lazy search below would prefer any shorter
+  // route through unchecked edges and, after its first rejection, run the trees.
+  SearchFilter known = filter;
+  known.edge_ok = [&roadmap, &factors](int e) {
+    return roadmap.edge(e).state == EdgeState::Free &&
+           std::all_of(factors.begin(), factors.end(), [e](const DynamicFactor* f) {
+             return f->trivial() || f->edge_known_free(e);
+           });
+  };
+  ++stats.searches;
+  if (const std::vector<int> nodes = shortest_path(roadmap, start_node, goal_nodes, known);
+      !nodes.empty() && validate(roadmap, factors, nodes)) {
+    return succeed(nodes);
+  }
+
   int added = 0;
   int dropped = 0;  // candidate paths the lazy checks rejected
   bool tried_trees = options.trees.max_samples <= 0;
@@ -213,15 +252,7 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
       ++dropped;
       continue;
     }
-    const auto it = std::find(goal_nodes.begin(), goal_nodes.end(), nodes.back());
-    result.goal = goal_of_node[static_cast<std::size_t>(it - goal_nodes.begin())];
-    result.path.reserve(nodes.size());
-    result.path.push_back(start);
-    for (std::size_t i = 1; i + 1 < nodes.size(); ++i)
-      result.path.push_back(roadmap.node(nodes[i]).q);
-    result.path.push_back(goals[result.goal]);
-    result.status = PlanStatus::Success;
-    return result;
+    return succeed(nodes);
   }
 }
 

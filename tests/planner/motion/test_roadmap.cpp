@@ -61,5 +61,28 @@ TEST(Roadmap, SameSeedSameRoadmapOnAnyNumberOfThreads) {
   }
 }
 
+TEST(Roadmap, LazyNodeBoundsKeepTheNodesAndTheEdgeVerdicts) {
+  const Scene scene = dexterity();
+  const ProximityClearanceWorld world(scene);
+  RoadmapOptions lazy, eager;
+  lazy.lazy_node_bounds = true;
+  eager.lazy_node_bounds = false;
+  Roadmap a(scene, world, lazy), b(scene, world, eager);
+  a.grow(kNodes / 2, {});
+  b.grow(kNodes / 2, {});
+  ASSERT_EQ(a.num_nodes(), b.num_nodes());
+  for (int i = 0; i < a.num_nodes(); ++i) {
+    EXPECT_EQ(a.node(i).q, b.node(i).q);
+    EXPECT_FALSE(a.node(i).resolved);
+    EXPECT_TRUE(b.node(i).resolved);
+  }
+  constexpr int kEdges = 40;
+  for (int e = 0; e < kEdges; ++e) {
+    EXPECT_EQ(a.certify_edge(e), b.certify_edge(e)) << "edge " << e;
+    EXPECT_TRUE(a.node(a.edge(e).a).resolved);
+    EXPECT_TRUE(a.node(a.edge(e).b).resolved);
+  }
+}
+
 }  // namespace
 }  // namespace attache::motion

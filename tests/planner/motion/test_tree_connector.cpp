@@ -66,6 +66,32 @@ PlannerOptions tiny(bool trees) {
   return o;
 }
 
+TEST(TreeConnector, KeptPathServesTheSameQueryAgainWithoutTrees) {
+  const auto scene = board_scene();
+  for (const bool keep : {true, false}) {
+    PlannerOptions o = tiny(true);
+    o.keep_paths = keep;
+    MotionPlanner planner(scene, make_proximity_clearance_world(scene), o);
+    const MotionResult first = pick_under_board(planner);
+    ASSERT_TRUE(first.ok()) << to_string(first.status) << ": " << first.message;
+    EXPECT_GT(first.stats.tree_samples, 0);
+    const int nodes = planner.roadmap().num_nodes();
+    const MotionResult again = pick_under_board(planner);
+    ASSERT_TRUE(again.ok()) << to_string(again.status) << ": " << again.message;
+    if (!keep) {
+      EXPECT_GT(again.stats.tree_samples, 0) << "without kept paths the trees run again";
+      continue;
+    }
+    // The first path's vertices and certified segments are roadmap nodes and Free edges now
+    // (static and in the movables' cached factors): the search finds them, no trees.
+    EXPECT_GT(nodes, kTinyRoadmap + 2);
+    EXPECT_EQ(again.stats.tree_samples, 0);
+    EXPECT_LT(2 * again.stats.work, first.stats.work)
+        << "first " << first.stats.work << ", again " << again.stats.work;
+    expect_densely_clear(*scene, again.path, again.free_begin, again.free_end);
+  }
+}
+
 TEST(TreeConnector, ReachUnderTheBoardThatATinyRoadmapMisses) {
   const auto scene = board_scene();
   MotionPlanner without(scene, make_proximity_clearance_world(scene), tiny(false));
