@@ -176,6 +176,7 @@ GjkResult gjk_distance(const VertexSet& a, const VertexSet& b, const Isometry3& 
     }
     return set.indices[support_index(set, d)];
   };
+  double best_pair2 = std::numeric_limits<double>::infinity();
   auto support = [&](const Vec3& d_A) {  // support of D = A - B in direction d (frame A)
     SimplexPoint sp;
     sp.ia = vertex(a, d_A, warm_a);
@@ -183,11 +184,17 @@ GjkResult gjk_distance(const VertexSet& a, const VertexSet& b, const Isometry3& 
     sp.a = a.vertices[sp.ia];
     sp.b = X_AB * b.vertices[sp.ib];
     sp.w = sp.a - sp.b;
-    const double pair = sp.w.norm();
-    if (pair < result.upper_bound) {
-      result.upper_bound = pair;
-      result.vertex_a = sp.ia;
-      result.vertex_b = sp.ib;
+    // The square root only for pairs that can be closer (sqrt is monotone, so the same pairs
+    // win as when comparing lengths).
+    const double pair2 = sp.w.squaredNorm();
+    if (pair2 < best_pair2) {
+      const double pair = std::sqrt(pair2);
+      if (pair < result.upper_bound) {
+        result.upper_bound = pair;
+        best_pair2 = pair2;
+        result.vertex_a = sp.ia;
+        result.vertex_b = sp.ib;
+      }
     }
     return sp;
   };
