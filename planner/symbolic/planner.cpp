@@ -175,7 +175,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     // it, where lazy search queues them under the parent's value and then pops long runs of
     // dead ends or plateau states (crew planning p16: lazy FF + goal count does not solve it in
     // 230 000 expansions, eager in about 100; transport p24: 1 400; peg solitaire p29, where
-    // 93 % of the evaluated states are dead ends: lazy FF alone not in 200 000, eager FF + goal
+    // half of the evaluated boards are dead ends: lazy FF alone not in 200 000, eager FF + goal
     // count in 22 000).
     const bool dead_end_heavy = run.stats.retired_heuristics > 0;
     SearchLimits second = base;

@@ -159,7 +159,7 @@ TEST(TfdModularPortfolio, DeadEndHeavyCrewPlanningDropsTheGoalCount) {
 
 TEST(TfdModularPortfolio, DeadEndHeavyPegSolitaireRestartsEager) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
-  // Peg solitaire p29: over 90 % of the evaluated boards are FF dead ends, and the counters of
+  // Peg solitaire p29: half of the evaluated boards are FF dead ends, and the counters of
   // countIt keep boards reached by different jump orders apart. Lazy search pops the dead ends
   // it queued under their parents' values (FF alone did not solve it in 200 000 expansions);
   // the eager restart evaluates successors before queueing them (~16 000 expansions).
