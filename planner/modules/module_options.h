@@ -12,12 +12,14 @@
 
 namespace attache::manipulation {
 
-/// Attempts of a geometric call when the problem sets none: the budget as 1/4 + 1/4 + 1/2.
-/// Dexterity rear-cube problems (docs/benchmarks.md, Table II, 2026-12-17): board runs with a
-/// first pick that used the whole budget in one attempt 5.0-5.8 s CPU -> 1.2-1.3 s; dexterity-11
-/// without the board 6.9-14.8 s -> 4.3-7.3 s (seeds 1-4). Four attempts (1/8 1/8 1/4 1/2) left
-/// one of those runs unsolved in 60 s; 4 x 1/4 was as good as three.
-inline constexpr int kDefaultAttempts = 3;
+/// Attempts of a geometric call when the problem sets none: the budget as 1/2 + 1/2. Dexterity
+/// rear-cube problems (docs/benchmarks.md, Table II, 2026-12-17, same build, load 6-10, CPU):
+/// one attempt: board outliers 5.0-5.8 s (a first pick that used the whole budget; another seed
+/// needed 720 evaluations); 3 attempts (1/4 1/4 1/2): those 1.1-1.5 s but the moderate seeds
+/// slower (dexterity-03/05 board seeds 1, 5: 1.6-2.1 s against 0.8-0.9 s); 2 attempts: 0.8-1.1 s
+/// there, outliers 1.5-1.9 s. 4 attempts (1/8 1/8 1/4 1/2) left dexterity-11 (no board, seed 2)
+/// unsolved in 60 s.
+inline constexpr int kDefaultAttempts = 2;
 /// More attempts than this would give the first ones almost no budget.
 inline constexpr int kMaxAttempts = 8;
 

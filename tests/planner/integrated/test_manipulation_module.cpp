@@ -340,8 +340,8 @@ TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused)
   EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
   EXPECT_EQ(st["relaxed_rejects"].get<long>(), 0);
   EXPECT_EQ(st["budget_retries"].get<long>(), 1);
-  // Default attempts=3: two restarts for each call with the whole budget, none for the retry.
-  EXPECT_EQ(st["restarts"].get<long>(), 4);
+  // Default attempts=2: one restart for each call with the whole budget, none for the retry.
+  EXPECT_EQ(st["restarts"].get<long>(), 2);
   current_state() = nullptr;
 }
 
