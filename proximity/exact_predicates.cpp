@@ -178,6 +178,10 @@ int orient3d_sign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
   // The bound covers the rounding of the differences too (they are the first operation).
   if (det > bound) return 1;
   if (det < -bound) return -1;
+  // A zero permanent means every term has an exactly zero factor (a difference is zero only
+  // for equal coordinates, a product only for a zero factor, without underflow): coplanar in
+  // an axis plane, as mesh caps and box faces are. Exactly zero, no expansion needed.
+  if (permanent == 0) return 0;
   return orient3d_exact(a, b, c, p);
 }
 
@@ -188,6 +192,7 @@ int orient2d_sign(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j) {
   const double bound = kOrient2dBound * (std::abs(l) + std::abs(r));
   if (det > bound) return 1;
   if (det < -bound) return -1;
+  if (l == 0 && r == 0) return 0;  // both products have a zero factor (see orient3d_sign)
   const Expansion e = cross_term(difference(b[i], a[i]), difference(c[j], a[j]),
                                  difference(b[j], a[j]), difference(c[i], a[i]));
   return sign(e);
