@@ -2,13 +2,16 @@
 // ours and FCL in the same run, then how pair time grows with the environment mesh size.
 //
 //   bench_proximity [--configs N] [--growth-queries N] [--scenes a,b] [--no-growth]
+//                   [--support-only]
 //
 // Prints Markdown tables (docs/benchmarks.md, section "Proximity"). Times are thread CPU
-// microseconds per configuration (per query in the growth table), single thread.
-#include <ctime>
+// microseconds per configuration (per query in the growth table), single thread. The support
+// table compares GJK's support mapping by linear scan (before hulls) and by hill climbing on
+// the hulls of the robot's decomposition nodes, and GJK calls with either, in the same run.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <random>
 #include <sstream>
@@ -17,8 +20,10 @@
 
 #include "core/primitives.h"
 #include "core/scene_loader.h"
+#include "proximity/convex_hull.h"
 #include "proximity/distance_engine.h"
 #include "proximity/fcl_distance_engine.h"
+#include "proximity/gjk.h"
 #include "proximity/mesh_distance.h"
 
 namespace attache::proximity {
@@ -42,13 +47,16 @@ struct Clock {
   }
 };
 
-double seconds_since(Clock::time_point t0) { return Clock::now() - t0; }
+double seconds_since(Clock::time_point t0) {
+  return Clock::now() - t0;
+}
 
 struct Args {
   int configs = kDefaultConfigs;
   int growth_queries = kDefaultGrowthQueries;
   std::vector<std::string> scenes = {"tables", "dexterity_board"};
   bool growth = true;
+  bool support_only = false;
 };
 
 Args parse(int argc, char** argv) {
@@ -72,10 +80,12 @@ Args parse(int argc, char** argv) {
       for (std::string t; std::getline(ss, t, ',');) a.scenes.push_back(t);
     } else if (s == "--no-growth")
       a.growth = false;
+    else if (s == "--support-only")
+      a.support_only = true;
     else {
       std::fprintf(stderr,
                    "usage: bench_proximity [--configs N] [--growth-queries N] "
-                   "[--scenes a,b] [--no-growth]\n");
+                   "[--scenes a,b] [--no-growth] [--support-only]\n");
       std::exit(64);
     }
   }
@@ -269,12 +279,147 @@ void growth_benchmark(int queries) {
   }
 }
 
+/// Support mapping and GJK on the vertex sets GJK meets in the planner: the robot links'
+/// decomposition nodes down to 8 vertices, grouped by size. Directions follow a slow random
+/// walk (consecutive GJK directions are close), so the climb's warm start is as in GJK.
+void support_benchmark() {
+  constexpr int kCalls = 100000;
+  constexpr int kGjkPairs = 20000;
+  constexpr double kWalkStep = 0.3;
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml"));
+  struct NodeSet {
+    const TriangleMesh* mesh;
+    const DecompositionNode* node;
+    std::unique_ptr<ConvexHull> hull;
+  };
+  std::vector<std::unique_ptr<DistanceMesh>> meshes;
+  std::vector<NodeSet> sets;
+  double build_s = 0;
+  for (const auto& link : scene->robot->links()) {
+    if (link.collision_L.empty()) continue;
+    meshes.push_back(
+        std::make_unique<DistanceMesh>(std::make_shared<const TriangleMesh>(link.collision_L)));
+    std::vector<const DecompositionNode*> level = {&meshes.back()->root()};
+    while (!level.empty()) {
+      std::vector<const DecompositionNode*> next;
+      for (const DecompositionNode* n : level) {
+        if (n->vertices.size() < 8) continue;
+        const auto t0 = Clock::now();
+        auto hull = std::make_unique<ConvexHull>(meshes.back()->mesh().vertices().data(),
+                                                 n->vertices.data(),
+                                                 static_cast<std::uint32_t>(n->vertices.size()));
+        build_s += seconds_since(t0);
+        sets.push_back({&meshes.back()->mesh(), n, std::move(hull)});
+        if (n->triangles.size() >= 2)
+          for (int c = 0; c < 2; ++c) next.push_back(n->child(c, meshes.back()->mesh()));
+      }
+      level = std::move(next);
+    }
+  }
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Vec3> dirs(kCalls);
+  Vec3 d = Vec3::UnitX();
+  for (Vec3& x : dirs) {
+    d = (d + kWalkStep * Vec3(g(rng), g(rng), g(rng))).normalized();
+    x = d;
+  }
+  const int buckets[] = {8, 16, 32, 64, 128, 256};
+  std::printf(
+      "\n### Support mapping: robot link decomposition nodes (tables scene), %d directions per "
+      "node on a random walk, ns per call; %zu node hulls built in %.2f ms\n\n",
+      kCalls, sets.size(), 1e3 * build_s);
+  std::printf(
+      "| vertices | nodes | mean hull vertices | linear scan (before) | hull scan | hull climb "
+      "(warm) | scan / climb |\n|---|---:|---:|---:|---:|---:|---:|\n");
+  for (int b = 0; b + 1 < 6; ++b) {
+    double t_lin = 0, t_scan = 0, t_climb = 0, hull_vertices = 0, checksum = 0;
+    int nodes = 0;
+    for (const NodeSet& ns : sets) {
+      const std::size_t n = ns.node->vertices.size();
+      if (n < static_cast<std::size_t>(buckets[b]) || n >= static_cast<std::size_t>(buckets[b + 1]))
+        continue;
+      ++nodes;
+      hull_vertices += ns.hull->size();
+      const VertexSet set{ns.mesh->vertices().data(), ns.node->vertices.data(),
+                          static_cast<std::uint32_t>(n)};
+      auto t0 = Clock::now();
+      for (const Vec3& x : dirs) checksum += support_index(set, x);
+      t_lin += seconds_since(t0);
+      t0 = Clock::now();
+      for (const Vec3& x : dirs) checksum += ns.hull->support_scan(x);
+      t_scan += seconds_since(t0);
+      std::uint32_t warm = ConvexHull::kColdStart;
+      t0 = Clock::now();
+      for (const Vec3& x : dirs) checksum += warm = ns.hull->support(x, warm);
+      t_climb += seconds_since(t0);
+    }
+    if (!nodes) continue;
+    const double per = 1e9 / (static_cast<double>(nodes) * kCalls);
+    std::printf("| %d-%d | %d | %.1f | %.1f | %.1f | %.1f | %.2fx |\n", buckets[b],
+                buckets[b + 1] - 1, nodes, hull_vertices / nodes, t_lin * per, t_scan * per,
+                t_climb * per, t_lin / t_climb);
+  }
+  // GJK between random pairs of these sets at random poses, with and without the hulls.
+  std::uniform_int_distribution<std::size_t> pick(0, sets.size() - 1);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  struct Job {
+    const NodeSet *a, *b;
+    Isometry3 X_AB;
+  };
+  std::vector<Job> jobs;
+  for (int i = 0; i < kGjkPairs; ++i) {
+    Eigen::Quaterniond q(g(rng), g(rng), g(rng), g(rng));
+    q.normalize();
+    Isometry3 X = Isometry3::Identity();
+    X.linear() = q.toRotationMatrix();
+    X.translation() = Vec3(u(rng), u(rng), u(rng));
+    jobs.push_back({&sets[pick(rng)], &sets[pick(rng)], X});
+  }
+  auto run = [&](bool hulls) {
+    double sum = 0;
+    long iterations = 0;
+    const auto t0 = Clock::now();
+    for (const Job& j : jobs) {
+      // The nodes' own hulls: the planner's policy of which nodes get one.
+      const VertexSet a{j.a->mesh->vertices().data(), j.a->node->vertices.data(),
+                        static_cast<std::uint32_t>(j.a->node->vertices.size()),
+                        hulls ? j.a->node->hull(*j.a->mesh) : nullptr};
+      const VertexSet b{j.b->mesh->vertices().data(), j.b->node->vertices.data(),
+                        static_cast<std::uint32_t>(j.b->node->vertices.size()),
+                        hulls ? j.b->node->hull(*j.b->mesh) : nullptr};
+      const GjkResult r = gjk_distance(a, b, j.X_AB);
+      sum += r.lower_bound;
+      iterations += r.iterations;
+    }
+    return std::make_tuple(1e6 * seconds_since(t0) / kGjkPairs, sum,
+                           static_cast<double>(iterations) / kGjkPairs);
+  };
+  const auto t_nodes = Clock::now();
+  int node_hulls = 0;
+  for (const NodeSet& ns : sets) node_hulls += ns.node->hull(*ns.mesh) != nullptr;
+  const double node_hull_ms = 1e3 * seconds_since(t_nodes);
+  const auto [us_lin, sum_lin, it_lin] = run(false);
+  const auto [us_hull, sum_hull, it_hull] = run(true);
+  std::printf(
+      "\nGJK on %d random pairs of those nodes (random rotation, offsets within 0.3 m), hulls "
+      "where the planner builds them (%d of %zu nodes, built in %.2f ms beforehand): linear "
+      "scan %.2f us/call, hulls %.2f us/call (%.2fx); %.2f / %.2f iterations per call; "
+      "checksums %.12g / %.12g\n",
+      kGjkPairs, node_hulls, sets.size(), node_hull_ms, us_lin, us_hull, us_lin / us_hull, it_lin,
+      it_hull, sum_lin, sum_hull);
+  std::fflush(stdout);
+}
+
 }  // namespace
 }  // namespace attache::proximity
 
 int main(int argc, char** argv) {
   using namespace attache::proximity;
   const Args args = parse(argc, argv);
+  support_benchmark();
+  if (args.support_only) return 0;
   for (const std::string& s : args.scenes) scene_benchmark(s, args.configs);
   if (args.growth) growth_benchmark(args.growth_queries);
   return 0;
