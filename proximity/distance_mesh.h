@@ -1,8 +1,9 @@
 #pragma once
 // A mesh prepared for proximity queries: the triangle mesh plus a decomposition tree (paper §IV,
 // stage 3) whose nodes are built lazily, the first time a query needs to split them, and then
-// kept (the "per-mesh cache"). With the cache disabled (MeshDistanceOptions::use_cache = false)
-// queries split on the fly in per-thread scratch and nothing is kept, as in the paper.
+// kept (the "per-mesh cache"), and the convex hulls GJK climbs, built on first use per node.
+// With the cache disabled (MeshDistanceOptions::use_cache = false) queries split on the fly in
+// per-thread scratch and keep only the root's hull (the paper's GJK on the meshes' hulls).
 
 #include <atomic>
 #include <cstdint>

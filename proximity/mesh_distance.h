@@ -81,12 +81,14 @@ struct PairCoherence {
 
 struct MeshDistanceOptions {
   /// Use the meshes' lazily built decomposition trees (kept between queries). Off: split in
-  /// scratch for every query, keeping nothing (the paper's no-precomputation setting).
+  /// scratch for every query, keeping nothing but each mesh's root hull (the paper's
+  /// no-precomputation setting, whose stage 1 is GJK on the meshes' hulls).
   bool use_cache = true;
   /// Node pairs with both sides at most this many triangles are resolved triangle by triangle.
   std::uint32_t leaf_triangles = 4;
-  /// With the cache, node pairs above this many vertices skip GJK (its support scans are
-  /// linear) and are bounded by box/sphere tests and split instead.
+  /// With the cache, node pairs above this many vertices skip GJK and are bounded by box/sphere
+  /// tests and split instead (chosen when support scanned every vertex; with hull climbing a
+  /// limit of 512 measured the same, see docs/benchmarks.md).
   std::uint32_t gjk_max_vertices = 256;
   /// With the cache, hull-disjoint node pairs above this many triangles are split rather than
   /// hashed (descending the tree is cheaper than hashing everything).
