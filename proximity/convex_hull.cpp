@@ -261,18 +261,58 @@ void ConvexHull::build_polytope(const std::vector<Vec3>& p, const std::uint32_t*
     }
   }
 
-  std::vector<std::uint32_t> used;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_list;
-  for (const Face& f : faces) {
+  // The surface's vertices, edges and one incident face each.
+  std::vector<std::vector<std::uint32_t>> nbrs(p.size());
+  std::vector<std::uint32_t> face_of(p.size(), kNone);
+  for (std::uint32_t fi = 0; fi < faces.size(); ++fi) {
+    const Face& f = faces[fi];
     if (!f.alive) continue;
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t a = f.v[e], b = f.v[(e + 1) % 3];
-      used.push_back(a);
-      if (a < b) edge_list.emplace_back(a, b);  // each edge once (the other face has b, a)
+      face_of[a] = fi;
+      nbrs[a].push_back(b);  // each directed edge once: b's list gets a from the other face
     }
   }
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
+  // A point that lies inside a facet of the hull (every neighbour in the plane of its faces:
+  // the centre of a cylinder's cap, a point a tie made the eye) is not a vertex of the
+  // polytope, and a climb can stall there: for d against that facet's normal all its
+  // neighbours tie with it although the maximum is elsewhere. Such points leave the graph; their
+  // neighbours are joined pairwise, a superset of a triangulation of the hole (extra edges
+  // never stop a climb early). Points inside an edge are harmless (the two facets' wedge is
+  // still spanned by the edges) and stay.
+  std::vector<bool> removed(p.size(), false);
+  for (std::uint32_t v = 0; v < p.size(); ++v) {
+    if (face_of[v] == kNone) continue;
+    const Face& f = faces[face_of[v]];
+    bool inside_facet = true;
+    for (std::uint32_t u : nbrs[v])
+      if (orient(f, u) != 0) {
+        inside_facet = false;
+        break;
+      }
+    if (!inside_facet) continue;
+    removed[v] = true;
+    std::vector<std::uint32_t> link;
+    for (std::uint32_t u : nbrs[v])
+      if (!removed[u]) link.push_back(u);
+    for (std::uint32_t u : link) {
+      auto& l = nbrs[u];
+      l.erase(std::remove(l.begin(), l.end(), v), l.end());
+      for (std::uint32_t w : link)
+        if (w != u) l.push_back(w);
+    }
+    nbrs[v].clear();
+  }
+  std::vector<std::uint32_t> used;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_list;
+  for (std::uint32_t v = 0; v < p.size(); ++v) {
+    if (face_of[v] == kNone || removed[v]) continue;
+    used.push_back(v);
+    for (std::uint32_t u : nbrs[v])
+      if (!removed[u]) edge_list.emplace_back(std::min(u, v), std::max(u, v));
+  }
+  std::sort(edge_list.begin(), edge_list.end());
+  edge_list.erase(std::unique(edge_list.begin(), edge_list.end()), edge_list.end());
   finish(p, indices, used, edge_list);
 }
 

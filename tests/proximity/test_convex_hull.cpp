@@ -97,8 +97,10 @@ void expect_graph_consistent(const ConvexHull& hull) {
       EXPECT_EQ(hull.edges(), v);
       break;
     default:
+      // At least a triangulated sphere's 3V - 6; more where a point inside a facet was taken
+      // out and its neighbours joined pairwise.
       EXPECT_GE(v, 4u);
-      EXPECT_EQ(hull.edges(), 3 * v - 6);
+      EXPECT_GE(hull.edges(), 3 * v - 6);
   }
 }
 
@@ -159,6 +161,40 @@ TEST(ConvexHull, PointsOneUlpOutsideAFaceAreVerticesOneUlpInsideAreNot) {
   EXPECT_FALSE(kept.count(9));
   EXPECT_TRUE(kept.count(10));
   expect_graph_consistent(hull);
+}
+
+TEST(ConvexHull, PointsInsideAFacetAreNotVerticesSoNoClimbStallsThere) {
+  // A cylinder like the bottles' and links' meshes: two rings and the centres of both caps
+  // (the centre first, so a tie makes it part of the initial simplex), and a grid inside a box
+  // face. Along the cap's inward normal every neighbour of a centre ties with it; a climb
+  // from there must still reach the other cap.
+  std::vector<Vec3> pts = {Vec3(0, 0, 0), Vec3(0, 0, 0.008)};
+  constexpr int kRing = 24;
+  for (int z = 0; z < 2; ++z)
+    for (int i = 0; i < kRing; ++i) {
+      const double a = 2 * M_PI * i / kRing;
+      pts.emplace_back(0.03 * std::cos(a), 0.03 * std::sin(a), 0.008 * z);
+    }
+  const auto idx = iota_indices(pts.size());
+  const ConvexHull hull(pts.data(), idx.data(), static_cast<std::uint32_t>(idx.size()));
+  EXPECT_EQ(hull.size(), 2u * kRing);
+  for (std::uint32_t h = 0; h < hull.size(); ++h) EXPECT_GE(hull.mesh_index(h), 2u);
+  expect_graph_consistent(hull);
+  std::mt19937 rng(6);
+  for (const Vec3& d : {Vec3(0, 0, 1), Vec3(0, 0, -1)})
+    for (std::uint32_t s = 0; s < hull.size(); ++s)
+      EXPECT_NEAR(dot(d, hull.point(hull.support(d, s))), d.z() > 0 ? 0.008 : 0.0, 1e-15);
+  expect_support_matches(pts, idx, hull, rng, kDirections);
+
+  std::vector<Vec3> box;
+  for (int x = 0; x <= 6; ++x)
+    for (int y = 0; y <= 6; ++y) box.emplace_back(x, y, 0);  // a 7 x 7 grid on the bottom face
+  for (int c = 0; c < 8; ++c) box.emplace_back(6 * (c & 1), 6 * ((c >> 1) & 1), 2 * (c >> 2));
+  const auto bidx = iota_indices(box.size());
+  const ConvexHull b(box.data(), bidx.data(), static_cast<std::uint32_t>(bidx.size()));
+  EXPECT_EQ(b.size(), 8u);
+  expect_graph_consistent(b);
+  expect_support_matches(box, bidx, b, rng, kDirections);
 }
 
 TEST(ConvexHull, CoplanarSetIsAPolygon) {
@@ -241,16 +277,16 @@ TEST(ConvexHull, RealRobotAndSceneMeshesAndTheirDecompositionNodes) {
     for (const TriangleMesh* m : meshes) {
       if (m->empty()) continue;
       const DistanceMesh dm(std::make_shared<const TriangleMesh>(*m));
-      // The root and two levels below it: the sets GJK actually runs on.
+      // Every node down to the leaves: the sets GJK actually runs on.
       std::vector<const DecompositionNode*> level = {&dm.root()};
-      for (int depth = 0; depth < 3 && !level.empty(); ++depth) {
+      for (int depth = 0; !level.empty(); ++depth) {
         std::vector<const DecompositionNode*> next;
         for (const DecompositionNode* n : level) {
           const ConvexHull hull(m->vertices().data(), n->vertices.data(),
                                 static_cast<std::uint32_t>(n->vertices.size()));
           SCOPED_TRACE(std::string(name) + ": node of " + std::to_string(n->vertices.size()));
           expect_graph_consistent(hull);
-          expect_support_matches(m->vertices(), n->vertices, hull, rng, 60);
+          expect_support_matches(m->vertices(), n->vertices, hull, rng, 12);
           ++nodes;
           if (n->triangles.size() >= 2)
             for (int c = 0; c < 2; ++c) next.push_back(n->child(c, *m));
