@@ -7,6 +7,9 @@
 //    whatever the other objects' poses and the arm's start.
 //  * GoalInCollision: no IK solution, or none with a clear straight approach/lowering and retreat:
 //    decided by the tool pose and every obstacle — keyed by all object poses (not the arm's start).
+//    Both are approximations: the IK samples depend on the seed and the arm's start, so another
+//    seed might find what these did not (docs/integration.md). A call whose earlier attempt ran out
+//    of work reports NoPath instead, so a retry's goal-stage failure is never recorded here.
 //  * NoPath for want of work (the budget ran out): NOT a proof — another seed or a grown roadmap
 //    may succeed (dexterity-11 without the board: a rear cube's top_3 pick that failed in one
 //    state succeeded in the next). It never refuses a call. It only lowers the budget of a retry of

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <optional>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -209,6 +210,9 @@ motion::MotionResult ManipulationSession::query_with_restarts(
   motion::MotionResult mr;
   motion::MotionStats sum;
   std::string budgets;
+  // An attempt that ran out of work found clear goal configurations; a later attempt's goal-stage
+  // failure (its other IK seed found none) is then no proof, and the memo would keep it as one.
+  std::optional<motion::MotionResult> budget_failure;
   for (std::size_t attempt = 0; attempt < shares.size(); ++attempt) {
     if (attempt > 0) {
       q.seed = call_seed(q.seed, key);
@@ -238,6 +242,13 @@ motion::MotionResult ManipulationSession::query_with_restarts(
     // Only a budget failure is worth another seed: the others are decided at the goal (IK,
     // clearance), by the start, or by the caller (cancel, wall clock).
     if (mr.status != motion::PlanStatus::NoPath || total == 0) break;
+    budget_failure = mr;
+  }
+  if (budget_failure && (mr.status == motion::PlanStatus::NoIkSolution ||
+                         mr.status == motion::PlanStatus::GoalInCollision)) {
+    const std::string later = std::string(motion::to_string(mr.status)) + ": " + mr.message;
+    mr = std::move(*budget_failure);
+    mr.message += " (a later attempt: " + later + ")";
   }
   mr.stats = sum;
   if (mr.status == motion::PlanStatus::NoPath && shares.size() > 1)
