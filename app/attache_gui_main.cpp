@@ -7,7 +7,6 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QFileInfo>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
@@ -71,8 +70,9 @@ int main(int argc, char** argv) {
   QTimer::singleShot(0, &window, [&window, scene, scripted] {
     if (window.openScene(scene) || !scripted) return;
     std::fprintf(stderr, "attache: %s\n", qPrintable(window.lastError()));
-    QApplication::exit(
-        code(QFileInfo::exists(scene) ? attache::ExitCode::DataError : attache::ExitCode::NoInput));
+    // The loader's typed error decides, as in attache-cli: 66 for a missing scene, mesh or URDF.
+    const int failed = window.lastSceneErrorCode();
+    QApplication::exit(failed != 0 ? failed : code(attache::ExitCode::DataError));
   });
   if (scripted) {
     const QString path = cli.value(screenshot);

@@ -142,6 +142,8 @@ bool MainWindow::openScene(const QString& path) {
   try {
     scene = std::make_shared<const Scene>(load_scene(path.toStdString()));
   } catch (const std::exception& e) {
+    const auto* typed = dynamic_cast<const Error*>(&e);
+    last_scene_error_code_ = static_cast<int>(typed ? typed->code() : ExitCode::DataError);
     reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
                 QString::fromStdString(e.what()));
     if (!QFileInfo::exists(path)) RecentScenes::remove(path);

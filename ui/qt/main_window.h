@@ -79,6 +79,8 @@ class MainWindow : public QMainWindow {
   double minDistance() const { return min_distance_; }
   /// The most recent error message ("" if none since the last scene load).
   QString lastError() const { return last_error_; }
+  /// The exit code of the last failed openScene (core/error.h; DataError when not typed).
+  int lastSceneErrorCode() const { return last_scene_error_code_; }
 
   SceneView* sceneView() const { return view_; }
   GoalPanel* goalPanel() const { return goal_panel_; }
@@ -139,6 +141,7 @@ class MainWindow : public QMainWindow {
   class QTimer* stale_distance_timer_ = nullptr;
   double min_distance_;
   QString last_error_;
+  int last_scene_error_code_ = 0;
 
   SceneView* view_ = nullptr;
   GoalPanel* goal_panel_ = nullptr;
