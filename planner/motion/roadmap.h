@@ -46,9 +46,10 @@ enum class EdgeState : std::uint8_t { Unknown, Free, Blocked };
 struct RoadmapNode {
   Eigen::VectorXd q;
   std::vector<double> eta;  ///< static clearance lower bounds, one per static pair
-  /// eta resolved up to s + clearance_margin. Nodes taken over from a query's certified path
-  /// (add_certified_path) start with eta = s (they are proven valid, nothing more) and are
-  /// resolved the first time an edge of theirs is certified.
+  /// eta resolved up to s + clearance_margin. Sampled nodes (with lazy node bounds, the default)
+  /// are only checked valid, and nodes taken over from a query's certified path
+  /// (add_certified_path) start with eta = s (proven valid, nothing more); both are resolved the
+  /// first time an edge of theirs is certified.
   bool resolved = true;
   /// (neighbour node, edge index)
   std::vector<std::pair<int, int>> adjacent;
@@ -101,7 +102,7 @@ class Roadmap {
   std::vector<int> add_certified_path(const std::vector<Eigen::VectorXd>& path);
   /// Index of the node at exactly q, or -1.
   int find_node(const Eigen::VectorXd& q) const;
-  /// Node n's bounds resolved to the roadmap's margin (a no-op for sampled nodes).
+  /// Node n's bounds resolved to the roadmap's margin (a no-op once resolved).
   const std::vector<double>& resolved_eta(int n);
   /// Certifies edge e against the static geometry if still Unknown; returns its state. Uses the
   /// calling thread's query slot 0 (call from one thread at a time).
