@@ -66,7 +66,11 @@ TEST(GroundingLimits, TimeLimitStopsSlowGroundingWithinFivePercent) {
   EXPECT_GE(elapsed, kLimit);
   EXPECT_LE(elapsed, kLimit * (1.0 + kTolerance));
   EXPECT_EQ(task.num_operators(), 0);
-  EXPECT_GE(stats.seconds, kLimit);
+  // The deadline starts at from_now(), before ground() starts its own clock, so the reported
+  // grounding time may fall a few microseconds short of the limit; it must still account for
+  // nearly all of it and never exceed what the caller measured.
+  EXPECT_GE(stats.seconds, kLimit * (1.0 - kTolerance));
+  EXPECT_LE(stats.seconds, elapsed);
 }
 
 TEST(GroundingLimits, CancelFromAnotherThreadStopsGrounding) {
