@@ -198,7 +198,7 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
   CLI::App* sub = app.add_subcommand(
       "plan",
       "Solve a PDDL/M task: plan (IPC format) on stdout, statistics on stderr; exit 0 solved, "
-      "1 unsolvable, 2 time-out, 3 node limit");
+      "1 unsolvable, 2 time-out, 3 node or memory limit");
   sub->add_option("domain", opts->domain, "PDDL/M domain file");
   sub->add_option("problem", opts->problem, "PDDL/M problem file");
   sub->add_option("--search", opts->search,
