@@ -16,6 +16,7 @@ attache_library(attache_manipulation SHARED
           manipulation_session.cpp
           geometric_knowledge.cpp
           failure_memo.cpp
+          path_recertifier.cpp
           manipulation_module.cpp
   PRIVATE_DEPS attache_manipulation_domain attache_motion attache_core
                nlohmann_json::nlohmann_json)

@@ -204,6 +204,8 @@ json stats_json(const ManipulationSession& s) {
           {"restarts", st.restarts},
           {"relaxed_rejects", st.relaxed_rejects},
           {"home_returns", st.home_returns},
+          {"reused", st.reused},
+          {"reuse_rejects", st.reuse_rejects},
           {"occupancy_seconds", s.knowledge_stats().seconds},
           {"occupancy_checks", s.knowledge_stats().occupancy_checks},
           {"motion_seconds", st.motion_seconds},

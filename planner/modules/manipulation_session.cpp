@@ -1,6 +1,8 @@
 #include "planner/modules/manipulation_session.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -66,6 +68,42 @@ void add_stats(motion::MotionStats& sum, const motion::MotionStats& s) {
   sum.path_length = s.path_length;
 }
 
+/// Earlier trajectories of one call tried per new state (each a re-certification).
+constexpr std::size_t kMaxReuseCandidates = 4;
+/// Waypoints this close (max-norm, rad) are the same configuration.
+constexpr double kSameConfiguration = 1e-9;
+
+/// The call's identity without the poses of movables other than the target: kind, arguments,
+/// arm, held object and grasp, and the target's pose, as exact bytes.
+std::string reuse_key(char kind, const GeometricSnapshot& state, int target, int place, int grasp) {
+  std::string k;
+  const auto put = [&k](const void* p, std::size_t n) { k.append(static_cast<const char*>(p), n); };
+  k.push_back(kind);
+  put(&target, sizeof target);
+  put(&place, sizeof place);
+  put(&grasp, sizeof grasp);
+  put(&state.held, sizeof state.held);
+  k += state.held_grasp;
+  k.push_back('\0');
+  put(state.q.data(), state.q.size() * sizeof(double));
+  put(state.poses[target].data(), sizeof(double) * kPoseFluents);
+  return k;
+}
+
+/// Index of the waypoint where a put-down releases the object (its placing configuration), or
+/// -1 (pick-ups, or not found).
+int release_waypoint(CallKind kind, const GeometricResult& r) {
+  if (kind != CallKind::Transfer || r.q_goal.empty()) return -1;
+  const auto& wps = r.trajectory.waypoints();
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    double d = 0;
+    for (std::size_t j = 0; j < r.q_goal.size(); ++j)
+      d = std::max(d, std::abs(wps[i].q[static_cast<long>(j)] - r.q_goal[j]));
+    if (d < kSameConfiguration) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace
 
 ManipulationSession::ManipulationSession(const ModuleOptions& options) : options_(options) {
@@ -83,7 +121,9 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   std::shared_ptr<const Scene> scene = scene_;
   world_ = motion::make_proximity_clearance_world(scene);
   planner_ = std::make_unique<motion::MotionPlanner>(scene, world_, po);
+  if (options.tree_work_fraction > 0) po.connector.tree_work_fraction = options.tree_work_fraction;
   knowledge_ = std::make_unique<GeometricKnowledge>(scene, world_);
+  recertifier_ = std::make_unique<PathRecertifier>(scene, world_);
 }
 
 ManipulationSession::~ManipulationSession() = default;
@@ -134,6 +174,7 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     return r;
   }
   const CpuTimer geometry_cpu(stats_.geometry_cpu_seconds);
+  if (options_.reuse && reuse(kind, state, target, place, grasp, r)) return r;
   if (!prepare()) {
     r.status = motion::PlanStatus::Cancelled;
     r.message = "cancelled while building the roadmap";
@@ -148,6 +189,7 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
       options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget);
   q.time_budget = 0;
   q.control.cancel = cancel_;
+  if (options_.goal_candidates > 0) q.max_goal_candidates = options_.goal_candidates;
   motion::WorldState world = state.world_state();
   if (kind == CallKind::Transit) {
     world.held = -1;
@@ -191,6 +233,7 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     r.q_after.assign(mr.q_final.data(), mr.q_final.data() + mr.q_final.size());
     r.q_goal.assign(mr.q_goal.data(), mr.q_goal.data() + mr.q_goal.size());
     r.pose_after = encode_pose(mr.X_WO_final);
+    if (options_.reuse) remember(kind, state, target, place, grasp, r);
   } else {
     memo_.record(goal, state, r.status, grown_nodes_);
   }
@@ -255,6 +298,68 @@ motion::MotionResult ManipulationSession::query_with_restarts(
     mr.message = "no path in " + std::to_string(shares.size()) + " attempts (work " + budgets +
                  " configuration evaluations); last: " + mr.message;
   return mr;
+}
+
+bool ManipulationSession::reuse(CallKind kind, const GeometricSnapshot& state, int target,
+                                int place, int grasp, GeometricResult& r) {
+  const auto it = reusable_.find(reuse_key(static_cast<char>(kind), state, target, place, grasp));
+  if (it == reusable_.end()) return false;
+  const auto t0 = Clock::now();
+  motion::WorldState world = state.world_state();
+  if (kind == CallKind::Transit) {
+    world.held = -1;
+    world.held_grasp.clear();
+  } else {
+    world.held = target;
+    world.held_grasp = scene_->movables[target].grasps[encoding_->grasp_of(target, grasp)].name;
+  }
+  // Newest first: the latest state is usually the closest to this one.
+  std::size_t tried = 0;
+  for (auto c = it->second.rbegin(); c != it->second.rend() && tried < kMaxReuseCandidates;
+       ++c, ++tried) {
+    std::vector<int> moved;
+    for (int k = 0; k < static_cast<int>(state.poses.size()); ++k) {
+      if (k == target) continue;
+      if (c->poses[k] != state.poses[k]) moved.push_back(k);
+    }
+    std::vector<Eigen::VectorXd> path;
+    for (const auto& w : c->result.trajectory.waypoints()) path.push_back(w.q);
+    std::uint64_t work = 0;
+    const bool ok =
+        recertifier_->certify(path, release_waypoint(kind, c->result), world, moved, &work);
+    if (trace_) {
+      std::string names;
+      for (int k : moved) names += (names.empty() ? "" : ", ") + encoding_->movables()[k];
+      std::fprintf(stderr,
+                   "[manipulation] %s %s %s: earlier trajectory %s against %s (%.3f s, work "
+                   "%llu)\n",
+                   kind == CallKind::Transit ? "transit" : "transfer",
+                   encoding_->movables()[target].c_str(), encoding_->places()[place].name.c_str(),
+                   ok ? "re-certified" : "refused", names.c_str(), seconds_since(t0),
+                   static_cast<unsigned long long>(work));
+    }
+    if (!ok) {
+      ++stats_.reuse_rejects;
+      continue;
+    }
+    ++stats_.reused;
+    r = c->result;
+    r.stats = motion::MotionStats{};
+    r.stats.seconds = seconds_since(t0);
+    r.stats.work = work;
+    r.stats.roadmap_nodes = planner_->roadmap().num_nodes();
+    r.stats.roadmap_edges = planner_->roadmap().num_edges();
+    r.message = "re-used from an earlier state (re-certified against the moved objects)";
+    stats_.motion_seconds += r.stats.seconds;
+    return true;
+  }
+  return false;
+}
+
+void ManipulationSession::remember(CallKind kind, const GeometricSnapshot& state, int target,
+                                   int place, int grasp, const GeometricResult& r) {
+  reusable_[reuse_key(static_cast<char>(kind), state, target, place, grasp)].push_back(
+      Reusable{state.poses, r});
 }
 
 void ManipulationSession::return_home(const motion::WorldState& world, int target,

@@ -23,6 +23,7 @@
 #include "planner/modules/geometric_knowledge.h"
 #include "planner/modules/geometric_snapshot.h"
 #include "planner/modules/module_options.h"
+#include "planner/modules/path_recertifier.h"
 #include "planner/motion/motion_types.h"
 
 namespace attache::motion {
@@ -64,6 +65,8 @@ struct SessionStats {
   long restarts = 0;           ///< attempts after a call's first (ModuleOptions::attempts)
   long relaxed_rejects = 0;    ///< relaxed calls answered "no" from what was learnt
   long home_returns = 0;       ///< put-downs that end back at the initial configuration
+  long reused = 0;             ///< calls answered by an earlier state's re-certified trajectory
+  long reuse_rejects = 0;      ///< earlier trajectories the re-certification refused
   double motion_seconds = 0;
   double prepare_seconds = 0;  ///< initial roadmap
   /// Process CPU time [s]: the initial roadmap (built by prepare(), at init), and every
@@ -144,6 +147,14 @@ class ManipulationSession {
                                            int target, int place, const std::string& grasp_name,
                                            const std::string& key, int attempts,
                                            motion::QueryOptions q);
+  /// The same call's successful trajectory from an earlier state that differs only in other
+  /// movables' poses, re-certified against those (path_recertifier.h); true and `r` filled if
+  /// one passes.
+  bool reuse(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
+             GeometricResult& r);
+  /// Remembers a successful result for reuse().
+  void remember(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
+                const GeometricResult& r);
   /// Appends the way back to the scene's initial (home) configuration to a put-down.
   void return_home(const motion::WorldState& world, int target, const motion::QueryOptions& q,
                    motion::MotionResult& mr);
@@ -156,6 +167,14 @@ class ManipulationSession {
   FailureMemo memo_;
   long grown_nodes_ = 0;  ///< roadmap nodes added by growth in all calls (FailureMemo's clock)
   std::unordered_map<std::string, GeometricResult> cache_;
+  /// Successful results by the call without the other movables' poses (reuse_key()), oldest
+  /// first, with the poses they were planned with.
+  struct Reusable {
+    std::vector<std::array<double, kPoseFluents>> poses;
+    GeometricResult result;
+  };
+  std::unordered_map<std::string, std::vector<Reusable>> reusable_;
+  std::unique_ptr<PathRecertifier> recertifier_;
   SessionStats stats_;
   bool prepared_ = false;
   bool trace_ = false;

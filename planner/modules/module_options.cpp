@@ -83,17 +83,27 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
       if (n == 0)
         throw std::invalid_argument("module option attempts=0: expected at least 1 attempt");
       o.attempts = static_cast<int>(n);
-    } else if (key == "knowledge" || key == "home") {
+    } else if (key == "goals") {
+      const std::uint64_t n = parse_unsigned(key, value, kMaxGoalCandidates);
+      if (n == 0) throw std::invalid_argument("module option goals=0: expected at least 1 goal");
+      o.goal_candidates = static_cast<int>(n);
+    } else if (key == "trees") {
+      const double f = parse_double(key, value);
+      if (!(f > 0.0 && f <= 1.0))
+        throw std::invalid_argument("module option trees=" + value +
+                                    ": expected a share of the work budget in (0, 1]");
+      o.tree_work_fraction = f;
+    } else if (key == "knowledge" || key == "home" || key == "reuse") {
       if (value != "0" && value != "1")
         throw std::invalid_argument("module option " + key + "=" + value + ": expected 0 or 1");
-      (key == "home" ? o.home : o.knowledge) = value == "1";
+      (key == "home" ? o.home : key == "reuse" ? o.reuse : o.knowledge) = value == "1";
     } else if (key == "dir") {
       o.base_dir = value;
     } else {
       throw std::invalid_argument(
           "module option '" + key +
           "' is unknown (known: scene, seed, safety, budget, work, threads, "
-          "nodes, grow, attempts, knowledge, home, dir)");
+          "nodes, grow, attempts, goals, trees, knowledge, home, reuse, dir)");
     }
   }
   if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");

@@ -20,6 +20,8 @@ namespace attache::manipulation {
 /// there, outliers 1.5-1.9 s. 4 attempts (1/8 1/8 1/4 1/2) left dexterity-11 (no board, seed 2)
 /// unsolved in 60 s.
 inline constexpr int kDefaultAttempts = 2;
+/// Upper limit of goals=N (each candidate costs a clearance and approach check).
+inline constexpr int kMaxGoalCandidates = 64;
 /// More attempts than this would give the first ones almost no budget.
 inline constexpr int kMaxAttempts = 8;
 
@@ -44,6 +46,16 @@ struct ModuleOptions {
   /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
   /// learnt statically unreachable. Off: they always answer "yes", as in the paper.
   bool knowledge = false;
+  /// Usable goal configurations a query collects before its roadmap search (goals=N;
+  /// motion::QueryOptions::max_goal_candidates); 0: the motion planner's default.
+  int goal_candidates = 0;
+  /// Share of a query's work budget the certified trees may use (trees=F, 0 < F <= 1;
+  /// motion::ConnectorOptions::tree_work_fraction); 0: the motion planner's default.
+  double tree_work_fraction = 0;
+  /// A checker's trajectory from an earlier state is re-used when the new state differs only in
+  /// other movables' poses and the path is re-certified against them (reuse=1, default;
+  /// path_recertifier.h). reuse=0: every new state plans again.
+  bool reuse = true;
   /// Every put-down ends back at the scene's initial arm configuration (home=1, default), so
   /// hand-empty states differ only in object poses and the search recognises repeated states.
   bool home = true;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/kinematics.h"
 #include "core/scene_loader.h"
 #include "planner/modules/domain_encoding.h"
 #include "planner/modules/manipulation_report.h"
@@ -96,9 +97,9 @@ TEST_F(ManipulationModule, RejectsBadOptions) {
   EXPECT_THROW(init({"scene=scenes/tables.yaml", "seed=x"}), std::invalid_argument);
   // Counts that would wrap when stored as int (4294967296 -> 0 nodes, 3000000000 -> negative)
   // or overflow strtoull are refused, not silently replaced by a default.
-  for (const char* bad :
-       {"nodes=4294967296", "nodes=2147483648", "grow=3000000000", "grow=0", "threads=99999999999",
-        "seed=99999999999999999999999", "attempts=0", "attempts=9"})
+  for (const char* bad : {"nodes=4294967296", "nodes=2147483648", "grow=3000000000", "grow=0",
+                          "threads=99999999999", "seed=99999999999999999999999", "attempts=0",
+                          "attempts=9", "goals=0", "trees=0", "trees=1.5", "reuse=2"})
     EXPECT_THROW(init({"scene=scenes/tables.yaml", bad}), std::invalid_argument) << bad;
   EXPECT_THROW(init({"scene=scenes/no_such_scene.yaml"}), std::exception);
 }
@@ -302,6 +303,60 @@ TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
   EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), static_cast<long>(grasps.size()));
+  current_state() = nullptr;
+}
+
+TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRecertified) {
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc.find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = enc.places()[enc.initial_place(red)].name;
+  std::string grasp;
+  for (int g : enc.grasp_ids(red)) {
+    if (lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates, fake_fluents,
+                          0) == 0.0) {
+      grasp = enc.grasps()[g];
+      break;
+    }
+  }
+  ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
+  const auto pick = call("red_box", place, grasp);
+  std::vector<double> first(19, 0.0);
+  ASSERT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, first), 1);
+  const auto put = [&](const std::string& object, const Isometry3& X) {
+    const auto pose = manipulation::encode_pose(X);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+  };
+  // green_box (on table3, across the robot) nudged along its table: a new state for the
+  // search, the same pick — its trajectory is re-certified against green_box, not planned again.
+  constexpr double kNudge = 0.05;  // [m]
+  Isometry3 X_green = scene.movables[enc.find_movable("green_box")].X_WO;
+  X_green.translation().x() += kNudge;
+  put("green_box", X_green);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0);
+  std::vector<double> again(19, 0.0);
+  ASSERT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, again), 1);
+  EXPECT_EQ(again, first);  // the same grasp configuration: the same trajectory
+  // green_box where the arm's elbow is at the start: the earlier trajectory starts in
+  // collision with it, so it is refused (and the call fails: the start is not clear).
+  KinematicsData kin(*scene.robot);
+  forward_kinematics(*scene.robot, scene.X_WR, scene.q_initial, kin);
+  const int elbow = scene.robot->link_index("link_4");
+  ASSERT_GE(elbow, 0);
+  put("green_box", kin.X_WL[elbow]);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  const auto& st = report["stats"];
+  EXPECT_EQ(st["reused"].get<long>(), 1);
+  EXPECT_EQ(st["reuse_rejects"].get<long>(), 1);
   current_state() = nullptr;
 }
 
