@@ -116,6 +116,18 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     const int n = roadmap.find_node(q);
     return n >= 0 ? checker.node_clearance(n, c) : checker.clearance(q, c);
   };
+  // Each end costs a full evaluation at the roadmap's margin (the first one near an object also
+  // builds the proximity engine's lazy hulls), and nothing below polls until all are done: under
+  // ASan on a loaded machine that prefix ran 0.85 s past the integrated planner's deadline
+  // (docs/robustness.md). Cancellation and the wall clock are polled per end; the work budget is
+  // not, so a budget-bounded call ends where it always did.
+  const auto interrupted = [&control, &result] {
+    if (!control.cancelled() && !control.expired()) return false;
+    result.status = control.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
+    result.message = "stopped while checking the start and goal configurations";
+    return true;
+  };
+  if (interrupted()) return result;
   GroupClearance c_start;
   if (!end_clearance(start, c_start)) {
     result.status = PlanStatus::StartInvalid;
@@ -125,6 +137,7 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   std::vector<int> valid;
   std::vector<GroupClearance> c_goal(goals.size());
   for (std::size_t g = 0; g < goals.size(); ++g) {
+    if (interrupted()) return result;
     if (end_clearance(goals[g], c_goal[g])) valid.push_back(static_cast<int>(g));
   }
   if (valid.empty()) {
