@@ -53,6 +53,11 @@ void FailureMemo::record(const GoalId& goal, const GeometricSnapshot& state,
   }
 }
 
+void FailureMemo::record_static_collision(const GoalId& goal, const GeometricSnapshot& state) {
+  proofs_.emplace(ik_key(goal, state), motion::PlanStatus::GoalInCollision);
+  failed_goals_.insert(goal_key(goal));
+}
+
 motion::PlanStatus FailureMemo::proven_failure(const GoalId& goal,
                                                const GeometricSnapshot& state) const {
   auto it = proofs_.find(ik_key(goal, state));

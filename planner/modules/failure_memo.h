@@ -46,6 +46,11 @@ class FailureMemo {
   void record(const GoalId& goal, const GeometricSnapshot& state, motion::PlanStatus status,
               long roadmap_growth);
 
+  /// Records that `goal` has no usable goal configuration even with every other movable out of
+  /// the way (ManipulationSession's static probe): like an IK failure it is then decided by the
+  /// tool pose alone and refused whatever the other objects' poses.
+  void record_static_collision(const GoalId& goal, const GeometricSnapshot& state);
+
   /// The proven failure of `goal` in `state`, if one was learnt (NoIkSolution or
   /// GoalInCollision); else Success.
   motion::PlanStatus proven_failure(const GoalId& goal, const GeometricSnapshot& state) const;

@@ -205,6 +205,8 @@ json stats_json(const ManipulationSession& s) {
           {"relaxed_rejects", st.relaxed_rejects},
           {"home_returns", st.home_returns},
           {"reused", st.reused},
+          {"static_probes", st.static_probes},
+          {"static_proofs", st.static_proofs},
           {"reuse_rejects", st.reuse_rejects},
           {"occupancy_seconds", s.knowledge_stats().seconds},
           {"occupancy_checks", s.knowledge_stats().occupancy_checks},

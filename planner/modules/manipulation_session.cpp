@@ -68,6 +68,12 @@ void add_stats(motion::MotionStats& sum, const motion::MotionStats& s) {
   sum.path_length = s.path_length;
 }
 
+/// Where the static probe puts the movables it takes out of the way: far below the floor [m].
+constexpr double kOutOfTheWay = -50.0;
+/// The static probe's work budget: this times what the failed call's goal stage used, plus
+/// kStaticProbeSlack (the goal stage alone; a probe that finds a clear goal stops soon after).
+constexpr std::uint64_t kStaticProbeFactor = 2, kStaticProbeSlack = 50;
+
 /// Earlier trajectories of one call tried per new state (each a re-certification).
 constexpr std::size_t kMaxReuseCandidates = 4;
 /// Waypoints this close (max-norm, rad) are the same configuration.
@@ -236,6 +242,9 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     if (options_.reuse) remember(kind, state, target, place, grasp, r);
   } else {
     memo_.record(goal, state, r.status, grown_nodes_);
+    if (r.status == motion::PlanStatus::GoalInCollision &&
+        fails_without_movables(kind, world, m, place, grasp_name, q, mr.stats.work))
+      memo_.record_static_collision(goal, state);
   }
   return r;
 }
@@ -360,6 +369,39 @@ void ManipulationSession::remember(CallKind kind, const GeometricSnapshot& state
                                    int place, int grasp, const GeometricResult& r) {
   reusable_[reuse_key(static_cast<char>(kind), state, target, place, grasp)].push_back(
       Reusable{state.poses, r});
+}
+
+bool ManipulationSession::fails_without_movables(CallKind kind, const motion::WorldState& world,
+                                                 int target, int place,
+                                                 const std::string& grasp_name,
+                                                 motion::QueryOptions q, std::uint64_t work_used) {
+  // The failure memo keys a goal-in-collision by every object pose, so the search pays the goal
+  // stage again in each new state (dexterity_board: the rear cubes' top grasps under the board,
+  // 8 grasps x every state). If the goal also fails with the other movables out of the way, only
+  // statics (and the robot) decide it, as for an IK failure.
+  motion::WorldState bare = world;
+  bool any = false;
+  for (int k = 0; k < static_cast<int>(bare.X_WM.size()); ++k) {
+    if (k == target || k == world.held) continue;
+    bare.X_WM[k].translation().z() += kOutOfTheWay;
+    any = true;
+  }
+  if (!any) return true;  // nothing else in the world: the failure already was static
+  ++stats_.static_probes;
+  q.work_budget = kStaticProbeFactor * work_used + kStaticProbeSlack;
+  const motion::MotionResult probe =
+      kind == CallKind::Transit
+          ? planner_->plan_transit(bare, scene_->movables[target].name, grasp_name, q)
+          : planner_->plan_transfer(bare,
+                                    scene_->places[encoding_->places()[place].scene_place].name, q);
+  const bool fails = probe.status == motion::PlanStatus::GoalInCollision ||
+                     probe.status == motion::PlanStatus::NoIkSolution;
+  if (fails) ++stats_.static_proofs;
+  if (trace_)
+    std::fprintf(stderr, "[manipulation]   without the other movables: %s (work %llu)%s\n",
+                 motion::to_string(probe.status), static_cast<unsigned long long>(probe.stats.work),
+                 fails ? ": refused in every state from now on" : "");
+  return fails;
 }
 
 void ManipulationSession::return_home(const motion::WorldState& world, int target,

@@ -65,6 +65,8 @@ struct SessionStats {
   long restarts = 0;           ///< attempts after a call's first (ModuleOptions::attempts)
   long relaxed_rejects = 0;    ///< relaxed calls answered "no" from what was learnt
   long home_returns = 0;       ///< put-downs that end back at the initial configuration
+  long static_probes = 0;      ///< goal failures checked again with the other movables away
+  long static_proofs = 0;      ///< ... that failed there too (refused in any state from then on)
   long reused = 0;             ///< calls answered by an earlier state's re-certified trajectory
   long reuse_rejects = 0;      ///< earlier trajectories the re-certification refused
   double motion_seconds = 0;
@@ -155,6 +157,11 @@ class ManipulationSession {
   /// Remembers a successful result for reuse().
   void remember(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
                 const GeometricResult& r);
+  /// After a GoalInCollision in `world`: whether the goal fails with every movable but the
+  /// target (and the held one) out of the way too — then statics decide it.
+  bool fails_without_movables(CallKind kind, const motion::WorldState& world, int target, int place,
+                              const std::string& grasp_name, motion::QueryOptions q,
+                              std::uint64_t work_used);
   /// Appends the way back to the scene's initial (home) configuration to a put-down.
   void return_home(const motion::WorldState& world, int target, const motion::QueryOptions& q,
                    motion::MotionResult& mr);

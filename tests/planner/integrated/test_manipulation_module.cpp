@@ -360,6 +360,55 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   current_state() = nullptr;
 }
 
+TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) {
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc.find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = enc.places()[enc.initial_place(red)].name;
+  const std::string grasp = enc.grasps()[enc.grasp_ids(red).front()];
+  const auto pick = call("red_box", place, grasp);
+  const auto put = [&](const std::string& object, const Isometry3& X) {
+    const auto pose = manipulation::encode_pose(X);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+  };
+  // green_box hovering just above red_box: every top grasp's gripper is in it — a goal failure
+  // caused by a movable, so it is refused only with green_box there.
+  constexpr double kAbove = 0.15;  // [m] above red_box's origin: over its top, under the wrist
+  Isometry3 X_green = scene.movables[red].X_WO;
+  X_green.translation().z() += kAbove;
+  put("green_box", X_green);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  put("green_box", scene.movables[enc.find_movable("green_box")].X_WO);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0)
+      << "a goal blocked by another movable must not be refused once it has gone";
+  // red_box sunk into its table: no grasp configuration is clear of the table, whatever the
+  // other objects — after one goal failure it is refused in every state without a motion query.
+  constexpr double kSunk =
+      0.09;  // [m] of its 0.12: the fingertips (5 cm below its top) in the table
+  Isometry3 X_red = scene.movables[red].X_WO;
+  X_red.translation().z() -= kSunk;
+  put("red_box", X_red);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  Isometry3 X_blue = scene.movables[enc.find_movable("blue_box")].X_WO;
+  X_blue.translation().y() += 0.05;
+  put("blue_box", X_blue);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  const auto& st = report["stats"];
+  EXPECT_EQ(st["static_probes"].get<long>(), 2);
+  EXPECT_EQ(st["static_proofs"].get<long>(), 1);
+  EXPECT_EQ(st["learned_rejects"].get<long>(), 1);
+  current_state() = nullptr;
+}
+
 TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused) {
   // work=1: every query that needs more than its first configuration evaluation runs out of
   // work — a budget failure, which proves nothing.
