@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <type_traits>
 
 #include "planner/symbolic/numeric_eval.h"
 
@@ -13,6 +14,8 @@ namespace {
 // Dial's bucket queue is used while h_add values stay below this; beyond it (huge integral costs)
 // the evaluation switches to the binary heap, like Fast Downward's adaptive queue.
 constexpr std::size_t kMaxBuckets = std::size_t{1} << 16;
+// CompactScratch sums stay below (kMaxCompactPreconditions + 1) * kMaxBuckets < 2^31.
+constexpr std::int32_t kMaxCompactPreconditions = 1 << 14;
 
 bool is_integral(double c) {
   return std::isfinite(c) && c >= 0 && std::floor(c) == c;
@@ -208,6 +211,27 @@ void FFHeuristic::build() {
     initial_unary_[k] = {c, unary_[k].pre_end - unary_[k].pre_begin};
     if (std::isnan(c)) dynamic_unary_.push_back(k);
   }
+  eff_begin_.resize(unary_.size() + 1);
+  for (std::size_t k = 0; k < unary_.size(); ++k) {
+    // Effects are stored in operator order, so k's end is k + 1's begin.
+    assert(k == 0 || unary_[k].eff_begin == unary_[k - 1].eff_end);
+    eff_begin_[k] = unary_[k].eff_begin;
+  }
+  eff_begin_.back() = static_cast<std::int32_t>(eff_.size());
+  compact_ = integral_costs_ && dynamic_unary_.empty();
+  for (const UnaryScratch& u : initial_unary_) {
+    // A cost accumulates at most `unsatisfied` values below kMaxBuckets on top of its own.
+    compact_ = compact_ && u.cost < static_cast<double>(kMaxBuckets) &&
+               u.unsatisfied < kMaxCompactPreconditions;
+  }
+  if (compact_) {
+    initial_compact_.resize(initial_unary_.size());
+    for (std::size_t k = 0; k < initial_unary_.size(); ++k) {
+      initial_compact_[k] = {static_cast<std::int32_t>(initial_unary_[k].cost),
+                             initial_unary_[k].unsatisfied};
+    }
+    compact_state_ = initial_compact_;
+  }
   for (char r : relaxed_check_) any_relaxed_check_ = any_relaxed_check_ || r != 0;
   marked_.assign(num_props_, 0);
   in_plan_.assign(num_ops, 0);
@@ -267,6 +291,17 @@ void FFHeuristic::push_slow(std::int32_t prop, double cost) {
 }
 
 void FFHeuristic::explore(const StateView& state) {
+  if (compact_) {
+    if (explore_with(state, compact_state_, initial_compact_)) return;
+    compact_ = false;  // values beyond kMaxBuckets: this task needs the double version
+  }
+  explore_with(state, unary_state_, initial_unary_);
+}
+
+template <class Scratch>
+bool FFHeuristic::explore_with(const StateView& state, std::vector<Scratch>& scratch,
+                               const std::vector<Scratch>& initial) {
+  constexpr bool kCompact = std::is_same_v<Scratch, CompactScratch>;
   ++epoch_;
   std::fill(prop_cost_.begin(), prop_cost_.end(), kInfinity);
   use_buckets_ = integral_costs_;
@@ -276,8 +311,11 @@ void FFHeuristic::explore(const StateView& state) {
   heap_.clear();
   for (OperatorId o : dynamic_ops_) op_cost_[o] = operator_cost(o, state);
   // Copies of precomputed arrays: this runs once per evaluated state over every unary operator.
-  std::copy(initial_unary_.begin(), initial_unary_.end(), unary_state_.begin());
-  for (std::int32_t k : dynamic_unary_) unary_state_[k].cost = op_cost_[unary_[k].op];
+  std::copy(initial.begin(), initial.end(), scratch.begin());
+  if constexpr (!kCompact) {
+    for (std::int32_t k : dynamic_unary_) scratch[k].cost = op_cost_[unary_[k].op];
+  }
+  bool overflow = false;
   // Atoms true in the state, then complements of false atoms.
   const int atom_words = state.layout().atom_words;
   for (int w = 0; w < atom_words; ++w) {
@@ -292,8 +330,8 @@ void FFHeuristic::explore(const StateView& state) {
     if (!state.atom(a)) push(complement_of_[a], 0.0, -1);
   }
   auto fire = [&](std::int32_t k) {
-    const OperatorId o = unary_[k].op;
-    if (any_relaxed_check_ && relaxed_check_[o]) {
+    if (any_relaxed_check_ && relaxed_check_[unary_[k].op]) {
+      const OperatorId o = unary_[k].op;
       // Ask relaxed-capable modules once per operator and evaluation.
       if ((relaxed_ok_[o] >> 1) != epoch_) {
         bool ok = true;
@@ -309,14 +347,22 @@ void FFHeuristic::explore(const StateView& state) {
       }
       if (!(relaxed_ok_[o] & 1u)) return;
     }
-    const double c = unary_state_[k].cost;
-    if (!(c < kInfinity)) return;
-    for (std::int32_t i = unary_[k].eff_begin; i < unary_[k].eff_end; ++i) push(eff_[i], c, k);
+    const double c = static_cast<double>(scratch[k].cost);
+    if constexpr (kCompact) {
+      if (scratch[k].cost >= static_cast<std::int32_t>(kMaxBuckets)) {
+        overflow = true;
+        return;
+      }
+    } else {
+      if (!(c < kInfinity)) return;
+    }
+    const std::int32_t end = eff_begin_[k + 1];
+    for (std::int32_t i = eff_begin_[k]; i < end; ++i) push(eff_[i], c, k);
   };
   for (std::int32_t k : no_pre_unary_) fire(k);
 
   std::size_t goals_left = goals_.size();
-  while (goals_left > 0) {
+  while (goals_left > 0 && !overflow) {
     std::int32_t prop;
     double cost;
     if (use_buckets_) {
@@ -342,8 +388,12 @@ void FFHeuristic::explore(const StateView& state) {
     }
     for (std::int32_t t = trigger_begin_[prop]; t < trigger_begin_[prop + 1]; ++t) {
       const std::int32_t k = triggers_[t];
-      UnaryScratch& u = unary_state_[k];
-      u.cost += cost;
+      Scratch& u = scratch[k];
+      if constexpr (kCompact) {
+        u.cost += static_cast<std::int32_t>(cost);
+      } else {
+        u.cost += cost;
+      }
       if (--u.unsatisfied == 0) fire(k);
     }
   }
@@ -354,6 +404,7 @@ void FFHeuristic::explore(const StateView& state) {
     // more than the exploration itself on tasks with large action costs.
     for (std::size_t i = bucket_pos_; i < bucket_end_; ++i) buckets_[i].clear();
   }
+  return !overflow;
 }
 
 double FFHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {

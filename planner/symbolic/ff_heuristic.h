@@ -55,6 +55,12 @@ class FFHeuristic final : public Heuristic {
   int complement(AtomId a);
   double operator_cost(OperatorId op, const StateView& state);
   void explore(const StateView& state);
+  /// One h_add exploration with per-operator scratch of type Scratch (UnaryScratch or
+  /// CompactScratch). Returns false, with the result unusable, only when a CompactScratch
+  /// exploration meets a value too large for it.
+  template <class Scratch>
+  bool explore_with(const StateView& state, std::vector<Scratch>& scratch,
+                    const std::vector<Scratch>& initial);
   void push(std::int32_t prop, double cost, std::int32_t unary);
   void push_slow(std::int32_t prop, double cost);
 
@@ -84,6 +90,19 @@ class FFHeuristic final : public Heuristic {
     std::int32_t unsatisfied;
   };
   std::vector<UnaryScratch> initial_unary_;  ///< static cost (NaN = dynamic), #preconditions
+  /// The same in 8 bytes for tasks whose h_add values are small integers (unit costs, cost + 1
+  /// on integral costs): the trigger loop is bound by loads from this array (one per trigger,
+  /// scattered: transport p27 has 17 520 triggers over 9 120 operators), and half the bytes
+  /// keep it in cache. Exact, like the double version, as long as every value stays below
+  /// kMaxBuckets; an evaluation that goes beyond redoes itself with doubles and turns it off.
+  struct CompactScratch {
+    std::int32_t cost;
+    std::int32_t unsatisfied;
+  };
+  std::vector<CompactScratch> initial_compact_;
+  std::vector<CompactScratch> compact_state_;
+  bool compact_ = false;
+  std::vector<std::int32_t> eff_begin_;  ///< per unary operator + 1 sentinel: its effects in eff_
   bool any_relaxed_check_ = false;
   bool integral_costs_ = true;
 

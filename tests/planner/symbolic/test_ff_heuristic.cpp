@@ -115,5 +115,53 @@ TEST(FFHeuristic, MetricCostsEnterNormalCostType) {
   EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 3.0);  // cheap (2) + via-a (1) < dear (5)
 }
 
+// h_add sums of integral costs are kept in 32-bit scratch while they stay below 2^16; larger
+// values must come out exactly as with doubles, whether a single cost is large (the compact
+// scratch is never used) or only sums are (the evaluation falls back part-way through).
+const char* kCostChain = R"(
+(define (domain costchain)
+  (:requirements :strips :action-costs)
+  (:predicates (a) (b) (c) (d))
+  (:functions (total-cost))
+  (:action mk-a :parameters () :precondition () :effect (and (a) (increase (total-cost) A)))
+  (:action mk-b :parameters () :precondition () :effect (and (b) (increase (total-cost) B)))
+  (:action mk-c :parameters () :precondition (and (a) (b))
+    :effect (and (c) (increase (total-cost) 1)))
+  (:action mk-d :parameters () :precondition (c) :effect (and (d) (increase (total-cost) 2))))
+)";
+const char* kCostChainProblem = R"(
+(define (problem p) (:domain costchain)
+  (:init (= (total-cost) 0))
+  (:goal (and (d) (a)))
+  (:metric minimize (total-cost)))
+)";
+
+std::string with_costs(const char* domain, int a, int b) {
+  std::string d = domain;
+  d.replace(d.find("(total-cost) A)"), 15, "(total-cost) " + std::to_string(a) + ")");
+  d.replace(d.find("(total-cost) B)"), 15, "(total-cost) " + std::to_string(b) + ")");
+  return d;
+}
+
+TEST(FFHeuristic, LargeIntegralCostsAreExact) {
+  struct Case {
+    int a, b;
+  };
+  // Small values; one cost beyond 2^16; sums beyond 2^16 from costs below it (evaluated twice:
+  // after the fallback the same object must give the same values).
+  for (const Case c : {Case{3, 4}, Case{70000, 5}, Case{40000, 50000}}) {
+    const std::string domain = with_costs(kCostChain, c.a, c.b);
+    const auto g = ground_text(domain.c_str(), kCostChainProblem);
+    FFHeuristic h(g.task, HeuristicCost::Normal, nullptr);
+    // h_add: a for (a), a + b + 1 + 2 for (d); h_FF: every operator once.
+    const double hadd = 2.0 * c.a + c.b + 3.0;
+    const double hff = c.a + c.b + 1.0 + 2.0;
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), hff) << c.a << " " << c.b;
+      EXPECT_DOUBLE_EQ(h.last_hadd(), hadd) << c.a << " " << c.b;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace attache::symbolic
