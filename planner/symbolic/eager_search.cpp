@@ -20,15 +20,32 @@ EagerSearch::EagerSearch(const GroundTask& task, const SuccessorGenerator& gener
   preferred_mark_.assign(task.num_operators(), 0);
 }
 
-bool EagerSearch::evaluate(StateId id, const StateView& state, std::vector<OperatorId>* preferred) {
+bool EagerSearch::evaluate(StateId id, const StateView& state) {
   const std::size_t n = options_.heuristics.size();
   if (h_.size() < (std::size_t(id) + 1) * n) h_.resize((std::size_t(id) + 1) * n);
+  std::vector<OperatorId>* preferred = nullptr;
+  if (options_.preferred_operators) {
+    if (preferred_begin_.size() <= std::size_t(id)) {
+      preferred_begin_.resize(std::size_t(id) + 1, 0);
+      preferred_count_.resize(std::size_t(id) + 1, 0);
+    }
+    preferred_begin_[id] = preferred_pool_.size();
+    preferred = &preferred_pool_;
+  }
   ++stats_.evaluated;
   for (std::size_t i = 0; i < n; ++i) {
     ++stats_.heuristic_calls;
     const double h = options_.heuristics[i]->evaluate(state, preferred);
     h_[std::size_t(id) * n + i] = h;
-    if (!(h < kInfinity)) return false;
+    if (!(h < kInfinity)) {
+      // A dead end is never expanded: drop what it collected.
+      if (preferred != nullptr) preferred_pool_.resize(preferred_begin_[id]);
+      return false;
+    }
+  }
+  if (preferred != nullptr) {
+    preferred_count_[id] =
+        static_cast<std::uint32_t>(preferred_pool_.size() - preferred_begin_[id]);
   }
   return true;
 }
@@ -62,7 +79,7 @@ void EagerSearch::push(StateId id, bool preferred) {
 SearchStatus EagerSearch::search() {
   StateBuffer init = make_initial_state(task_, &layout_);
   const StateId root = register_state(init.data()).first;
-  if (!evaluate(root, registry_.view(root), nullptr)) {
+  if (!evaluate(root, registry_.view(root))) {
     ++stats_.dead_ends;
     return SearchStatus::Unsolvable;
   }
@@ -84,14 +101,10 @@ SearchStatus EagerSearch::search() {
     ++stats_.expanded;
     ++mark_epoch_;
     if (options_.preferred_operators) {
-      // Preferred operators come from re-running the heuristic on the expanded state (as Fast
-      // Downward does); storing them for every open state would cost far more memory.
-      preferred_.clear();
-      for (Heuristic* h : options_.heuristics) {
-        ++stats_.heuristic_calls;
-        h->evaluate(s, &preferred_);
+      const OperatorId* first = preferred_pool_.data() + preferred_begin_[e.id];
+      for (std::uint32_t i = 0; i < preferred_count_[e.id]; ++i) {
+        preferred_mark_[first[i]] = mark_epoch_;
       }
-      for (OperatorId o : preferred_) preferred_mark_[o] = mark_epoch_;
     }
     applicable_operators(s, ops_);
     for (OperatorId o : ops_) {
@@ -108,7 +121,7 @@ SearchStatus EagerSearch::search() {
         parent_[sid] = e.id;
         creating_op_[sid] = o;
         g_[sid] = g;
-        if (!evaluate(sid, registry_.view(sid), nullptr)) {
+        if (!evaluate(sid, registry_.view(sid))) {
           status_[sid] = NodeStatus::DeadEnd;
           ++stats_.dead_ends;
           continue;

@@ -37,7 +37,9 @@ class EagerSearch final : public SearchEngine {
   };
 
   SearchStatus search() override;
-  bool evaluate(StateId id, const StateView& state, std::vector<OperatorId>* preferred);
+  /// Evaluates every heuristic on `state` (stored in h_) and, with preferred operators on,
+  /// records its preferred operators; false for a dead end.
+  bool evaluate(StateId id, const StateView& state);
   void push(StateId id, bool preferred);
 
   EagerSearchOptions options_;
@@ -47,7 +49,12 @@ class EagerSearch final : public SearchEngine {
   std::vector<int> preferred_list_;
   std::vector<double> h_;  ///< num_heuristics values per registered state
   std::vector<double> best_;
-  std::vector<OperatorId> preferred_;
+  /// Preferred operators of every evaluated state, collected when it is evaluated (flat pool,
+  /// one [begin, end) range per state id): expanding a state then needs no second heuristic
+  /// call, which cost one FF evaluation per expansion on top of ~6 for its successors.
+  std::vector<OperatorId> preferred_pool_;
+  std::vector<std::size_t> preferred_begin_;
+  std::vector<std::uint32_t> preferred_count_;
   std::vector<std::uint32_t> preferred_mark_;
   std::uint32_t mark_epoch_ = 0;
   std::vector<OperatorId> ops_;
