@@ -178,6 +178,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     // half of the evaluated boards are dead ends: lazy FF alone not in 200 000, eager FF + goal
     // count in 22 000).
     const bool dead_end_heavy = run.stats.retired_heuristics > 0;
+    const bool novelty = options.novelty_list || (options.plateau_novelty && !dead_end_heavy);
     SearchLimits second = base;
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
@@ -185,7 +186,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
         eager_restart || dead_end_heavy
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
-                         options.pair_dead_end_check, options.novelty_list)
+                         options.pair_dead_end_check, novelty)
             : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
                          options.weight, false, options.goal_count, cost_type,
                          options.pair_dead_end_check);
@@ -209,6 +210,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
     o.restart_after_expansions = defaults.restart_after_expansions;
     o.distance_first = true;
     o.pair_dead_end_check = true;
+    o.plateau_novelty = true;
     o.novelty_list = text_in != "portfolio";
     return;
   }
@@ -263,6 +265,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
   o.restart_after_expansions = 0;
   o.distance_first = false;
   o.pair_dead_end_check = false;
+  o.plateau_novelty = false;
 }
 
 std::size_t peak_memory_bytes() {
