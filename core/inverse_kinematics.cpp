@@ -249,6 +249,7 @@ std::vector<Eigen::VectorXd> solve_ik(const RobotModel& model, const Isometry3& 
   std::vector<Eigen::VectorXd> found;  // chain coordinates
   const int max_solutions = std::max(1, options.max_solutions);
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
+    if (options.stop && options.stop()) break;
     if (attempt == 0) {
       x = x_seed;
     } else {

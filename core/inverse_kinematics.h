@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/robot_model.h"
@@ -17,6 +18,10 @@ struct IkOptions {
   double orientation_tolerance = 1e-9;   ///< [rad]
   double distinct_threshold = 0.1;       ///< min max-norm |q_a - q_b| between returned solutions
   std::uint64_t seed = 0;                ///< random restarts are reproducible for a given seed
+  /// Polled before each attempt (may be empty): true ends the search, which then returns the
+  /// solutions found so far. A caller with a deadline or a cancel flag passes it here, since the
+  /// attempts of an unreachable pose can take tens of ms (more under ASan).
+  std::function<bool()> stop;
 };
 
 /// Solves FK(q) * X_LT = X_WT for the model's tool link (X_LT: optional tool offset in the link

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "core/error.h"
@@ -48,6 +49,14 @@ std::string millimetres(double metres) {
 std::vector<Eigen::VectorXd> reversed(std::vector<Eigen::VectorXd> v) {
   std::reverse(v.begin(), v.end());
   return v;
+}
+
+/// IkOptions::stop for a query: cancellation and the wall clock, polled between IK attempts (the
+/// attempts for one pose took 60 ms of CPU under ASan, 0.2 s at load 6, past the integrated
+/// planner's deadline). Not the work budget, which IK does not consume. `stopped` records that
+/// it fired: a search cut short proves nothing about reachability.
+std::function<bool()> ik_stop(const PlanControl& control, bool& stopped) {
+  return [&control, &stopped] { return stopped = control.cancelled() || control.expired(); };
 }
 
 }  // namespace
@@ -416,8 +425,16 @@ MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::str
   ik.max_solutions = options.ik_solutions;
   ik.max_attempts = options.ik_attempts;
   ik.seed = options.seed;
+  bool ik_stopped = false;
+  ik.stop = ik_stop(ctx.control, ik_stopped);
   const std::vector<Eigen::VectorXd> solutions = solve_ik(robot, scene_->X_WR, X_WG, state.q, ik);
   ctx.result.stats.ik_solutions = static_cast<int>(solutions.size());
+  if (ik_stopped) {
+    ctx.result.stats.ik_seconds = seconds_since(t_ik);
+    ctx.result.status = stop_status(ctx.control);
+    ctx.result.message = "stopped while solving inverse kinematics";
+    return end(ctx);
+  }
   if (solutions.empty()) {
     ctx.result.stats.ik_seconds = seconds_since(t_ik);
     ctx.result.status = PlanStatus::NoIkSolution;
@@ -573,9 +590,17 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
   ik.max_solutions = options.ik_solutions;
   ik.max_attempts = options.ik_attempts;
   ik.seed = options.seed;
+  bool ik_stopped = false;
+  ik.stop = ik_stop(ctx.control, ik_stopped);
   const std::vector<Eigen::VectorXd> solutions =
       solve_ik(robot, scene_->X_WR, X_WG_place, q_start, ik);
   ctx.result.stats.ik_solutions = static_cast<int>(solutions.size());
+  if (ik_stopped) {
+    ctx.result.stats.ik_seconds = seconds_since(t_ik);
+    ctx.result.status = stop_status(ctx.control);
+    ctx.result.message = "stopped while solving inverse kinematics";
+    return end(ctx);
+  }
   if (solutions.empty()) {
     ctx.result.stats.ik_seconds = seconds_since(t_ik);
     ctx.result.status = PlanStatus::NoIkSolution;

@@ -162,6 +162,36 @@ TEST_F(IkTest, UnreachableTargetsGiveNoSolution) {
     EXPECT_TRUE(reaches(q, behind)) << "a returned solution must be a real one";
 }
 
+TEST_F(IkTest, StopIsPolledBeforeEachAttemptAndKeepsWhatWasFound) {
+  // The "behind the shoulder" pose of the test above: every attempt runs, none succeeds.
+  const Eigen::VectorXd seed = Eigen::VectorXd::Zero(7);
+  Isometry3 behind = Isometry3::Identity();
+  behind.translation() = Vec3(0.2, 0.0, 0.05);
+  behind.linear() = Eigen::AngleAxisd(3.14159265358979323846, Vec3::UnitX()).toRotationMatrix();
+  constexpr int kAttemptsBeforeStop = 3;
+  IkOptions options;
+  options.max_attempts = 16;
+  options.max_solutions = options.max_attempts;  // never ends early by finding enough
+  int polls = 0;
+  options.stop = [&polls] { return ++polls > kAttemptsBeforeStop; };
+  for (const auto& q : solve_ik(*robot_, Isometry3::Identity(), behind, seed, options))
+    EXPECT_TRUE(reaches(q, behind));
+  EXPECT_EQ(polls, kAttemptsBeforeStop + 1) << "polled once per attempt, none after the stop";
+
+  // A stop that never fires changes nothing (same solutions, same order).
+  std::mt19937_64 rng(17);
+  const Isometry3 X_WT = fk(random_q(rng));
+  const Eigen::VectorXd start = random_q(rng);
+  IkOptions plain;
+  plain.max_solutions = 3;
+  plain.seed = 5;
+  const auto reference = solve_ik(*robot_, Isometry3::Identity(), X_WT, start, plain);
+  ASSERT_FALSE(reference.empty());
+  IkOptions never = plain;
+  never.stop = [] { return false; };
+  EXPECT_EQ(solve_ik(*robot_, Isometry3::Identity(), X_WT, start, never), reference);
+}
+
 const char* kTreeRobot = R"(<robot name="tree">
   <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="tip"/>
   <link name="side"/>
