@@ -6,6 +6,17 @@ if(ATTACHE_SANITIZE)
   # Tests scale latency bounds by the sanitizers' slowdown; GCC defines __SANITIZE_ADDRESS__ but
   # clang 14 does not, so the build says it itself.
   add_compile_definitions(ATTACHE_SANITIZED=1)
+  # Every CTest test of this build runs with LeakSanitizer's intercept_tls_get_addr=0, appended
+  # to the caller's LSAN_OPTIONS. The sanitizer runtime's __tls_get_addr interceptor (LLVM
+  # before 17, so clang 14; GCC's libasan up to 13) takes a dynamic TLS block that starts 16
+  # bytes into a page for one of glibc <= 2.24 and reads its range from the two words before
+  # it; with glibc 2.36 those are heap garbage, and the leak check's tracer scans them and dies
+  # ("Tracer caught signal 11"). Seen with the dlopened libOSMesa/libLLVM: verbosity=2 logs
+  # `tls={0x2231 0x1800001102}`; RenderCommand.WritesAnImageOfTheRequestedSize crashed 3 of 3
+  # times, 0 of 3 with the flag. The blocks are still scanned, as the heap chunks they are
+  # (docs/robustness.md, "Sanitizers").
+  set(ATTACHE_SANITIZER_TEST_PROPERTIES
+      ENVIRONMENT_MODIFICATION "LSAN_OPTIONS=string_append::intercept_tls_get_addr=0")
 endif()
 
 # Fuzzing: every library gets libFuzzer's coverage instrumentation plus ASan/UBSan; only the
@@ -54,5 +65,5 @@ function(attache_test name)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}"
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${ATTACHE_SANITIZER_TEST_PROPERTIES})
 endfunction()

@@ -30,7 +30,8 @@ if(TARGET attache_ui_qt AND Qt5Test_FOUND)
            COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh" "${ATTACHE_XVFB_RUN}"
                    $<TARGET_FILE:test_ui_gui>
            WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}")
-  set_tests_properties(ui_gui PROPERTIES LABELS "ui;gui" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(ui_gui PROPERTIES LABELS "ui;gui" TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ${ATTACHE_SANITIZER_TEST_PROPERTIES})
 endif()
 if(TARGET attache)
   add_test(NAME ui_gui_exit_codes
@@ -38,5 +39,6 @@ if(TARGET attache)
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_exit_codes.sh" $<TARGET_FILE:attache>
                    "${ATTACHE_SOURCE_ROOT}/scenes/tables.yaml"
            WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}")
-  set_tests_properties(ui_gui_exit_codes PROPERTIES LABELS "ui;gui" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(ui_gui_exit_codes PROPERTIES LABELS "ui;gui" TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ${ATTACHE_SANITIZER_TEST_PROPERTIES})
 endif()
