@@ -35,6 +35,11 @@ struct ConnectorOptions {
   /// 1: after the first candidate path the lazy checks reject (integrated tables/dexterity
   /// runs, 2026-12-16: 8 cost 1.5-2x the geometry CPU of 0-2).
   int searches_before_trees = 1;
+  /// When the trees do not connect, the goal tree's nodes and certified segments are added to
+  /// the roadmap (static edges Free, the query's dynamic factors told the same): a goal in a
+  /// narrow pocket (a rear cube's top grasp) then has the whole explored pocket as entry points
+  /// for the lazy search, instead of only the goal's own `endpoint_neighbours` edges.
+  bool keep_goal_tree = true;
   /// Share of the query's work budget the trees may use (0 < f <= 1; the rest is left for
   /// roadmap growth). Tree nodes are thrown away after the query, roadmap growth is kept for
   /// every later query: a goal no tree reaches (a rear cube's top grasp without the board) must

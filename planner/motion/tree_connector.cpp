@@ -154,6 +154,12 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     break;
   }
   result.nodes = trees.added();
+  if (result.status != PlanStatus::Success) {
+    for (int i = 0; i < trees.size(kGoal); ++i) {
+      result.goal_tree.push_back(trees.node(kGoal, i).q);
+      result.goal_tree_parent.push_back(trees.node(kGoal, i).parent);
+    }
+  }
   return result;
 }
 

@@ -19,8 +19,12 @@
 namespace attache::motion {
 
 struct TreeOptions {
-  /// Random samples (extend + connect rounds); 0 disables the trees.
-  int max_samples = 1500;
+  /// Random samples (extend + connect rounds); 0 disables the trees. 600 (was 1 500): since the
+  /// goal tree of trees that fail is kept for the lazy search (ConnectorOptions::keep_goal_tree),
+  /// the long tail of rounds rarely pays — rear-cube top grasps without the board, 3 seeds:
+  /// 0.6–2.5 s CPU with 600 against 1.2–3.9 s with 1 500, the same 9/9; side grasps under the
+  /// board (which need up to ~500 rounds) as fast (bench_motion, 2026-12-17).
+  int max_samples = 600;
   /// Longest straight extension [rad, joint-space Euclidean]. Longer steps need fewer nodes but
   /// more bisection per edge; node bounds are resolved for steps of this length.
   double step = 0.3;
@@ -33,6 +37,11 @@ struct TreeResult {
   int goal = -1;                           ///< index into the goal list
   int samples = 0;                         ///< rounds used
   int nodes = 0;                           ///< tree nodes added (both trees)
+  /// When the trees did not connect: the goal tree (every node certified clear and every
+  /// node-parent segment certified free in every group), node 0.. in insertion order, for the
+  /// caller to keep (parent[0] = -1; roots have parent -1).
+  std::vector<Eigen::VectorXd> goal_tree;
+  std::vector<int> goal_tree_parent;
 };
 
 /// Not thread-safe; borrows the roadmap (static group) and the factors for the call. Start and

@@ -11,7 +11,7 @@
 //   bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] [--scenes a,b,..]
 //                [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] [--nodes N]
 //                [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1]
-//                [--query-cache DIR] [--kinds a,b] [--keep-paths 0|1]
+//                [--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b]
 //
 // --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them); --trees 0
 // runs ours without the certified trees (ablation); --nodes N builds
@@ -271,6 +271,7 @@ double median(std::vector<double> v) {
 
 struct Summary {
   int ok = 0, n = 0, colliding = 0;
+  int clean = 0;  ///< successes whose path has no colliding edge
   double median_cpu = 0, max_cpu = 0, median_wall = 0, max_wall = 0, median_length = 0;
   std::vector<double> seed_medians;  ///< median CPU per seed, in seed order
 };
@@ -290,6 +291,7 @@ Summary summarise(const std::vector<Run>& runs, int seeds) {
       ++out.ok;
       lengths.push_back(r.length);
       out.colliding += r.colliding_edges;
+      if (r.colliding_edges == 0) ++out.clean;
     }
   }
   out.median_cpu = median(cpus);
@@ -313,9 +315,10 @@ std::string report(const std::string& scene, const std::string& kind, const std:
                    const Summary& s) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "| %s | %s | %s | %d/%d | %.4f | %.3f | %s | %.3f | %.2f | %d |\n", scene.c_str(),
-                kind.c_str(), planner.c_str(), s.ok, s.n, s.median_cpu, s.max_cpu,
-                join(s.seed_medians, "%.4f").c_str(), s.median_wall, s.median_length, s.colliding);
+                "| %s | %s | %s | %d/%d | %.4f | %.3f | %s | %.3f | %.2f | %d | %d/%d |\n",
+                scene.c_str(), kind.c_str(), planner.c_str(), s.ok, s.n, s.median_cpu, s.max_cpu,
+                join(s.seed_medians, "%.4f").c_str(), s.median_wall, s.median_length, s.colliding,
+                s.clean, s.n);
   return line;
 }
 
@@ -445,6 +448,9 @@ std::vector<Query> hard_queries(const Scene& scene, const testing::FclClearanceW
 std::string g_query_cache;
 /// --kinds a,b: time only queries of these kinds (transit, transfer, home; default all).
 std::string g_kinds;
+/// --ompl-planners a,b: run only these OMPL planners (PRM, RRTConnect; default both) — for
+/// before/after experiments on one row; the comparison tables need both.
+std::string g_ompl_planners;
 
 void write_vector(std::ostream& out, const Eigen::VectorXd& v) {
   out << v.size();
@@ -552,6 +558,8 @@ int main(int argc, char** argv) {
       g_keep_paths = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--kinds"))
       g_kinds = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--ompl-planners"))
+      g_ompl_planners = argv[i + 1];
     else if (!std::strcmp(argv[i], "--query-cache"))
       g_query_cache = argv[i + 1];
     else if (!std::strcmp(argv[i], "--referee"))
@@ -571,7 +579,7 @@ int main(int argc, char** argv) {
                    "usage: bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] "
                    "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
                    "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
-                   "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1]\n");
+                   "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b]\n");
       return 64;
     }
   }
@@ -628,12 +636,16 @@ int main(int argc, char** argv) {
         runs[q.kind]["ours"].push_back(r);
         if (!ompl) continue;
         for (const char* p : {"PRM", "RRTConnect"}) {
+          if (!g_ompl_planners.empty() &&
+              ("," + g_ompl_planners + ",").find(std::string(",") + p + ",") == std::string::npos)
+            continue;
           Run o = run_ompl(p, *scene, fcl, q, time_limit);
           o.seed = seed;
           runs[q.kind][std::string("OMPL ") + p + " + FCL"].push_back(o);
           if (g_verbose) {
-            std::fprintf(stderr, "  OMPL %s %s %s: %s cpu %.3f s length %.2f\n", p, q.kind.c_str(),
-                         q.name.c_str(), o.ok ? "ok" : "failed", o.cpu, o.length);
+            std::fprintf(stderr, "  OMPL %s %s %s: %s cpu %.3f s length %.2f colliding %d\n", p,
+                         q.kind.c_str(), q.name.c_str(), o.ok ? "ok" : "failed", o.cpu, o.length,
+                         o.colliding_edges);
           }
         }
       }
@@ -692,8 +704,8 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "| scene | query | planner | success | median CPU s | max CPU s | median CPU s per seed | "
-      "median wall s | median length | colliding edges |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n");
+      "median wall s | median length | colliding edges | successes without a colliding edge |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& l : rows) std::printf("%s", l.c_str());
   if (ompl) {
     std::printf(

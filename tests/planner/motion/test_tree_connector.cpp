@@ -2,7 +2,8 @@
 // board, which a small roadmap does not connect, succeeds through them; every edge of the path
 // they produce is clear under an independent dense FCL check (steps of at most 1 mm of robot
 // motion, same safety distance); they are deterministic for a seed and off with 0 samples; they
-// use only their share of a query's work budget, leaving the rest for roadmap growth.
+// use only their share of a query's work budget, leaving the rest for roadmap growth; the goal
+// tree of trees that do not connect is kept in the roadmap, certified.
 
 #include <gtest/gtest.h>
 
@@ -167,6 +168,47 @@ TEST(TreeConnector, TreesLeaveRoadmapGrowthTheRestOfTheWorkBudget) {
   // its growth; here (seed 1) the roadmap then finds the path the full-budget trees missed.
   EXPECT_TRUE(share.ok() || share.stats.nodes_added > 0) << share.message;
   EXPECT_LE(share.stats.work, kSmallBudget + kSmallBudget / 10);
+}
+
+/// When the trees do not connect, the goal tree (the part of a narrow pocket around the goal they
+/// explored) becomes part of the roadmap: its nodes, linked to their nearest roadmap nodes, and
+/// its segments as Free edges — which must be clear under the dense referee like any certified
+/// edge. Without keep_goal_tree the roadmap gains only the start and goal nodes.
+TEST(TreeConnector, GoalTreeOfTreesThatDoNotConnectIsKeptCertified) {
+  constexpr int kFewRounds = 60;
+  constexpr int kEdgesChecked = 40;  // dense checks are ~0.1 s each
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+  QueryOptions q;
+  q.time_budget = 120;
+  q.max_new_nodes = 0;
+  for (const bool keep : {false, true}) {
+    PlannerOptions o = tiny(true);
+    o.connector.trees.max_samples = kFewRounds;
+    o.connector.keep_goal_tree = keep;
+    o.keep_paths = false;
+    MotionPlanner planner(scene, make_proximity_clearance_world(scene), o);
+    ASSERT_TRUE(planner.prepare());
+    const int nodes = planner.roadmap().num_nodes();
+    const int edges = planner.roadmap().num_edges();
+    const MotionResult r = planner.plan_transit(planner.initial_state(), "cube_rear1", "top_3", q);
+    ASSERT_EQ(r.stats.tree_samples, kFewRounds) << "the trees connected: pick a harder query";
+    const int start_and_goals = 1 + q.max_goal_candidates;
+    if (!keep) {
+      EXPECT_LE(planner.roadmap().num_nodes(), nodes + start_and_goals);
+      continue;
+    }
+    EXPECT_GT(planner.roadmap().num_nodes(), nodes + start_and_goals);
+    int checked = 0;
+    for (int e = edges; e < planner.roadmap().num_edges() && checked < kEdgesChecked; ++e) {
+      const RoadmapEdge& edge = planner.roadmap().edge(e);
+      if (edge.state != EdgeState::Free) continue;
+      expect_densely_clear(
+          *scene, {planner.roadmap().node(edge.a).q, planner.roadmap().node(edge.b).q}, 0, 1);
+      ++checked;
+    }
+    EXPECT_GT(checked, 0);
+  }
 }
 
 }  // namespace
