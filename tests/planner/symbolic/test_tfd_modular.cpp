@@ -172,6 +172,30 @@ TEST(TfdModularPortfolio, DeadEndHeavyPegSolitaireRestartsEager) {
   EXPECT_EQ(s.result.search.retired_heuristics, 1);
   EXPECT_NE(s.result.algorithm.find("then gbfs(ff,goalcount)"), std::string::npos)
       << s.result.algorithm;
+  // Novel boards are mostly dead: the dead-end restart keeps FF and the goal count only.
+  EXPECT_EQ(s.result.algorithm.find("+novelty"), std::string::npos) << s.result.algorithm;
+}
+
+TEST(TfdModularPortfolio, PlateauRestartAlternatesTheNoveltyList) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // Transport has no dead ends FF sees, so a first search that runs out of its budget stalled on
+  // plateaus; its eager restart adds the novelty list (what solves p24-p27 there).
+  PlannerOptions o = portfolio();
+  o.restart_after_expansions = 50;
+  o.improve_min_expansions = 0;
+  o.improve_fraction = 0.0;  // no second search: this test is about the restart
+  const Solved s = solve_and_validate(dir, {"transport-modules", "domain.pddl", "p05.pddl"}, o);
+  ASSERT_EQ(s.result.status, SearchStatus::Solved) << to_string(s.result.status);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_EQ(s.result.search.restarts, 1);
+  EXPECT_EQ(s.result.search.retired_heuristics, 0);
+  EXPECT_NE(s.result.algorithm.find("then gbfs(ff-unit,goalcount)+novelty"), std::string::npos)
+      << s.result.algorithm;
+  // Without plateau_novelty the same restart has no novelty list.
+  o.plateau_novelty = false;
+  const Solved plain = solve_and_validate(dir, {"transport-modules", "domain.pddl", "p05.pddl"}, o);
+  ASSERT_EQ(plain.result.status, SearchStatus::Solved) << to_string(plain.result.status);
+  EXPECT_EQ(plain.result.algorithm.find("+novelty"), std::string::npos) << plain.result.algorithm;
 }
 
 TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
