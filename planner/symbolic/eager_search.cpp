@@ -94,6 +94,23 @@ SearchStatus EagerSearch::search() {
     if (e.g > g_[e.id] || status_[e.id] == NodeStatus::Closed) continue;  // stale or done
     status_[e.id] = NodeStatus::Closed;
     const StateView s = registry_.view(e.id);
+    if (std::size_t(e.id) < deferred_.size() && deferred_[e.id]) {
+      deferred_[e.id] = 0;
+      if (!evaluate(e.id, s)) {
+        status_[e.id] = NodeStatus::DeadEnd;
+        ++stats_.dead_ends;
+        continue;
+      }
+      const std::size_t n = options_.heuristics.size();
+      bool progress = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (h_[std::size_t(e.id) * n + i] < best_[i]) {
+          best_[i] = h_[std::size_t(e.id) * n + i];
+          progress = true;
+        }
+      }
+      if (progress) note_h(best_[0]);
+    }
     if (is_goal(s)) {
       set_solution(e.id);
       return SearchStatus::Solved;
@@ -106,6 +123,8 @@ SearchStatus EagerSearch::search() {
         preferred_mark_[first[i]] = mark_epoch_;
       }
     }
+    const bool defer = options_.defer_non_preferred && greedy_ && options_.preferred_operators &&
+                       preferred_count_[e.id] > 0;
     applicable_operators(s, ops_);
     for (OperatorId o : ops_) {
       AppliedStep step;
@@ -121,6 +140,17 @@ SearchStatus EagerSearch::search() {
         parent_[sid] = e.id;
         creating_op_[sid] = o;
         g_[sid] = g;
+        if (defer && !pref) {
+          const std::size_t n = options_.heuristics.size();
+          if (h_.size() < (std::size_t(sid) + 1) * n) h_.resize((std::size_t(sid) + 1) * n);
+          for (std::size_t i = 0; i < n; ++i)
+            h_[std::size_t(sid) * n + i] = h_[std::size_t(e.id) * n + i];
+          if (deferred_.size() <= std::size_t(sid)) deferred_.resize(std::size_t(sid) + 1, 0);
+          deferred_[sid] = 1;
+          status_[sid] = NodeStatus::Open;
+          push(sid, false);
+          continue;
+        }
         if (!evaluate(sid, registry_.view(sid))) {
           status_[sid] = NodeStatus::DeadEnd;
           ++stats_.dead_ends;

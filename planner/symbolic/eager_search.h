@@ -23,6 +23,10 @@ struct EagerSearchOptions {
   /// it keeps exploring states that differ from what the plateau has seen, where FF's own lists
   /// expand the same plateau breadth-first.
   bool novelty_list = false;
+  /// Greedy with preferred operators only: successors reached by a non-preferred operator are
+  /// queued under their parent's values and evaluated when popped (then expanded), as in lazy
+  /// search; preferred successors are evaluated before queueing as usual.
+  bool defer_non_preferred = false;
 };
 
 class EagerSearch final : public SearchEngine {
@@ -56,6 +60,7 @@ class EagerSearch final : public SearchEngine {
   std::vector<std::size_t> preferred_begin_;
   std::vector<std::uint32_t> preferred_count_;
   std::vector<std::uint32_t> preferred_mark_;
+  std::vector<char> deferred_;  ///< per state id: queued under its parent's values
   std::uint32_t mark_epoch_ = 0;
   std::vector<OperatorId> ops_;
   int novelty_list_ = -1;

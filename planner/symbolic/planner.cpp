@@ -41,7 +41,7 @@ struct SearchRun {
 SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
                      const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
                      bool preferred, bool with_goalcount, HeuristicCost cost_type, bool pair_check,
-                     bool novelty = false) {
+                     bool novelty = false, bool defer_non_preferred = false) {
   FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
   std::unique_ptr<PairFilteredHeuristic> filtered;
@@ -64,6 +64,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     o.heuristics = hs;
     o.preferred_operators = preferred;
     o.novelty_list = novelty && algorithm == SearchAlgorithm::EagerGreedy;
+    o.defer_non_preferred = defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy;
     if (algorithm == SearchAlgorithm::WeightedAStar) {
       o.weight = weight;
       char buf[64];
@@ -82,6 +83,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     run.name += "(ff-unit)";
   }
   if (novelty && algorithm == SearchAlgorithm::EagerGreedy) run.name += "+novelty";
+  if (defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy) run.name += "+deferred";
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
@@ -178,7 +180,12 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     // half of the evaluated boards are dead ends: lazy FF alone not in 200 000, eager FF + goal
     // count in 22 000).
     const bool dead_end_heavy = run.stats.retired_heuristics > 0;
-    const bool novelty = options.novelty_list || (options.plateau_novelty && !dead_end_heavy);
+    // After a plateau stall (not a dead-end-heavy search) the restart alternates the novelty list
+    // and evaluates only the preferred successors before queueing them, the others when they
+    // are popped: it then explores far more states per FF evaluation (transport p27: 94 000
+    // evaluations and 28 s of CPU instead of 174 000 and 42 s; ~25 successors per expansion).
+    const bool plateau = options.plateau_restart && !dead_end_heavy;
+    const bool novelty = options.novelty_list || plateau;
     SearchLimits second = base;
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
@@ -186,7 +193,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
         eager_restart || dead_end_heavy
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
-                         options.pair_dead_end_check, novelty)
+                         options.pair_dead_end_check, novelty, plateau)
             : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
                          options.weight, false, options.goal_count, cost_type,
                          options.pair_dead_end_check);
@@ -210,7 +217,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
     o.restart_after_expansions = defaults.restart_after_expansions;
     o.distance_first = true;
     o.pair_dead_end_check = true;
-    o.plateau_novelty = true;
+    o.plateau_restart = true;
     o.novelty_list = text_in != "portfolio";
     return;
   }
@@ -265,7 +272,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
   o.restart_after_expansions = 0;
   o.distance_first = false;
   o.pair_dead_end_check = false;
-  o.plateau_novelty = false;
+  o.plateau_restart = false;
 }
 
 std::size_t peak_memory_bytes() {

@@ -75,12 +75,14 @@ struct PlannerOptions {
   /// solved in 30 s of CPU with it).
   bool novelty_list = false;
   /// The portfolio's eager restart after a first search that stalled on plateaus (it did not
-  /// drop the goal count for dead ends) alternates the novelty list too: transport's restart
-  /// otherwise stays on FF's plateaus (p27: best h 73 after thousands of eager expansions), while
-  /// on dead-end-heavy tasks novel states are mostly dead boards (peg solitaire p29), so that
-  /// restart keeps FF and the goal count only. Off by default like distance_first; "portfolio"
-  /// turns it on.
-  bool plateau_novelty = false;
+  /// drop the goal count for dead ends) alternates the novelty list too and evaluates only the
+  /// preferred successors before queueing them, the others when popped (as lazy search does):
+  /// transport's restart otherwise stays on FF's plateaus (p27: best h 73 after thousands of
+  /// eager expansions) and spends its time evaluating ~25 successors per expansion. On
+  /// dead-end-heavy tasks novel states are mostly dead boards and evaluating before queueing is
+  /// what keeps dead ends out (peg solitaire p29), so that restart stays plain eager with FF and
+  /// the goal count. Off by default like distance_first; "portfolio" turns it on.
+  bool plateau_restart = false;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
@@ -90,7 +92,7 @@ struct PlannerOptions {
 
 /// Parses a --search value into the search fields of `options`:
 ///  * "portfolio": the defaults above with distance_first, pair_dead_end_check and
-///    plateau_novelty on;
+///    plateau_restart on;
 ///  * "lazy-gbfs", "gbfs", "wastar:W" (W > 0): one search with FF and preferred operators, no
 ///    restart, optionally followed by the heuristics, "(ff)" or "(ff,goalcount)", e.g.
 ///    "lazy-gbfs(ff,goalcount)"; gbfs also takes "(ff,novelty)" and "(ff,goalcount,novelty)"

@@ -262,10 +262,10 @@ TEST(Planner, NoveltyListTakesPartInEagerSearch) {
   EXPECT_TRUE(o.pair_dead_end_check);
   parse_search_algorithm("portfolio", o);
   EXPECT_FALSE(o.novelty_list);
-  EXPECT_TRUE(o.plateau_novelty);  // the restart after a plateau, not a dead-end-heavy search
+  EXPECT_TRUE(o.plateau_restart);  // the restart after a plateau, not a dead-end-heavy search
   parse_search_algorithm("gbfs(ff)", o);
-  EXPECT_FALSE(o.plateau_novelty);
-  EXPECT_FALSE(PlannerOptions{}.plateau_novelty);  // the integrated planner keeps one search
+  EXPECT_FALSE(o.plateau_restart);
+  EXPECT_FALSE(PlannerOptions{}.plateau_restart);  // the integrated planner keeps one search
 
   const auto g = ground_text(kGripper, gripper_problem(8));
   PlannerOptions with;

@@ -174,12 +174,14 @@ TEST(TfdModularPortfolio, DeadEndHeavyPegSolitaireRestartsEager) {
       << s.result.algorithm;
   // Novel boards are mostly dead: the dead-end restart keeps FF and the goal count only.
   EXPECT_EQ(s.result.algorithm.find("+novelty"), std::string::npos) << s.result.algorithm;
+  EXPECT_EQ(s.result.algorithm.find("+deferred"), std::string::npos) << s.result.algorithm;
 }
 
 TEST(TfdModularPortfolio, PlateauRestartAlternatesTheNoveltyList) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   // Transport has no dead ends FF sees, so a first search that runs out of its budget stalled on
-  // plateaus; its eager restart adds the novelty list (what solves p24-p27 there).
+  // plateaus; its eager restart adds the novelty list and evaluates only preferred successors
+  // before queueing them (what solves p24-p27 there).
   PlannerOptions o = portfolio();
   o.restart_after_expansions = 50;
   o.improve_min_expansions = 0;
@@ -189,13 +191,15 @@ TEST(TfdModularPortfolio, PlateauRestartAlternatesTheNoveltyList) {
   EXPECT_TRUE(s.validation.valid) << s.validation.reason;
   EXPECT_EQ(s.result.search.restarts, 1);
   EXPECT_EQ(s.result.search.retired_heuristics, 0);
-  EXPECT_NE(s.result.algorithm.find("then gbfs(ff-unit,goalcount)+novelty"), std::string::npos)
+  EXPECT_NE(s.result.algorithm.find("then gbfs(ff-unit,goalcount)+novelty+deferred"),
+            std::string::npos)
       << s.result.algorithm;
-  // Without plateau_novelty the same restart has no novelty list.
-  o.plateau_novelty = false;
+  // Without plateau_restart the same restart is plain eager.
+  o.plateau_restart = false;
   const Solved plain = solve_and_validate(dir, {"transport-modules", "domain.pddl", "p05.pddl"}, o);
   ASSERT_EQ(plain.result.status, SearchStatus::Solved) << to_string(plain.result.status);
   EXPECT_EQ(plain.result.algorithm.find("+novelty"), std::string::npos) << plain.result.algorithm;
+  EXPECT_EQ(plain.result.algorithm.find("+deferred"), std::string::npos) << plain.result.algorithm;
 }
 
 TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
