@@ -8,6 +8,8 @@
 // plan flow is still exercised), and a separate test checks that the real backend's
 // "unavailable" answer reaches the operator instead of a fake plan.
 
+#include <dlfcn.h>
+#include <link.h>
 #include <sys/resource.h>
 
 #include <QAction>
@@ -30,7 +32,9 @@
 #include <QtTest>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/robustness/file_size_limit.h"
 #include "tests/ui/screenshot_fixtures.h"
@@ -394,6 +398,28 @@ class GuiTest : public QObject {
   }
 };
 
+#if defined(ATTACHE_SANITIZED)
+/// Keeps the GL driver Mesa's GLX loaded for this process (swrast_dri.so under Xvfb) mapped until
+/// exit. GLX unloads it while QApplication shuts down, before LeakSanitizer's exit-time check, and
+/// two 56-byte blocks that only the driver's globals point to then look leaked ("<unknown
+/// module>"): with the driver kept mapped the report is gone, and keeping any other unloaded
+/// library mapped instead changes nothing (LD_PRELOAD'ed dlclose filter, 2026-12-17). No effect
+/// on the test itself; only the sanitized build needs it.
+void keep_gl_driver_loaded() {
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* out) {
+        const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
+        if (name.find("_dri.so") != std::string::npos)
+          static_cast<std::vector<std::string>*>(out)->push_back(name);
+        return 0;
+      },
+      &drivers);
+  // RTLD_NOLOAD: only a driver that is loaded already; the handle is never closed on purpose.
+  for (const std::string& d : drivers) dlopen(d.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
+#endif
+
 int main(int argc, char** argv) {
   QSurfaceFormat format;
   format.setVersion(3, 3);
@@ -403,7 +429,11 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   qRegisterMetaType<PlanningStatus>("attache::ui::PlanningStatus");
   GuiTest test;
-  return QTest::qExec(&test, argc, argv);
+  const int failures = QTest::qExec(&test, argc, argv);
+#if defined(ATTACHE_SANITIZED)
+  keep_gl_driver_loaded();
+#endif
+  return failures;
 }
 
 #include "test_gui.moc"

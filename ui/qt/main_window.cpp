@@ -1,6 +1,7 @@
 #include "ui/qt/main_window.h"
 
 #include <QAction>
+#include <QBuffer>
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
@@ -271,12 +272,18 @@ void MainWindow::onPlanningFinished(const std::shared_ptr<const PlanningResult>&
 
 bool MainWindow::exportScreenshot(const QString& path) {
   const QImage image = view_->grabFramebuffer();
-  // Through a temporary file and a rename, like plan export: a failed write leaves no partial
-  // image and an existing file untouched.
+  // Encoded in memory, then written through a temporary file and a rename, like plan export: a
+  // failed write leaves no partial image and an existing file untouched. Not encoded straight
+  // into the file: when that write fails (a full disk; the GUI test's file-size limit), Qt
+  // 5.15's PNG handler leaks a buffer it allocated inside QImageWriter::write (5200 bytes for
+  // the test's view; LeakSanitizer, traced in docs/robustness.md).
+  QByteArray encoded;
+  QBuffer buffer(&encoded);
+  buffer.open(QIODevice::WriteOnly);
+  QImageWriter writer(&buffer, QFileInfo(path).suffix().toLower().toLatin1());
   QSaveFile file(path);
-  QImageWriter writer(&file, QFileInfo(path).suffix().toLower().toLatin1());
-  if (image.isNull() || !file.open(QIODevice::WriteOnly) || !writer.write(image) ||
-      !file.commit()) {
+  if (image.isNull() || !writer.write(image) || !file.open(QIODevice::WriteOnly) ||
+      file.write(encoded) != encoded.size() || !file.commit()) {
     const QString why =
         writer.error() != QImageWriter::UnknownError ? writer.errorString() : file.errorString();
     reportError(tr("Screenshot not saved"),
