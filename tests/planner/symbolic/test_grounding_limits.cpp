@@ -106,7 +106,9 @@ TEST(GroundingLimits, PlanReportsTimeOutAndCancelWithoutSearching) {
   EXPECT_LE(elapsed, kLimit * (1.0 + kTolerance));
   EXPECT_EQ(r.search.expanded, 0);
   EXPECT_TRUE(r.steps.empty());
-  EXPECT_GE(r.grounding_seconds, kLimit);
+  // As above: the deadline starts before grounding's own clock.
+  EXPECT_GE(r.grounding_seconds, kLimit * (1.0 - kTolerance));
+  EXPECT_LE(r.grounding_seconds, elapsed);
 
   CancellationToken token;
   token.cancel();
