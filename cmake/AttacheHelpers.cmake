@@ -17,6 +17,10 @@ if(ATTACHE_SANITIZE)
   # (docs/robustness.md, "Sanitizers").
   set(ATTACHE_SANITIZER_TEST_PROPERTIES
       ENVIRONMENT_MODIFICATION "LSAN_OPTIONS=string_append::intercept_tls_get_addr=0")
+  # CTest timeouts are hang detectors, not product bounds: ASan + UBSan at -O1 runs the proximity
+  # tests ~10x slower than Release, and MeshDistance.InterlockingHullsOverlapMeshesApart (7.9 s
+  # of CPU in Release) ran into its 600 s at load 5.5 on the shared 2-core machine.
+  set(ATTACHE_SANITIZER_TIMEOUT_FACTOR 3)
 endif()
 
 # Fuzzing: every library gets libFuzzer's coverage instrumentation plus ASan/UBSan; only the
@@ -61,6 +65,9 @@ function(attache_test name)
   target_include_directories(${name} PRIVATE "${ATTACHE_SOURCE_ROOT}")
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
+  endif()
+  if(ATTACHE_SANITIZER_TIMEOUT_FACTOR)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * ${ATTACHE_SANITIZER_TIMEOUT_FACTOR}")
   endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}"
