@@ -262,6 +262,8 @@ ATTACHE_EXPORT void exitManipulation(const modules::RawPlan& plan, int, char**,
     report["stats"] = stats_json(s);
     report["scene"] = s.scene().source_path;
     report["safety_distance"] = s.scene().options.safety_distance;
+    report["motion_options"] = {{"tree_work_fraction", s.tree_work_fraction()},
+                                {"max_goal_candidates", s.max_goal_candidates()}};
   } catch (const std::exception& e) {
     report["error"] = e.what();
     if (library().session) report["stats"] = stats_json(*library().session);

@@ -19,7 +19,9 @@
 //               "apply_calls", "cache_hits", "cache_misses", "relaxed_calls", "quick_rejects",
 //               "motion_seconds", "prepare_seconds", "roadmap_nodes", "roadmap_edges",
 //               "cached_results"},
-//     "scene": "<resolved scene path>", "safety_distance": s }
+//     "scene": "<resolved scene path>", "safety_distance": s,
+//     "motion_options": {"tree_work_fraction", "max_goal_candidates"} — in effect (trees=, goals=)
+//   }
 
 extern "C" {
 typedef void (*attacheManipulationSetBaseDirType)(const char* dir);

@@ -124,10 +124,11 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   po.roadmap.threads = options.threads;
   po.initial_nodes = options.initial_nodes >= 0 ? options.initial_nodes : kDefaultInitialNodes;
   if (options.growth_batch > 0) po.connector.growth_batch = options.growth_batch;
+  // Every planner option before the planner is built: it keeps its own copy of `po`.
+  if (options.tree_work_fraction > 0) po.connector.tree_work_fraction = options.tree_work_fraction;
   std::shared_ptr<const Scene> scene = scene_;
   world_ = motion::make_proximity_clearance_world(scene);
   planner_ = std::make_unique<motion::MotionPlanner>(scene, world_, po);
-  if (options.tree_work_fraction > 0) po.connector.tree_work_fraction = options.tree_work_fraction;
   knowledge_ = std::make_unique<GeometricKnowledge>(scene, world_);
   recertifier_ = std::make_unique<PathRecertifier>(scene, world_);
 }
@@ -150,6 +151,15 @@ bool ManipulationSession::prepare() {
                  stats_.prepare_seconds);
   prepared_ = true;
   return true;
+}
+
+double ManipulationSession::tree_work_fraction() const {
+  return planner_->options().connector.tree_work_fraction;
+}
+
+int ManipulationSession::max_goal_candidates() const {
+  return options_.goal_candidates > 0 ? options_.goal_candidates
+                                      : motion::QueryOptions{}.max_goal_candidates;
 }
 
 int ManipulationSession::roadmap_nodes() const {

@@ -130,6 +130,10 @@ class ManipulationSession {
   void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
   int roadmap_nodes() const;
   int roadmap_edges() const;
+  /// The motion options in effect (what the planner was built with / each call passes), for the
+  /// report: RoadmapConnector's tree_work_fraction and QueryOptions::max_goal_candidates.
+  double tree_work_fraction() const;
+  int max_goal_candidates() const;
   std::size_t cached_results() const { return cache_.size(); }
 
   /// The snapshot after a successful result of `kind` on `target` with `grasp`.

@@ -104,6 +104,28 @@ TEST_F(ManipulationModule, RejectsBadOptions) {
   EXPECT_THROW(init({"scene=scenes/no_such_scene.yaml"}), std::exception);
 }
 
+TEST_F(ManipulationModule, ReportsTheMotionOptionsInEffect) {
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  const auto options = [&](const std::vector<std::string>& args) {
+    init(args);
+    lib.exit({}, 1, nullptr, testing::fake_predicates, testing::fake_fluents);
+    const auto report = nlohmann::json::parse(lib.report());
+    EXPECT_FALSE(report.contains("error")) << report.dump(2);
+    return report["motion_options"];
+  };
+  // trees= and goals= reach the motion planner (trees= was once set after it was built).
+  const auto given = options({"scene=scenes/tables.yaml", "nodes=0", "trees=0.25", "goals=5"});
+  EXPECT_DOUBLE_EQ(given["tree_work_fraction"].get<double>(), 0.25);
+  EXPECT_EQ(given["max_goal_candidates"].get<int>(), 5);
+  const auto defaults = options({"scene=scenes/tables.yaml", "nodes=0"});
+  EXPECT_GT(defaults["tree_work_fraction"].get<double>(), 0.25);
+  EXPECT_GE(defaults["max_goal_candidates"].get<int>(), 1);
+  current_state() = nullptr;
+}
+
 TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   init({"scene=scenes/tables.yaml", "seed=3", "budget=20", "nodes=200"});
   const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
