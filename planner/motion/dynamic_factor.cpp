@@ -46,21 +46,6 @@ EdgeState DynamicFactor::edge_state(const Roadmap& roadmap, int edge) {
   return verdict;
 }
 
-EdgeState DynamicFactor::probe_edge(const Roadmap& roadmap, int edge, double t) {
-  if (trivial()) return EdgeState::Free;
-  if (edge >= static_cast<int>(edge_state_.size())) {
-    edge_state_.resize(roadmap.num_edges(), EdgeState::Unknown);
-  }
-  if (edge_state_[edge] != EdgeState::Unknown) return edge_state_[edge];
-  const RoadmapEdge& e = roadmap.edge(edge);
-  const Eigen::VectorXd q = roadmap.node(e.a).q + t * (roadmap.node(e.b).q - roadmap.node(e.a).q);
-  std::vector<double> eta;
-  if (!certifier_.clearance_for_motion(*query_, q, Eigen::VectorXd::Zero(q.size()), eta, stats_)) {
-    edge_state_[edge] = EdgeState::Blocked;
-  }
-  return edge_state_[edge];
-}
-
 void DynamicFactor::mark_edge_free(const Roadmap& roadmap, int edge) {
   if (trivial()) return;
   if (edge >= static_cast<int>(edge_state_.size())) {

@@ -40,10 +40,6 @@ class DynamicFactor {
   bool edge_known_free(int edge) const {
     return edge < static_cast<int>(edge_state_.size()) && edge_state_[edge] == EdgeState::Free;
   }
-  /// Quick reject (Roadmap::probe_edge) in this factor's geometry: if the edge's verdict is
-  /// still unknown and the point at fraction t along it is not proven valid, the edge becomes
-  /// Blocked. Returns the cached state (Unknown if not decided).
-  EdgeState probe_edge(const Roadmap& roadmap, int edge, double t);
   /// Records that roadmap edge `edge` was certified free in this factor's geometry outside the
   /// cache (a query's tree or shortcut segment that became a roadmap edge).
   void mark_edge_free(const Roadmap& roadmap, int edge);

@@ -316,19 +316,6 @@ EdgeState Roadmap::certify_edge(int id) {
   return e.state;
 }
 
-EdgeState Roadmap::probe_edge(int id, double t) {
-  RoadmapEdge& e = edges_[id];
-  if (e.state != EdgeState::Unknown) return e.state;
-  const Eigen::VectorXd q = nodes_[e.a].q + t * (nodes_[e.b].q - nodes_[e.a].q);
-  std::vector<double> eta;
-  if (!certifier_->clearance_for_motion(query(0), q, Eigen::VectorXd::Zero(dof_), eta,
-                                        stats_.certifier)) {
-    e.state = EdgeState::Blocked;
-    ++stats_.edges_blocked;
-  }
-  return e.state;
-}
-
 bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {
   return static_clearance(q, eta, options_.clearance_margin);
 }

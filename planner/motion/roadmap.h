@@ -108,11 +108,6 @@ class Roadmap {
   /// calling thread's query slot 0 (call from one thread at a time).
   EdgeState certify_edge(int e);
 
-  /// Quick reject before certification: if edge e is still Unknown, checks the static validity
-  /// (every pair > s, bounded queries that stop at the first failure) of the point at fraction t
-  /// along it; a point not proven valid makes the edge Blocked (it could not be certified free
-  /// there either, or only by bounds within the engine's tolerance of s). Returns the state.
-  EdgeState probe_edge(int e, double t);
   /// Static clearance of q (valid iff the return is true); eta receives the bounds, resolved up
   /// to s + margin (default: RoadmapOptions::clearance_margin, what roadmap nodes keep).
   bool static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta);

@@ -18,9 +18,6 @@ int edge_between(const Roadmap& roadmap, int a, int b) {
   return -1;
 }
 
-/// Fractions along each edge probed for validity before the candidate path is certified.
-constexpr double kProbePoints[] = {0.5, 0.25, 0.75};
-
 /// Checks the candidate path's nodes and edges in every group, cheapest and most decisive first:
 /// nodes (cached per factor), then edges alternately from both ends (blocked edges cluster near
 /// the objects at the start and the goal). Returns false at the first failure, which is cached.
@@ -43,19 +40,6 @@ bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
   for (std::size_t lo = 0, hi = edges.size(); lo < hi;) {
     order.push_back(edges[lo++]);
     if (lo < hi) order.push_back(edges[--hi]);
-  }
-  // Coarse points of every unchecked edge before any certification (Lazy PRM's coarse-to-fine
-  // path check, Bohlin & Kavraki 2000): a candidate path the lazy search offers in clutter is
-  // usually blocked somewhere, and certifying its other edges first — bisection to the safety
-  // distance, bounds resolved to the roadmap's margin at every node — was ~60 % of the CPU of
-  // the rear-cube top grasps (perf, 2026-12-17), most of it on paths then dropped.
-  for (const double t : kProbePoints) {
-    for (int e : order) {
-      if (roadmap.probe_edge(e, t) == EdgeState::Blocked) return false;
-      for (DynamicFactor* f : factors) {
-        if (f->probe_edge(roadmap, e, t) == EdgeState::Blocked) return false;
-      }
-    }
   }
   for (int e : order) {
     if (roadmap.certify_edge(e) != EdgeState::Free) return false;
