@@ -32,6 +32,18 @@ std::string ik_key(const GoalId& g, const GeometricSnapshot& state) {
   return key;
 }
 
+/// What the static probe proves a goal failure by: the tool pose (ik_key) and the arm's start.
+/// The goal stage examines the IK solutions nearest the start first (at most
+/// motion::QueryOptions::ik_solutions of them), so "none of them is clear of the statics" is a
+/// statement about that start: a put-down starts at the grasp configuration, which differs from
+/// state to state, and another start's solutions may be clear.
+std::string static_key(const GoalId& g, const GeometricSnapshot& state) {
+  std::string key = ik_key(g, state);
+  key.push_back('s');
+  key.append(reinterpret_cast<const char*>(state.q.data()), sizeof(double) * state.q.size());
+  return key;
+}
+
 }  // namespace
 
 void FailureMemo::record(const GoalId& goal, const GeometricSnapshot& state,
@@ -54,13 +66,15 @@ void FailureMemo::record(const GoalId& goal, const GeometricSnapshot& state,
 }
 
 void FailureMemo::record_static_collision(const GoalId& goal, const GeometricSnapshot& state) {
-  proofs_.emplace(ik_key(goal, state), motion::PlanStatus::GoalInCollision);
+  proofs_.emplace(static_key(goal, state), motion::PlanStatus::GoalInCollision);
   failed_goals_.insert(goal_key(goal));
 }
 
 motion::PlanStatus FailureMemo::proven_failure(const GoalId& goal,
                                                const GeometricSnapshot& state) const {
   auto it = proofs_.find(ik_key(goal, state));
+  if (it != proofs_.end()) return it->second;
+  it = proofs_.find(static_key(goal, state));
   if (it != proofs_.end()) return it->second;
   it = proofs_.find(world_key(goal, state));
   if (it != proofs_.end()) return it->second;

@@ -8,8 +8,10 @@
 //  * GoalInCollision: no IK solution, or none with a clear straight approach/lowering and retreat:
 //    decided by the tool pose and every obstacle — keyed by all object poses (not the arm's start).
 //    Both are approximations: the IK samples depend on the seed and the arm's start, so another
-//    seed might find what these did not (docs/integration.md). A call whose earlier attempt ran out
-//    of work reports NoPath instead, so a retry's goal-stage failure is never recorded here.
+//    seed might find what these did not (docs/integration.md). If the static probe (the same
+//    goal with every other movable out of the way) fails too, the failure is keyed by the tool
+//    pose and the arm's start instead (record_static_collision). A call whose earlier attempt ran
+//    out of work reports NoPath instead, so a retry's goal-stage failure is never recorded here.
 //  * NoPath for want of work (the budget ran out): NOT a proof — another seed or a grown roadmap
 //    may succeed (dexterity-11 without the board: a rear cube's top_3 pick that failed in one
 //    state succeeded in the next). It never refuses a call. It only lowers the budget of a retry of
@@ -47,8 +49,10 @@ class FailureMemo {
               long roadmap_growth);
 
   /// Records that `goal` has no usable goal configuration even with every other movable out of
-  /// the way (ManipulationSession's static probe): like an IK failure it is then decided by the
-  /// tool pose alone and refused whatever the other objects' poses.
+  /// the way (ManipulationSession's static probe): refused from then on whatever the other
+  /// objects' poses, but only from the same arm start (state.q) — the probe examined the IK
+  /// solutions nearest that start, and a put-down's start (the grasp configuration) varies by
+  /// state. Other seeds from that start are the same approximation as for NoIkSolution.
   void record_static_collision(const GoalId& goal, const GeometricSnapshot& state);
 
   /// The proven failure of `goal` in `state`, if one was learnt (NoIkSolution or

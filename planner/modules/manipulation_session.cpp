@@ -387,8 +387,10 @@ bool ManipulationSession::fails_without_movables(CallKind kind, const motion::Wo
                                                  motion::QueryOptions q, std::uint64_t work_used) {
   // The failure memo keys a goal-in-collision by every object pose, so the search pays the goal
   // stage again in each new state (dexterity_board: the rear cubes' top grasps under the board,
-  // 8 grasps x every state). If the goal also fails with the other movables out of the way, only
-  // statics (and the robot) decide it, as for an IK failure.
+  // 8 grasps x every state). If the goal also fails with the other movables out of the way, the
+  // IK solutions examined from this arm start are blocked by the statics, the robot and the
+  // objects involved: refused from the same start whatever the other objects' poses
+  // (FailureMemo::record_static_collision).
   motion::WorldState bare = world;
   bool any = false;
   for (int k = 0; k < static_cast<int>(bare.X_WM.size()); ++k) {
@@ -410,7 +412,7 @@ bool ManipulationSession::fails_without_movables(CallKind kind, const motion::Wo
   if (trace_)
     std::fprintf(stderr, "[manipulation]   without the other movables: %s (work %llu)%s\n",
                  motion::to_string(probe.status), static_cast<unsigned long long>(probe.stats.work),
-                 fails ? ": refused in every state from now on" : "");
+                 fails ? ": refused from this arm start in every state from now on" : "");
   return fails;
 }
 

@@ -422,11 +422,16 @@ TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) 
   X_blue.translation().y() += 0.05;
   put("blue_box", X_blue);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  // From another arm start the goal stage examines other IK solutions (those nearest the start;
+  // a put-down starts at the grasp configuration, which varies by state): not refused from what
+  // was learnt, asked again (and the static probe fails again).
+  state.fluents["(q0)"] += 1e-3;
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
   const auto& st = report["stats"];
-  EXPECT_EQ(st["static_probes"].get<long>(), 2);
-  EXPECT_EQ(st["static_proofs"].get<long>(), 1);
+  EXPECT_EQ(st["static_probes"].get<long>(), 3);
+  EXPECT_EQ(st["static_proofs"].get<long>(), 2);
   EXPECT_EQ(st["learned_rejects"].get<long>(), 1);
   current_state() = nullptr;
 }
