@@ -5,8 +5,12 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "core/kinematics.h"
 #include "core/scene_loader.h"
@@ -328,6 +332,49 @@ TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
   current_state() = nullptr;
 }
 
+/// Distance a mid-path obstacle's origin keeps from the robot's mesh vertices at the path's ends
+/// [m]: a 6 cm box centred there stays clear of the robot and of the safety distance.
+constexpr double kClearOfTheEnds = 0.2;
+/// Points of the robot at q: every vertex of its links' collision meshes and the link origins.
+std::vector<Vec3> robot_points(const Scene& scene, const Eigen::VectorXd& q) {
+  KinematicsData kin(*scene.robot);
+  forward_kinematics(*scene.robot, scene.X_WR, q, kin);
+  std::vector<Vec3> points;
+  const auto& links = scene.robot->links();
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    points.push_back(kin.X_WL[i].translation());
+    for (const Vec3& v : links[i].collision_L.vertices()) points.push_back(kin.X_WL[i] * v);
+  }
+  return points;
+}
+
+struct MidPathPose {
+  Isometry3 X_WB = Isometry3::Identity();
+  double clearance = 0;  ///< distance from the robot's points at path.front() and path.back() [m]
+};
+
+/// The pose of a robot link at an interior point of `path` (a quarter, half or three quarters
+/// along one of its segments) farthest from the robot's chain at both ends of the path.
+MidPathPose pose_clear_of_the_ends(const Scene& scene, const std::vector<Eigen::VectorXd>& path) {
+  std::vector<Vec3> ends = robot_points(scene, path.front());
+  const std::vector<Vec3> last = robot_points(scene, path.back());
+  ends.insert(ends.end(), last.begin(), last.end());
+  KinematicsData kin(*scene.robot);
+  MidPathPose best;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    for (const double t : {0.25, 0.5, 0.75}) {
+      const Eigen::VectorXd q = path[i] + t * (path[i + 1] - path[i]);
+      forward_kinematics(*scene.robot, scene.X_WR, q, kin);
+      for (std::size_t l = 1; l < kin.X_WL.size(); ++l) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Vec3& p : ends) d = std::min(d, (p - kin.X_WL[l].translation()).norm());
+        if (d > best.clearance) best = {kin.X_WL[l], d};
+      }
+    }
+  }
+  return best;
+}
+
 TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRecertified) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
   const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
@@ -374,11 +421,35 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   ASSERT_GE(elbow, 0);
   put("green_box", kin.X_WL[elbow]);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+
+  // green_box where a robot link passes in the middle of the cached path, clear of the robot at
+  // both ends: a re-certifier that looked only at the start (or the end) would re-use it. The
+  // cached path's waypoints come from the exit report's replay of the pick in the first state.
+  FakeState first_state = initial_state(scene, enc);
+  current_state() = &first_state;
+  lib.exit({modules::RawAction("pick-up", pick, 0, 1)}, 1, nullptr, fake_predicates, fake_fluents);
+  current_state() = &state;
+  const auto replayed = nlohmann::json::parse(lib.report());
+  ASSERT_EQ(replayed["steps"].size(), 1u) << replayed.dump(2);
+  ASSERT_TRUE(replayed["steps"][0]["cached"].get<bool>());
+  std::vector<Eigen::VectorXd> path;
+  for (const auto& q : replayed["steps"][0]["trajectory"]["q"]) {
+    const auto v = q.get<std::vector<double>>();
+    path.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())));
+  }
+  ASSERT_GE(path.size(), 2u);
+  const MidPathPose mid = pose_clear_of_the_ends(scene, path);
+  ASSERT_GT(mid.clearance, kClearOfTheEnds)
+      << "no link pose in the middle of the path is clear of the robot at both ends";
+  put("green_box", mid.X_WB);
+  // Not re-used: planned again — a fresh path around green_box, or a failure; either is right.
+  const bool fresh = lib.check_transit(pick, fake_predicates, fake_fluents, 0) == 0.0;
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
   const auto& st = report["stats"];
   EXPECT_EQ(st["reused"].get<long>(), 1);
-  EXPECT_EQ(st["reuse_rejects"].get<long>(), 1);
+  EXPECT_EQ(st["reuse_rejects"].get<long>(), 2)
+      << "a path blocked in its middle was re-used (fresh plan: " << fresh << ")";
   current_state() = nullptr;
 }
 
