@@ -208,6 +208,7 @@ json stats_json(const ManipulationSession& s) {
           {"static_probes", st.static_probes},
           {"static_proofs", st.static_proofs},
           {"reuse_rejects", st.reuse_rejects},
+          {"reuse_stops", st.reuse_stops},
           {"occupancy_seconds", s.knowledge_stats().seconds},
           {"occupancy_checks", s.knowledge_stats().occupancy_checks},
           {"motion_seconds", st.motion_seconds},

@@ -76,6 +76,9 @@ constexpr std::uint64_t kStaticProbeFactor = 2, kStaticProbeSlack = 50;
 
 /// Earlier trajectories of one call tried per new state (each a re-certification).
 constexpr std::size_t kMaxReuseCandidates = 4;
+/// Configuration evaluations one re-certification may spend (typically 20-60; a fresh plan of
+/// the same call costs hundreds to thousands): beyond it the path is not re-used.
+constexpr std::uint64_t kMaxReuseWork = 2000;
 /// Waypoints this close (max-norm, rad) are the same configuration.
 constexpr double kSameConfiguration = 1e-9;
 
@@ -332,6 +335,10 @@ bool ManipulationSession::reuse(CallKind kind, const GeometricSnapshot& state, i
     world.held = target;
     world.held_grasp = scene_->movables[target].grasps[encoding_->grasp_of(target, grasp)].name;
   }
+  // Cancellation and the call's wall-clock limit stop a re-certification as they stop a query.
+  motion::PlanControl control = motion::PlanControl{}.with_budget(
+      options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget);
+  control.cancel = cancel_;
   // Newest first: the latest state is usually the closest to this one.
   std::size_t tried = 0;
   for (auto c = it->second.rbegin(); c != it->second.rend() && tried < kMaxReuseCandidates;
@@ -344,8 +351,9 @@ bool ManipulationSession::reuse(CallKind kind, const GeometricSnapshot& state, i
     std::vector<Eigen::VectorXd> path;
     for (const auto& w : c->result.trajectory.waypoints()) path.push_back(w.q);
     std::uint64_t work = 0;
-    const bool ok =
-        recertifier_->certify(path, release_waypoint(kind, c->result), world, moved, &work);
+    const PathRecertifier::Outcome outcome = recertifier_->certify(
+        path, release_waypoint(kind, c->result), world, moved, control, kMaxReuseWork, &work);
+    const bool ok = outcome == PathRecertifier::Outcome::Certified;
     if (trace_) {
       std::string names;
       for (int k : moved) names += (names.empty() ? "" : ", ") + encoding_->movables()[k];
@@ -354,8 +362,15 @@ bool ManipulationSession::reuse(CallKind kind, const GeometricSnapshot& state, i
                    "%llu)\n",
                    kind == CallKind::Transit ? "transit" : "transfer",
                    encoding_->movables()[target].c_str(), encoding_->places()[place].name.c_str(),
-                   ok ? "re-certified" : "refused", names.c_str(), seconds_since(t0),
-                   static_cast<unsigned long long>(work));
+                   ok                                             ? "re-certified"
+                   : outcome == PathRecertifier::Outcome::Stopped ? "not re-certified (stopped)"
+                                                                  : "refused",
+                   names.c_str(), seconds_since(t0), static_cast<unsigned long long>(work));
+    }
+    if (outcome == PathRecertifier::Outcome::Stopped) {
+      // Nothing proven either way: not re-used, and no other candidate either (the same stop).
+      ++stats_.reuse_stops;
+      return false;
     }
     if (!ok) {
       ++stats_.reuse_rejects;

@@ -69,6 +69,8 @@ struct SessionStats {
   long static_proofs = 0;      ///< ... that failed there too (refused in any state from then on)
   long reused = 0;             ///< calls answered by an earlier state's re-certified trajectory
   long reuse_rejects = 0;      ///< earlier trajectories the re-certification refused
+  long reuse_stops =
+      0;  ///< re-certifications stopped (cancel, wall clock, work limit): not re-used
   double motion_seconds = 0;
   double prepare_seconds = 0;  ///< initial roadmap
   /// Process CPU time [s]: the initial roadmap (built by prepare(), at init), and every

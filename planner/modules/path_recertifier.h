@@ -17,6 +17,7 @@
 #include "core/scene.h"
 #include "planner/motion/clearance_model.h"
 #include "planner/motion/motion_types.h"
+#include "planner/motion/plan_control.h"
 
 namespace attache::manipulation {
 
@@ -26,22 +27,34 @@ class PathRecertifier {
   PathRecertifier(std::shared_ptr<const Scene> scene,
                   std::shared_ptr<const motion::ClearanceWorld> world);
 
-  /// True iff every straight segment of `path` is certified to keep more than the scene's safety
-  /// distance between the robot and each movable in `moved` (at its pose in `world.X_WM`), and —
-  /// for segments before `release_index` while `world.held` >= 0 — between the held object
+  enum class Outcome {
+    Certified,  ///< every segment proven clear: the path may be re-used
+    Refused,    ///< a segment is blocked or could not be proven clear
+    Stopped     ///< `control` said stop, or `max_configurations` ran out: nothing proven
+  };
+
+  /// Certified iff every straight segment of `path` is certified to keep more than the scene's
+  /// safety distance between the robot and each movable in `moved` (at its pose in `world.X_WM`),
+  /// and — for segments before `release_index` while `world.held` >= 0 — between the held object
   /// (attached with `world.held_grasp`) and each of them. Segments from `release_index` on are
   /// checked with the hand empty (the retreat after a put-down). `release_index` < 0: the whole
   /// path carries what `world` holds. Precondition: `moved` excludes world.held; every index is
   /// a scene movable. `configurations` (if given) receives the evaluations spent.
-  bool certify(const std::vector<Eigen::VectorXd>& path, int release_index,
-               const motion::WorldState& world, const std::vector<int>& moved,
-               std::uint64_t* configurations = nullptr) const;
+  /// `control` is polled before each segment (cancellation, wall clock, work budget) and at most
+  /// `max_configurations` evaluations are spent in all; either ends the call Stopped, which the
+  /// caller must treat as "not re-used", never as a refusal of the call.
+  Outcome certify(const std::vector<Eigen::VectorXd>& path, int release_index,
+                  const motion::WorldState& world, const std::vector<int>& moved,
+                  const motion::PlanControl& control, std::uint64_t max_configurations,
+                  std::uint64_t* configurations = nullptr) const;
 
  private:
-  /// Certifies path[begin..end] (segments between consecutive entries) against `pairs`.
-  bool certify_range(const std::vector<Eigen::VectorXd>& path, std::size_t begin, std::size_t end,
-                     std::vector<motion::BodyPair> pairs, const motion::GeometryState& geometry,
-                     std::uint64_t& configurations) const;
+  /// Certifies path[begin..end] (segments between consecutive entries) against `pairs`;
+  /// `configurations` holds the evaluations spent so far (of max_configurations) and grows.
+  Outcome certify_range(const std::vector<Eigen::VectorXd>& path, std::size_t begin,
+                        std::size_t end, std::vector<motion::BodyPair> pairs,
+                        const motion::GeometryState& geometry, const motion::PlanControl& control,
+                        std::uint64_t max_configurations, std::uint64_t& configurations) const;
 
   std::shared_ptr<const Scene> scene_;
   std::shared_ptr<const motion::ClearanceWorld> world_;

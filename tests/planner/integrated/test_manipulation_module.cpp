@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -450,6 +451,59 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   EXPECT_EQ(st["reused"].get<long>(), 1);
   EXPECT_EQ(st["reuse_rejects"].get<long>(), 2)
       << "a path blocked in its middle was re-used (fresh plan: " << fresh << ")";
+  current_state() = nullptr;
+}
+
+TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
+  const auto set_cancel = reinterpret_cast<attacheManipulationSetCancelFlagType>(
+      dlsym(lib.handle, manipulation::kSetCancelFlagSymbol));
+  ASSERT_NE(set_cancel, nullptr);
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
+  const manipulation::DomainEncoding enc(scene);
+  FakeState state = initial_state(scene, enc);
+  current_state() = &state;
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc.find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = enc.places()[enc.initial_place(red)].name;
+  std::string grasp;
+  for (int g : enc.grasp_ids(red)) {
+    if (lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates, fake_fluents,
+                          0) == 0.0) {
+      grasp = enc.grasps()[g];
+      break;
+    }
+  }
+  ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
+  const auto pick = call("red_box", place, grasp);
+  const auto nudge_green = [&](double dx) {
+    Isometry3 X = scene.movables[enc.find_movable("green_box")].X_WO;
+    X.translation().x() += dx;
+    const auto pose = manipulation::encode_pose(X);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      state.fluents["(p" + std::to_string(k) + " green_box)"] = pose[k];
+  };
+  // Cancelled: the re-certification stops before its first segment and proves nothing; the
+  // call ends cancelled (the motion query sees the flag too).
+  std::atomic<bool> cancel{true};
+  set_cancel(&cancel);
+  nudge_green(0.05);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  // Not learnt as a refusal: once the flag is clear, the same pick in another such state is
+  // re-used.
+  cancel = false;
+  nudge_green(0.04);
+  EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0);
+  set_cancel(nullptr);
+  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+  const auto report = nlohmann::json::parse(lib.report());
+  const auto& st = report["stats"];
+  EXPECT_EQ(st["reuse_stops"].get<long>(), 1);
+  EXPECT_EQ(st["reuse_rejects"].get<long>(), 0);
+  EXPECT_EQ(st["reused"].get<long>(), 1);
+  EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
   current_state() = nullptr;
 }
 
