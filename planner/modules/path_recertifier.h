@@ -21,7 +21,10 @@
 
 namespace attache::manipulation {
 
-/// Stateless apart from the shared scene and world; not thread-safe (one session uses it).
+/// Immutable after construction (the shared scene and the thread-safe ClearanceWorld only), so
+/// certify() is const and thread-safe, as the project's const methods are: each call builds its
+/// own clearance model, motion bounds and query on the stack and polls `control` on the calling
+/// thread.
 class PathRecertifier {
  public:
   PathRecertifier(std::shared_ptr<const Scene> scene,
