@@ -50,7 +50,7 @@ bool EagerSearch::evaluate(StateId id, const StateView& state) {
   return true;
 }
 
-void EagerSearch::push(StateId id, bool preferred) {
+void EagerSearch::note_progress(StateId id) {
   const std::size_t n = options_.heuristics.size();
   bool progress = false;
   for (std::size_t i = 0; i < n; ++i) {
@@ -59,6 +59,17 @@ void EagerSearch::push(StateId id, bool preferred) {
       best_[i] = h;
       progress = true;
     }
+  }
+  if (progress) {
+    note_h(best_[0]);
+    if (options_.boost > 0) open_.boost(options_.boost);
+  }
+}
+
+void EagerSearch::push(StateId id, bool preferred) {
+  const std::size_t n = options_.heuristics.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = h_[std::size_t(id) * n + i];
     const BucketOpenList<Entry>::Key key =
         greedy_ ? BucketOpenList<Entry>::Key{h, 0.0}
                 : BucketOpenList<Entry>::Key{g_[id] + options_.weight * h, h};
@@ -70,10 +81,7 @@ void EagerSearch::push(StateId id, bool preferred) {
     const double novelty = static_cast<double>(novelty_.novelty(registry_.view(id), h0));
     open_.push(novelty_list_, {novelty, h0}, {id, g_[id]});
   }
-  if (progress) {
-    note_h(best_[0]);
-    if (options_.boost > 0) open_.boost(options_.boost);
-  }
+  note_progress(id);
 }
 
 SearchStatus EagerSearch::search() {
@@ -101,15 +109,12 @@ SearchStatus EagerSearch::search() {
         ++stats_.dead_ends;
         continue;
       }
-      const std::size_t n = options_.heuristics.size();
-      bool progress = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (h_[std::size_t(e.id) * n + i] < best_[i]) {
-          best_[i] = h_[std::size_t(e.id) * n + i];
-          progress = true;
-        }
-      }
-      if (progress) note_h(best_[0]);
+      // Progress is counted (and boosts the preferred lists, as push() and lazy search do) once
+      // the state's own h is known. It is expanded now, not queued again, so its atoms stay in
+      // the novelty partition of the parent's h it was queued and ranked under: a later state
+      // with this state's h may count as novel for an atom it shares with it. Recording the
+      // atoms under its own h too was not what transport p27 was measured with (docs/pddl.md).
+      note_progress(e.id);
     }
     if (is_goal(s)) {
       set_solution(e.id);

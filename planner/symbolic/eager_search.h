@@ -45,6 +45,9 @@ class EagerSearch final : public SearchEngine {
   /// records its preferred operators; false for a dead end.
   bool evaluate(StateId id, const StateView& state);
   void push(StateId id, bool preferred);
+  /// Records the best h values reached (progress for the search engine's reports) and, when the
+  /// state improves one of them, boosts the preferred lists by options_.boost.
+  void note_progress(StateId id);
 
   EagerSearchOptions options_;
   bool greedy_;
