@@ -152,6 +152,7 @@ SearchStatus EagerSearch::search() {
             h_[std::size_t(sid) * n + i] = h_[std::size_t(e.id) * n + i];
           if (deferred_.size() <= std::size_t(sid)) deferred_.resize(std::size_t(sid) + 1, 0);
           deferred_[sid] = 1;
+          ++stats_.deferred;
           status_[sid] = NodeStatus::Open;
           push(sid, false);
           continue;

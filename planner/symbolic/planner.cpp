@@ -100,6 +100,7 @@ void add(SearchStatistics& a, const SearchStatistics& b) {
   a.registered_states += b.registered_states;
   a.rejected_by_conditions += b.rejected_by_conditions;
   a.retired_heuristics += b.retired_heuristics;
+  a.deferred += b.deferred;
   a.search_seconds += b.search_seconds;
 }
 

@@ -62,6 +62,9 @@ struct SearchStatistics {
   std::int64_t restarts = 0;
   /// Lazy GBFS: heuristics whose queues were dropped because of many dead ends.
   std::int64_t retired_heuristics = 0;
+  /// Eager GBFS with defer_non_preferred: successors queued under their parent's values, to be
+  /// evaluated only if popped (the portfolio's plateau restart).
+  std::int64_t deferred = 0;
   double initial_h = 0.0;
   double search_seconds = 0.0;
 };

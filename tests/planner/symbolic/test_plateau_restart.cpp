@@ -1,0 +1,206 @@
+// The portfolio's plateau restart and the eager search's deferred evaluation on an in-repo task
+// (the benchmark-driven checks in test_tfd_modular.cpp skip without ../shared): gripper with
+// action costs, so the portfolio first searches with unit costs and restarts eager. Plans are
+// checked by the independent validator after a round trip through the IPC format.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "planner/symbolic/eager_search.h"
+#include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/plan_reader.h"
+#include "planner/symbolic/plan_validator.h"
+#include "planner/symbolic/planner.h"
+#include "planner/symbolic/successor_generator.h"
+#include "tests/planner/symbolic/search_test_util.h"
+
+namespace attache::symbolic {
+namespace {
+
+using test::ground_text;
+using test::Grounded;
+
+// Moving costs more than handling a ball: the costs differ, so the portfolio's first search uses
+// unit costs (distance_first) and its restart is eager.
+const char* kCostGripper = R"(
+(define (domain cost-gripper)
+  (:requirements :strips :typing :action-costs)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
+               (carry ?b - ball ?g - gripper))
+  (:functions (total-cost))
+  (:action move :parameters (?from ?to - room)
+    :precondition (at-robby ?from)
+    :effect (and (at-robby ?to) (not (at-robby ?from)) (increase (total-cost) 3)))
+  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
+    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g)) (increase (total-cost) 1)))
+  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (carry ?b ?g) (at-robby ?r))
+    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)) (increase (total-cost) 1))))
+)";
+
+/// `balls` balls from rooma to roomc; three rooms so that most moves are not preferred.
+std::string cost_gripper_problem(int balls) {
+  std::string objs, init, goal;
+  for (int i = 1; i <= balls; ++i) {
+    const std::string b = "b" + std::to_string(i);
+    objs += " " + b;
+    init += " (at " + b + " rooma)";
+    goal += " (at " + b + " roomc)";
+  }
+  return "(define (problem g) (:domain cost-gripper) (:objects rooma roomb roomc - room" + objs +
+         " - ball left right - gripper) (:init (= (total-cost) 0) (at-robby rooma) (free left)"
+         " (free right)" +
+         init + ") (:goal (and" + goal + ")) (:metric minimize (total-cost)))";
+}
+
+constexpr int kBalls = 6;
+/// Far fewer expansions than any plan needs (6 balls: at least 6 picks, 6 drops, 5 moves), so
+/// the first search always runs out of its budget — a forced stall.
+constexpr std::int64_t kTinyRestartBudget = 3;
+
+/// The validator's verdict on `steps` after formatting them as an IPC plan and reading it back.
+ValidationResult validate_steps(const Grounded& g, const PlanResult& r) {
+  const Plan plan = read_plan(format_ipc_plan(r), "plan.txt", g.domain, g.problem);
+  return PlanValidator(g.domain, g.problem, nullptr).validate(plan);
+}
+
+/// The same for a bare operator sequence from a search engine.
+ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& ops) {
+  PlanResult r;
+  double t = 0.0;
+  for (OperatorId o : ops) {
+    const GroundOperator& op = g.task.operators[o];
+    if (op.artificial) continue;
+    PlannedStep s;
+    s.op = o;
+    s.name = op.name;
+    s.start = t;
+    s.duration = kPlainActionDuration;
+    t += s.duration;
+    r.steps.push_back(s);
+  }
+  return validate_steps(g, r);
+}
+
+PlannerOptions stalling_portfolio() {
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);  // what `attache-cli plan` runs
+  o.restart_after_expansions = kTinyRestartBudget;
+  return o;
+}
+
+TEST(PlateauRestart, PortfolioRestartAlternatesNoveltyAndDefersNonPreferredSuccessors) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
+  const PlannerOptions o = stalling_portfolio();
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << to_string(r.status);
+  // The first (lazy, unit-cost) search stalled without retiring the goal count for dead ends:
+  // a plateau stall, so the restart is eager with the novelty list and deferred evaluation.
+  EXPECT_EQ(r.search.restarts, 1);
+  EXPECT_EQ(r.search.retired_heuristics, 0);
+  EXPECT_NE(r.algorithm.find("lazy-gbfs(ff-unit,goalcount) then "
+                             "gbfs(ff-unit,goalcount)+novelty+deferred"),
+            std::string::npos)
+      << r.algorithm;
+  EXPECT_GT(r.search.deferred, 0);  // successors really were queued unevaluated
+  RecordProperty("deferred", std::to_string(r.search.deferred));
+  const ValidationResult v = validate_steps(g, r);
+  EXPECT_TRUE(v.valid) << v.reason << "\n" << format_ipc_plan(r);
+  EXPECT_EQ(v.steps_applied, r.steps.size());
+
+  // Deterministic.
+  const PlanResult again = plan_ground(g.domain, g.problem, g.task, o);
+  EXPECT_EQ(again.search.evaluated, r.search.evaluated);
+  EXPECT_EQ(again.search.deferred, r.search.deferred);
+
+  // Without plateau_restart the same stalled search restarts plain eager: every successor is
+  // evaluated before it is queued and there is no novelty list.
+  PlannerOptions plain_options = o;
+  plain_options.plateau_restart = false;
+  const PlanResult plain = plan_ground(g.domain, g.problem, g.task, plain_options);
+  ASSERT_EQ(plain.status, SearchStatus::Solved) << to_string(plain.status);
+  EXPECT_EQ(plain.search.restarts, 1);
+  EXPECT_EQ(plain.algorithm.find("+novelty"), std::string::npos) << plain.algorithm;
+  EXPECT_EQ(plain.algorithm.find("+deferred"), std::string::npos) << plain.algorithm;
+  EXPECT_EQ(plain.search.deferred, 0);
+  EXPECT_TRUE(validate_steps(g, plain).valid);
+}
+
+TEST(PlateauRestart, PortfolioThatDoesNotStallDefersNothing) {
+  // A first search that does not stall (enough budget) never restarts, so the options alone
+  // do not defer anything: deferral belongs to the restart only.
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(2));
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.search.restarts, 0);
+  EXPECT_EQ(r.search.deferred, 0);
+}
+
+struct EagerRun {
+  SearchStatus status;
+  std::vector<OperatorId> plan;
+  SearchStatistics stats;
+};
+
+EagerRun run_eager(const GroundTask& t, bool defer_non_preferred) {
+  const SuccessorGenerator gen(t);
+  FFHeuristic ff(t, HeuristicCost::PlusOne, nullptr);
+  EagerSearchOptions o;
+  o.heuristics = {&ff};
+  o.preferred_operators = true;
+  o.defer_non_preferred = defer_non_preferred;
+  EagerSearch e(t, gen, nullptr, {}, o);
+  EagerRun r;
+  r.status = e.run();
+  r.plan = e.plan();
+  r.stats = e.statistics();
+  return r;
+}
+
+TEST(EagerSearch, DeferringNonPreferredSuccessorsEvaluatesFewerStates) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(4));
+  const EagerRun eager = run_eager(g.task, false);
+  const EagerRun deferred = run_eager(g.task, true);
+  ASSERT_EQ(eager.status, SearchStatus::Solved);
+  ASSERT_EQ(deferred.status, SearchStatus::Solved);
+  const ValidationResult ve = validate_ops(g, eager.plan);
+  const ValidationResult vd = validate_ops(g, deferred.plan);
+  EXPECT_TRUE(ve.valid) << ve.reason;
+  EXPECT_TRUE(vd.valid) << vd.reason;
+  RecordProperty("evaluated_eager", std::to_string(eager.stats.evaluated));
+  RecordProperty("evaluated_deferred", std::to_string(deferred.stats.evaluated));
+  EXPECT_EQ(eager.stats.deferred, 0);
+  EXPECT_GT(deferred.stats.deferred, 0);
+  // Every successor of an expansion is evaluated without deferral; with it only the preferred
+  // ones and the deferred states that are popped.
+  EXPECT_EQ(eager.stats.evaluated, eager.stats.registered_states);
+  EXPECT_LT(deferred.stats.evaluated, eager.stats.evaluated)
+      << "deferred " << deferred.stats.deferred << ", expanded " << deferred.stats.expanded
+      << " vs " << eager.stats.expanded;
+  EXPECT_LT(deferred.stats.evaluated, deferred.stats.registered_states);
+  // Deterministic.
+  EXPECT_EQ(run_eager(g.task, true).stats.evaluated, deferred.stats.evaluated);
+}
+
+TEST(EagerSearch, DeferralNeedsPreferredOperators) {
+  // Without preferred operators nothing is "non-preferred": the option changes nothing.
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(3));
+  const SuccessorGenerator gen(g.task);
+  FFHeuristic ff(g.task, HeuristicCost::PlusOne, nullptr);
+  EagerSearchOptions o;
+  o.heuristics = {&ff};
+  o.preferred_operators = false;
+  o.defer_non_preferred = true;
+  EagerSearch e(g.task, gen, nullptr, {}, o);
+  ASSERT_EQ(e.run(), SearchStatus::Solved);
+  EXPECT_EQ(e.statistics().deferred, 0);
+  EXPECT_TRUE(validate_ops(g, e.plan()).valid);
+}
+
+}  // namespace
+}  // namespace attache::symbolic
