@@ -89,6 +89,7 @@ nlohmann::json to_json(const PlanResult& r) {
             {"registered_states", s.registered_states},
             {"rejected_by_conditions", s.rejected_by_conditions},
             {"restarts", s.restarts},
+            {"deferred", s.deferred},
             {"retired_heuristics", s.retired_heuristics},
             {"initial_h", s.initial_h},
             {"grounding_seconds", r.grounding_seconds},

@@ -177,6 +177,8 @@ TEST_F(PlanCommand, RestartAfterRunsTheSecondSearch) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("algorithm"), "lazy-gbfs(ff,goalcount) then lazy-gbfs(ff,goalcount,no-preferred)");
   EXPECT_EQ(j.at("statistics").at("restarts"), 1);
+  // Only the plateau restart of tasks with action costs defers evaluations; this one has none.
+  EXPECT_EQ(j.at("statistics").at("deferred"), 0);
   EXPECT_EQ(validate(j.at("plan_text")).code, 0);
   const CliResult text = run_cli({"plan", domain_, problem_, "--restart-after", "2"});
   EXPECT_NE(text.err.find(", 1 restart"), std::string::npos) << text.err;
