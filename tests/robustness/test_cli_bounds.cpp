@@ -40,6 +40,16 @@ constexpr double kBytesPerMegabyte = 1024.0 * 1024.0;
 constexpr int kExitResourceLimit = 3;
 constexpr int kExitTimedOut = 2;
 constexpr double kTimeLimitTolerance = 0.05;  // the bound
+#if defined(ATTACHE_SANITIZED) || defined(__SANITIZE_ADDRESS__)
+// The 5 % is the product's bound, held by the Release suite (CI). Under ASan + UBSan each
+// operation that cannot poll (one lazy convex-hull build in a distance query: ~65 ms of CPU)
+// costs ~10x more, and on a loaded machine the planner stopped up to 0.49 s after a 3 s limit
+// although every geometric loop polls (docs/robustness.md); the allowance above the limit is
+// scaled like the GUI test's cancel bound, not dropped.
+constexpr double kSanitizerSlowdown = 4;
+#else
+constexpr double kSanitizerSlowdown = 1;
+#endif
 /// A problem that keeps the integrated planner busy for many seconds: class2-02 with the paper's
 /// blind heuristic (--no-informed) needs ~650 geometric checks, ~60 % failing (~18 s CPU). With
 /// geometric knowledge (the default) every tables problem now solves in 1-3 s, too fast to be
@@ -358,7 +368,7 @@ TEST_F(CliBounds, IntegratedPlanningHonoursItsTimeLimit) {
     GTEST_SKIP() << "finished (exit " << r.code << ") after " << elapsed
                  << " s, before the limit: nothing to check";
   EXPECT_EQ(r.code, kExitTimedOut) << r.err;
-  EXPECT_LE(elapsed, kLimit * (1 + kTimeLimitTolerance))
+  EXPECT_LE(elapsed, kLimit * (1 + kTimeLimitTolerance * kSanitizerSlowdown))
       << "scene loading took " << load_seconds << " s\n"
       << r.err;
 }
