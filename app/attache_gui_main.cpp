@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "ui/planning_backend.h"
+#include "ui/qt/gl_driver_pin.h"
 #include "ui/qt/main_window.h"
 
 namespace {
@@ -86,5 +87,9 @@ int main(int argc, char** argv) {
       QApplication::exit(code(attache::ExitCode::CantCreate));
     });
   }
-  return app.exec();
+  const int status = app.exec();
+#if defined(ATTACHE_SANITIZED)
+  attache::ui::keep_gl_driver_loaded();  // LeakSanitizer's exit check, see gl_driver_pin.h
+#endif
+  return status;
 }

@@ -8,8 +8,6 @@
 // plan flow is still exercised), and a separate test checks that the real backend's
 // "unavailable" answer reaches the operator instead of a fake plan.
 
-#include <dlfcn.h>
-#include <link.h>
 #include <sys/resource.h>
 
 #include <QAction>
@@ -32,13 +30,12 @@
 #include <QtTest>
 #include <chrono>
 #include <cmath>
-#include <string>
 #include <thread>
-#include <vector>
 
 #include "tests/robustness/file_size_limit.h"
 #include "tests/ui/screenshot_fixtures.h"
 #include "ui/planning_backend.h"
+#include "ui/qt/gl_driver_pin.h"
 #include "ui/qt/goal_panel.h"
 #include "ui/qt/joint_panel.h"
 #include "ui/qt/main_window.h"
@@ -398,28 +395,6 @@ class GuiTest : public QObject {
   }
 };
 
-#if defined(ATTACHE_SANITIZED)
-/// Keeps the GL driver Mesa's GLX loaded for this process (swrast_dri.so under Xvfb) mapped until
-/// exit. GLX unloads it while QApplication shuts down, before LeakSanitizer's exit-time check, and
-/// two 56-byte blocks that only the driver's globals point to then look leaked ("<unknown
-/// module>"): with the driver kept mapped the report is gone, and keeping any other unloaded
-/// library mapped instead changes nothing (LD_PRELOAD'ed dlclose filter, 2026-12-17). No effect
-/// on the test itself; only the sanitized build needs it.
-void keep_gl_driver_loaded() {
-  std::vector<std::string> drivers;
-  dl_iterate_phdr(
-      [](dl_phdr_info* info, std::size_t, void* out) {
-        const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
-        if (name.find("_dri.so") != std::string::npos)
-          static_cast<std::vector<std::string>*>(out)->push_back(name);
-        return 0;
-      },
-      &drivers);
-  // RTLD_NOLOAD: only a driver that is loaded already; the handle is never closed on purpose.
-  for (const std::string& d : drivers) dlopen(d.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
-}
-#endif
-
 int main(int argc, char** argv) {
   QSurfaceFormat format;
   format.setVersion(3, 3);
@@ -431,7 +406,7 @@ int main(int argc, char** argv) {
   GuiTest test;
   const int failures = QTest::qExec(&test, argc, argv);
 #if defined(ATTACHE_SANITIZED)
-  keep_gl_driver_loaded();
+  keep_gl_driver_loaded();  // see ui/qt/gl_driver_pin.h
 #endif
   return failures;
 }
