@@ -93,6 +93,17 @@ class ManipulationModule : public ::testing::Test {
     for (auto& s : a) argv.push_back(s.data());
     lib.init(static_cast<int>(argv.size()), argv.data());
   }
+  /// The first grasp of `object` at `place` whose pick-up check passes in the current fake
+  /// state ("" when none does).
+  std::string first_reachable_grasp(const manipulation::DomainEncoding& enc,
+                                    const std::string& object, const std::string& place) {
+    for (int g : enc.grasp_ids(enc.find_movable(object))) {
+      if (lib.check_transit(call(object, place, enc.grasps()[g]), testing::fake_predicates,
+                            testing::fake_fluents, 0) == 0.0)
+        return enc.grasps()[g];
+    }
+    return "";
+  }
   Library lib;
 };
 
@@ -149,14 +160,7 @@ TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
             modules::INFINITE_COST);
 
   // Some grasp of red_box must be reachable from the start.
-  std::string grasp;
-  for (int g : enc.grasp_ids(red)) {
-    if (lib.check_transit(call("red_box", "table1_p1", enc.grasps()[g]), fake_predicates,
-                          fake_fluents, 0) == 0.0) {
-      grasp = enc.grasps()[g];
-      break;
-    }
-  }
+  const std::string grasp = first_reachable_grasp(enc, "red_box", "table1_p1");
   ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
   const auto pick = call("red_box", "table1_p1", grasp);
   std::vector<double> written(19, 0.0);
@@ -387,14 +391,7 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   const int red = enc.find_movable("red_box");
   ASSERT_GE(red, 0);
   const std::string place = enc.places()[enc.initial_place(red)].name;
-  std::string grasp;
-  for (int g : enc.grasp_ids(red)) {
-    if (lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates, fake_fluents,
-                          0) == 0.0) {
-      grasp = enc.grasps()[g];
-      break;
-    }
-  }
+  const std::string grasp = first_reachable_grasp(enc, "red_box", place);
   ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
   const auto pick = call("red_box", place, grasp);
   std::vector<double> first(19, 0.0);
@@ -468,14 +465,7 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   const int red = enc.find_movable("red_box");
   ASSERT_GE(red, 0);
   const std::string place = enc.places()[enc.initial_place(red)].name;
-  std::string grasp;
-  for (int g : enc.grasp_ids(red)) {
-    if (lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates, fake_fluents,
-                          0) == 0.0) {
-      grasp = enc.grasps()[g];
-      break;
-    }
-  }
+  const std::string grasp = first_reachable_grasp(enc, "red_box", place);
   ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
   const auto pick = call("red_box", place, grasp);
   const auto nudge_green = [&](double dx) {
