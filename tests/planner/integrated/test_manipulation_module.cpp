@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -104,7 +105,30 @@ class ManipulationModule : public ::testing::Test {
     }
     return "";
   }
+  /// A scene, its encoding and its initial state, made the current fake state.
+  struct World {
+    explicit World(const std::string& scene_name)
+        : scene(load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/" + scene_name + ".yaml")),
+          enc(scene),
+          state(initial_state(scene, enc)) {}
+    const Scene scene;
+    const manipulation::DomainEncoding enc;
+    FakeState state;
+  };
+  /// Loads scenes/<scene_name>.yaml as the test's world and makes its initial state the current
+  /// fake state; TearDown clears the current state.
+  void load(const std::string& scene_name) {
+    world_ = std::make_unique<World>(scene_name);
+    current_state() = &world_->state;
+  }
+  const Scene& scene() const { return world_->scene; }
+  const manipulation::DomainEncoding& enc() const { return world_->enc; }
+  FakeState& state() { return world_->state; }
+  void TearDown() override { current_state() = nullptr; }
   Library lib;
+
+ private:
+  std::unique_ptr<World> world_;
 };
 
 TEST_F(ManipulationModule, RejectsBadOptions) {
@@ -121,10 +145,7 @@ TEST_F(ManipulationModule, RejectsBadOptions) {
 }
 
 TEST_F(ManipulationModule, ReportsTheMotionOptionsInEffect) {
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   const auto options = [&](const std::vector<std::string>& args) {
     init(args);
     lib.exit({}, 1, nullptr, testing::fake_predicates, testing::fake_fluents);
@@ -139,42 +160,38 @@ TEST_F(ManipulationModule, ReportsTheMotionOptionsInEffect) {
   const auto defaults = options({"scene=scenes/tables.yaml", "nodes=0"});
   EXPECT_GT(defaults["tree_work_fraction"].get<double>(), 0.25);
   EXPECT_GE(defaults["max_goal_candidates"].get<int>(), 1);
-  current_state() = nullptr;
 }
 
 TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   init({"scene=scenes/tables.yaml", "seed=3", "budget=20", "nodes=200"});
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
 
   // Wrong place: the predicate (on red_box table2_p1) is false, so the checker refuses at once.
-  const int red = enc.find_movable("red_box");
+  const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string first_grasp = enc.grasps()[enc.grasp_ids(red).front()];
+  const std::string first_grasp = enc().grasps()[enc().grasp_ids(red).front()];
   EXPECT_EQ(lib.check_transit(call("red_box", "table2_p1", first_grasp), fake_predicates,
                               fake_fluents, 0),
             modules::INFINITE_COST);
 
   // Some grasp of red_box must be reachable from the start.
-  const std::string grasp = first_reachable_grasp(enc, "red_box", "table1_p1");
+  const std::string grasp = first_reachable_grasp(enc(), "red_box", "table1_p1");
   ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
   const auto pick = call("red_box", "table1_p1", grasp);
   std::vector<double> written(19, 0.0);
   ASSERT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, written), 1);
   // The object does not move when grasped; the arm ends at a new configuration.
   for (int k = 0; k < 12; ++k)
-    EXPECT_DOUBLE_EQ(written[7 + k], state.fluents["(p" + std::to_string(k) + " red_box)"]);
+    EXPECT_DOUBLE_EQ(written[7 + k], state().fluents["(p" + std::to_string(k) + " red_box)"]);
   double moved = 0;
-  for (int j = 0; j < 7; ++j) moved += std::abs(written[j] - scene.q_initial[j]);
+  for (int j = 0; j < 7; ++j) moved += std::abs(written[j] - scene().q_initial[j]);
   EXPECT_GT(moved, 1e-3);
-  write_back(state, "red_box", written);
-  state.atoms["(on red_box table1_p1)"] = false;
-  state.atoms["(handempty)"] = false;
-  state.atoms["(holding red_box " + grasp + ")"] = true;
+  write_back(state(), "red_box", written);
+  state().atoms["(on red_box table1_p1)"] = false;
+  state().atoms["(handempty)"] = false;
+  state().atoms["(holding red_box " + grasp + ")"] = true;
 
   // Occupied by blue_box: the geometric check must fail (class II is discovered this way).
   EXPECT_EQ(
@@ -183,15 +200,15 @@ TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   const auto put = call("red_box", "table2_p1", grasp);
   ASSERT_EQ(lib.check_transfer(put, fake_predicates, fake_fluents, 0), 0.0);
   ASSERT_EQ(lib.apply_transfer(put, fake_predicates, fake_fluents, 0, written), 1);
-  const Place& p = *scene.find_place("table2_p1");
+  const Place& p = *scene().find_place("table2_p1");
   // The put-down ends back home (home=1 is the default), so hand-empty states repeat.
-  for (int j = 0; j < 7; ++j) EXPECT_EQ(written[j], scene.q_initial[j]) << "joint " << j;
+  for (int j = 0; j < 7; ++j) EXPECT_EQ(written[j], scene().q_initial[j]) << "joint " << j;
   EXPECT_NEAR(written[7 + 3], p.X_WP.translation().x(), 1e-9);
   EXPECT_NEAR(written[7 + 7], p.X_WP.translation().y(), 1e-9);
   EXPECT_NEAR(written[7 + 11], p.X_WP.translation().z(), 1e-9);
 
   // Exit replay from the initial state: both steps come from the cache.
-  FakeState initial = initial_state(scene, enc);
+  FakeState initial = initial_state(scene(), enc());
   current_state() = &initial;
   modules::RawPlan plan = {modules::RawAction("pick-up", pick, 0, 1),
                            modules::RawAction("put-down", put, 1, 1)};
@@ -213,7 +230,6 @@ TEST_F(ManipulationModule, PickAndPlaceThroughCallbacks) {
   EXPECT_EQ(report["stats"]["occupancy_rejects"].get<long>(), 1);
   EXPECT_EQ(report["stats"]["home_returns"].get<long>(), 1);
   EXPECT_GT(report["stats"]["roadmap_nodes"].get<int>(), 0);
-  current_state() = nullptr;
 }
 
 /// Centre distance that leaves 1.5 cm between two 6 cm boxes [m].
@@ -221,46 +237,44 @@ constexpr double kBesideOffset = 0.075;
 
 TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=200", "knowledge=1"});
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
   // Before any exact call every grasp is possible to the heuristic.
-  for (std::size_t m = 0; m < enc.movables().size(); ++m) {
+  for (std::size_t m = 0; m < enc().movables().size(); ++m) {
     const int mi = static_cast<int>(m);
-    for (int g : enc.grasp_ids(mi))
-      EXPECT_EQ(lib.check_transit(call(enc.movables()[m], enc.places()[enc.initial_place(mi)].name,
-                                       enc.grasps()[g]),
-                                  fake_predicates, fake_fluents, 1),
-                0.0);
+    for (int g : enc().grasp_ids(mi))
+      EXPECT_EQ(
+          lib.check_transit(call(enc().movables()[m], enc().places()[enc().initial_place(mi)].name,
+                                 enc().grasps()[g]),
+                            fake_predicates, fake_fluents, 1),
+          0.0);
   }
   // blue_box moved right beside red_box (1.5 cm gap): grasps whose fingers come down on that
   // side fail, the others still work. Which grasps fail depends on the IK samples the motion
   // planner draws, so the four sides are tried until one gives both kinds (one fixed side skipped
   // the test in some builds: every grasp worked there).
   const std::string object = "red_box";
-  const int red = enc.find_movable(object);
-  const int blue = enc.find_movable("blue_box");
+  const int red = enc().find_movable(object);
+  const int blue = enc().find_movable("blue_box");
   ASSERT_GE(red, 0);
   ASSERT_GE(blue, 0);
-  const std::string place = enc.places()[enc.initial_place(red)].name;
+  const std::string place = enc().places()[enc().initial_place(red)].name;
   std::vector<std::string> failed, worked;
   const double sides[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   for (const auto& side : sides) {
-    Isometry3 X_WB = scene.movables[red].X_WO;
+    Isometry3 X_WB = scene().movables[red].X_WO;
     X_WB.translation().x() += side[0] * kBesideOffset;
     X_WB.translation().y() += side[1] * kBesideOffset;
     const auto blue_pose = manipulation::encode_pose(X_WB);
     for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state.fluents["(p" + std::to_string(k) + " blue_box)"] = blue_pose[k];
+      state().fluents["(p" + std::to_string(k) + " blue_box)"] = blue_pose[k];
     failed.clear();
     worked.clear();
-    for (int g : enc.grasp_ids(red)) {
-      const auto c = call(object, place, enc.grasps()[g]);
+    for (int g : enc().grasp_ids(red)) {
+      const auto c = call(object, place, enc().grasps()[g]);
       (lib.check_transit(c, fake_predicates, fake_fluents, 0) == 0.0 ? worked : failed)
-          .push_back(enc.grasps()[g]);
+          .push_back(enc().grasps()[g]);
     }
     // A side where every grasp failed has marked them all as failed here: stop there.
     if (!failed.empty()) break;
@@ -278,7 +292,7 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
         << object << " " << g;
   // The same call from another arm configuration (same object poses) is refused from what was
   // learnt, without motion planning.
-  state.fluents["(q0)"] += 1e-3;
+  state().fluents["(q0)"] += 1e-3;
   EXPECT_EQ(
       lib.check_transit(call(object, place, failed.front()), fake_predicates, fake_fluents, 0),
       modules::INFINITE_COST);
@@ -286,55 +300,50 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
   const auto report = nlohmann::json::parse(lib.report());
   EXPECT_GE(report["stats"]["learned_rejects"].get<long>(), 1);
   EXPECT_GE(report["stats"]["relaxed_rejects"].get<long>(), static_cast<long>(failed.size()));
-  current_state() = nullptr;
 }
 
 TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc.find_movable("red_box");
+  const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string place = enc.places()[enc.initial_place(red)].name;
+  const std::string place = enc().places()[enc().initial_place(red)].name;
   const auto move = [&](const std::string& object, double dx, double dy) {
-    Isometry3 X = scene.movables[enc.find_movable(object)].X_WO;
+    Isometry3 X = scene().movables[enc().find_movable(object)].X_WO;
     X.translation().x() += dx;
     X.translation().y() += dy;
     const auto pose = manipulation::encode_pose(X);
     for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
   };
   // red_box far out of the arm's reach: no grasp has an IK solution.
   constexpr double kOutOfReach = 4.0;  // [m] beyond the arm's ~1 m reach
   move("red_box", kOutOfReach, 0);
-  const std::vector<int> grasps = enc.grasp_ids(red);
+  const std::vector<int> grasps = enc().grasp_ids(red);
   for (int g : grasps)
-    EXPECT_EQ(lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+    EXPECT_EQ(lib.check_transit(call("red_box", place, enc().grasps()[g]), fake_predicates,
                                 fake_fluents, 0),
               modules::INFINITE_COST);
   // Another object moved and the arm elsewhere: IK never looked at either, so every grasp is
   // refused from what was learnt, without a motion query.
   move("blue_box", 0, 0.2);
-  state.fluents["(q0)"] += 1e-3;
+  state().fluents["(q0)"] += 1e-3;
   for (int g : grasps)
-    EXPECT_EQ(lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+    EXPECT_EQ(lib.check_transit(call("red_box", place, enc().grasps()[g]), fake_predicates,
                                 fake_fluents, 0),
               modules::INFINITE_COST);
   // red_box itself moved (back into reach): the tool pose is new, nothing is refused.
   move("red_box", 0, 0);
   bool reachable = false;
   for (int g : grasps)
-    reachable |= lib.check_transit(call("red_box", place, enc.grasps()[g]), fake_predicates,
+    reachable |= lib.check_transit(call("red_box", place, enc().grasps()[g]), fake_predicates,
                                    fake_fluents, 0) == 0.0;
   EXPECT_TRUE(reachable);
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
   EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), static_cast<long>(grasps.size()));
-  current_state() = nullptr;
 }
 
 /// Distance a mid-path obstacle's origin keeps from the robot's mesh vertices at the path's ends
@@ -382,16 +391,13 @@ MidPathPose pose_clear_of_the_ends(const Scene& scene, const std::vector<Eigen::
 
 TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRecertified) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc.find_movable("red_box");
+  const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string place = enc.places()[enc.initial_place(red)].name;
-  const std::string grasp = first_reachable_grasp(enc, "red_box", place);
+  const std::string place = enc().places()[enc().initial_place(red)].name;
+  const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
   ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
   const auto pick = call("red_box", place, grasp);
   std::vector<double> first(19, 0.0);
@@ -399,12 +405,12 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   const auto put = [&](const std::string& object, const Isometry3& X) {
     const auto pose = manipulation::encode_pose(X);
     for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
   };
-  // green_box (on table3, across the robot) nudged along its table: a new state for the
+  // green_box (on table3, across the robot) nudged along its table: a new state() for the
   // search, the same pick — its trajectory is re-certified against green_box, not planned again.
   constexpr double kNudge = 0.05;  // [m]
-  Isometry3 X_green = scene.movables[enc.find_movable("green_box")].X_WO;
+  Isometry3 X_green = scene().movables[enc().find_movable("green_box")].X_WO;
   X_green.translation().x() += kNudge;
   put("green_box", X_green);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0);
@@ -413,20 +419,20 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   EXPECT_EQ(again, first);  // the same grasp configuration: the same trajectory
   // green_box where the arm's elbow is at the start: the earlier trajectory starts in
   // collision with it, so it is refused (and the call fails: the start is not clear).
-  KinematicsData kin(*scene.robot);
-  forward_kinematics(*scene.robot, scene.X_WR, scene.q_initial, kin);
-  const int elbow = scene.robot->link_index("link_4");
+  KinematicsData kin(*scene().robot);
+  forward_kinematics(*scene().robot, scene().X_WR, scene().q_initial, kin);
+  const int elbow = scene().robot->link_index("link_4");
   ASSERT_GE(elbow, 0);
   put("green_box", kin.X_WL[elbow]);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
 
   // green_box where a robot link passes in the middle of the cached path, clear of the robot at
   // both ends: a re-certifier that looked only at the start (or the end) would re-use it. The
-  // cached path's waypoints come from the exit report's replay of the pick in the first state.
-  FakeState first_state = initial_state(scene, enc);
+  // cached path's waypoints come from the exit report's replay of the pick in the first state().
+  FakeState first_state = initial_state(scene(), enc());
   current_state() = &first_state;
   lib.exit({modules::RawAction("pick-up", pick, 0, 1)}, 1, nullptr, fake_predicates, fake_fluents);
-  current_state() = &state;
+  current_state() = &state();
   const auto replayed = nlohmann::json::parse(lib.report());
   ASSERT_EQ(replayed["steps"].size(), 1u) << replayed.dump(2);
   ASSERT_TRUE(replayed["steps"][0]["cached"].get<bool>());
@@ -436,7 +442,7 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
     path.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())));
   }
   ASSERT_GE(path.size(), 2u);
-  const MidPathPose mid = pose_clear_of_the_ends(scene, path);
+  const MidPathPose mid = pose_clear_of_the_ends(scene(), path);
   ASSERT_GT(mid.clearance, kClearOfTheEnds)
       << "no link pose in the middle of the path is clear of the robot at both ends";
   put("green_box", mid.X_WB);
@@ -448,7 +454,6 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   EXPECT_EQ(st["reused"].get<long>(), 1);
   EXPECT_EQ(st["reuse_rejects"].get<long>(), 2)
       << "a path blocked in its middle was re-used (fresh plan: " << fresh << ")";
-  current_state() = nullptr;
 }
 
 TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
@@ -456,24 +461,21 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   const auto set_cancel = reinterpret_cast<attacheManipulationSetCancelFlagType>(
       dlsym(lib.handle, manipulation::kSetCancelFlagSymbol));
   ASSERT_NE(set_cancel, nullptr);
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc.find_movable("red_box");
+  const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string place = enc.places()[enc.initial_place(red)].name;
-  const std::string grasp = first_reachable_grasp(enc, "red_box", place);
+  const std::string place = enc().places()[enc().initial_place(red)].name;
+  const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
   ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
   const auto pick = call("red_box", place, grasp);
   const auto nudge_green = [&](double dx) {
-    Isometry3 X = scene.movables[enc.find_movable("green_box")].X_WO;
+    Isometry3 X = scene().movables[enc().find_movable("green_box")].X_WO;
     X.translation().x() += dx;
     const auto pose = manipulation::encode_pose(X);
     for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state.fluents["(p" + std::to_string(k) + " green_box)"] = pose[k];
+      state().fluents["(p" + std::to_string(k) + " green_box)"] = pose[k];
   };
   // Cancelled: the re-certification stops before its first segment and proves nothing; the
   // call ends cancelled (the motion query sees the flag too).
@@ -481,7 +483,7 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   set_cancel(&cancel);
   nudge_green(0.05);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
-  // Not learnt as a refusal: once the flag is clear, the same pick in another such state is
+  // Not learnt as a refusal: once the flag is clear, the same pick in another such state() is
   // re-used.
   cancel = false;
   nudge_green(0.04);
@@ -494,53 +496,49 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   EXPECT_EQ(st["reuse_rejects"].get<long>(), 0);
   EXPECT_EQ(st["reused"].get<long>(), 1);
   EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
-  current_state() = nullptr;
 }
 
 TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc.find_movable("red_box");
+  const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string place = enc.places()[enc.initial_place(red)].name;
-  const std::string grasp = enc.grasps()[enc.grasp_ids(red).front()];
+  const std::string place = enc().places()[enc().initial_place(red)].name;
+  const std::string grasp = enc().grasps()[enc().grasp_ids(red).front()];
   const auto pick = call("red_box", place, grasp);
   const auto put = [&](const std::string& object, const Isometry3& X) {
     const auto pose = manipulation::encode_pose(X);
     for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
   };
   // green_box hovering just above red_box: every top grasp's gripper is in it — a goal failure
   // caused by a movable, so it is refused only with green_box there.
   constexpr double kAbove = 0.15;  // [m] above red_box's origin: over its top, under the wrist
-  Isometry3 X_green = scene.movables[red].X_WO;
+  Isometry3 X_green = scene().movables[red].X_WO;
   X_green.translation().z() += kAbove;
   put("green_box", X_green);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
-  put("green_box", scene.movables[enc.find_movable("green_box")].X_WO);
+  put("green_box", scene().movables[enc().find_movable("green_box")].X_WO);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0)
       << "a goal blocked by another movable must not be refused once it has gone";
   // red_box sunk into its table: no grasp configuration is clear of the table, whatever the
-  // other objects — after one goal failure it is refused in every state without a motion query.
+  // other objects — after one goal failure it is refused in every state() without a motion query.
   constexpr double kSunk =
       0.09;  // [m] of its 0.12: the fingertips (5 cm below its top) in the table
-  Isometry3 X_red = scene.movables[red].X_WO;
+  Isometry3 X_red = scene().movables[red].X_WO;
   X_red.translation().z() -= kSunk;
   put("red_box", X_red);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
-  Isometry3 X_blue = scene.movables[enc.find_movable("blue_box")].X_WO;
+  Isometry3 X_blue = scene().movables[enc().find_movable("blue_box")].X_WO;
   X_blue.translation().y() += 0.05;
   put("blue_box", X_blue);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   // From another arm start the goal stage examines other IK solutions (those nearest the start;
-  // a put-down starts at the grasp configuration, which varies by state): not refused from what
+  // a put-down starts at the grasp configuration, which varies by state()): not refused from what
   // was learnt, asked again (and the static probe fails again).
-  state.fluents["(q0)"] += 1e-3;
+  state().fluents["(q0)"] += 1e-3;
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
@@ -548,36 +546,32 @@ TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) 
   EXPECT_EQ(st["static_probes"].get<long>(), 3);
   EXPECT_EQ(st["static_proofs"].get<long>(), 2);
   EXPECT_EQ(st["learned_rejects"].get<long>(), 1);
-  current_state() = nullptr;
 }
 
 TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused) {
   // work=1: every query that needs more than its first configuration evaluation runs out of
   // work — a budget failure, which proves nothing.
   init({"scene=scenes/dexterity.yaml", "seed=1", "nodes=0", "work=1", "knowledge=1"});
-  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml");
-  const manipulation::DomainEncoding enc(scene);
-  FakeState state = initial_state(scene, enc);
-  current_state() = &state;
+  load("dexterity");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int rear = enc.find_movable("cube_rear1");
+  const int rear = enc().find_movable("cube_rear1");
   ASSERT_GE(rear, 0);
-  const std::string place = enc.places()[enc.initial_place(rear)].name;
+  const std::string place = enc().places()[enc().initial_place(rear)].name;
   const auto pick = call("cube_rear1", place, "side_0");
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   // The same goal with the same object poses from another arm configuration: tried again (one
   // short attempt), not refused as if proven.
-  state.fluents["(q0)"] += 1e-3;
+  state().fluents["(q0)"] += 1e-3;
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   // Nor does the heuristic treat the grasp as failed.
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 1), 0.0);
   // Another object moved: a different world, the whole budget again.
-  Isometry3 X = scene.movables[enc.find_movable("cube_front")].X_WO;
+  Isometry3 X = scene().movables[enc().find_movable("cube_front")].X_WO;
   X.translation().y() += 0.05;
   const auto pose = manipulation::encode_pose(X);
   for (int k = 0; k < manipulation::kPoseFluents; ++k)
-    state.fluents["(p" + std::to_string(k) + " cube_front)"] = pose[k];
+    state().fluents["(p" + std::to_string(k) + " cube_front)"] = pose[k];
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
   const auto report = nlohmann::json::parse(lib.report());
@@ -588,7 +582,6 @@ TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused)
   EXPECT_EQ(st["budget_retries"].get<long>(), 1);
   // Default attempts=2: one restart for each call with the whole budget, none for the retry.
   EXPECT_EQ(st["restarts"].get<long>(), 2);
-  current_state() = nullptr;
 }
 
 }  // namespace
