@@ -14,6 +14,17 @@
 
 namespace attache::symbolic {
 
+struct ModuleRuntime::ApiNames {
+  /// Per predicate / function: an entry with its name and no parameters yet.
+  std::vector<modules::Predicate> predicates;
+  std::vector<modules::NumericalFluent> functions;
+  /// Per object: the parameter a callback entry names it with (empty name and type).
+  std::vector<modules::Parameter> objects;
+  /// Sizes of the last whole-state lists, to reserve the next ones.
+  mutable std::size_t last_predicates = 0;
+  mutable std::size_t last_fluents = 0;
+};
+
 namespace {
 
 /// The module call in progress on this thread; the C callbacks have no user-data argument.
@@ -58,23 +69,22 @@ bool lookup_args(const ModuleRuntime& rt, const modules::ParameterList& params, 
   return true;
 }
 
-modules::ParameterList object_params(const ModuleRuntime& rt, const std::vector<int>& args) {
-  modules::ParameterList out;
-  out.reserve(args.size());
-  for (int a : args) out.emplace_back("", "", rt.problem().objects[a].name);
-  return out;
-}
-
 bool predicate_callback(modules::PredicateList*& list) {
   CallContext* c = t_call;
   if (!c) return false;
   const ModuleRuntime& rt = *c->runtime;
   try {
     if (!list) {
+      const auto& names = rt.api_names();
       auto whole = std::make_unique<modules::PredicateList>();
+      whole->reserve(names.last_predicates);
       c->state->for_each_true_atom([&](int predicate, const std::vector<int>& args) {
-        whole->emplace_back(rt.domain().predicates[predicate].name, object_params(rt, args), true);
+        whole->push_back(names.predicates[predicate]);
+        modules::ParameterList& params = whole->back().parameters;
+        params.reserve(args.size());
+        for (int a : args) params.push_back(names.objects[a]);
       });
+      names.last_predicates = whole->size();
       c->reads->whole_predicates = true;
       list = whole.release();  // TFD/M contract: the module owns and deletes it
       return true;
@@ -103,10 +113,17 @@ bool fluent_callback(modules::NumericalFluentList*& list) {
   const ModuleRuntime& rt = *c->runtime;
   try {
     if (!list) {
+      const auto& names = rt.api_names();
       auto whole = std::make_unique<modules::NumericalFluentList>();
+      whole->reserve(names.last_fluents);
       c->state->for_each_fluent([&](int function, const std::vector<int>& args, double value) {
-        whole->emplace_back(rt.domain().functions[function].name, object_params(rt, args), value);
+        whole->push_back(names.functions[function]);
+        modules::NumericalFluent& f = whole->back();
+        f.parameters.reserve(args.size());
+        for (int a : args) f.parameters.push_back(names.objects[a]);
+        f.value = value;
       });
+      names.last_fluents = whole->size();
       c->reads->whole_fluents = true;
       list = whole.release();
       return true;
@@ -181,13 +198,22 @@ bool CheckResult::holds() const {
 }
 
 ModuleRuntime::ModuleRuntime(const Domain& domain, const Problem& problem, ModuleSearchPath path)
-    : domain_(domain), problem_(problem), loader_(std::move(path)) {
-  for (std::size_t i = 0; i < domain.predicates.size(); ++i)
+    : domain_(domain),
+      problem_(problem),
+      names_(std::make_unique<ApiNames>()),
+      loader_(std::move(path)) {
+  for (std::size_t i = 0; i < domain.predicates.size(); ++i) {
     predicates_[domain.predicates[i].name] = int(i);
-  for (std::size_t i = 0; i < domain.functions.size(); ++i)
+    names_->predicates.emplace_back(domain.predicates[i].name, modules::ParameterList{}, true);
+  }
+  for (std::size_t i = 0; i < domain.functions.size(); ++i) {
     functions_[domain.functions[i].name] = int(i);
-  for (std::size_t i = 0; i < problem.objects.size(); ++i)
+    names_->functions.emplace_back(domain.functions[i].name, modules::ParameterList{}, 0.0);
+  }
+  for (std::size_t i = 0; i < problem.objects.size(); ++i) {
     objects_[problem.objects[i].name] = int(i);
+    names_->objects.emplace_back("", "", problem.objects[i].name);
+  }
 
   for (const ModuleDecl& m : domain.modules) {
     Entry e;

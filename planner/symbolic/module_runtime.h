@@ -7,6 +7,7 @@
 // The search (through its ModuleOracle) and the plan validator both call modules only through
 // this class.
 
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -133,6 +134,12 @@ class ModuleRuntime {
   int function_index(const std::string& name) const;
   int object_index(const std::string& name) const;
 
+  /// Lower-cased module API values built once (module_runtime.cpp): whole-state callbacks copy
+  /// them instead of constructing (and lower-casing) every name and parameter of every atom on
+  /// every call.
+  struct ApiNames;
+  const ApiNames& api_names() const { return *names_; }
+
  private:
   struct Entry {
     void* fn = nullptr;  ///< conditionCheckerType or applyEffectType
@@ -148,6 +155,7 @@ class ModuleRuntime {
 
   const Domain& domain_;
   const Problem& problem_;
+  std::unique_ptr<ApiNames> names_;
   ModuleLoader loader_;
   std::vector<Entry> modules_;
   std::vector<OptionEntry> inits_;

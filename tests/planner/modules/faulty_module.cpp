@@ -10,6 +10,7 @@ using namespace modules;
 namespace {
 string g_last_init;
 string g_last_exit;
+string g_last_whole;
 int g_init_calls = 0;
 }  // namespace
 
@@ -41,7 +42,8 @@ int resizingEffect(const ParameterList&, predicateCallbackType, numericalFluentC
   return 1;
 }
 
-/// Reads the whole state through both callbacks and counts what it saw into writtenVars[0].
+/// Reads the whole state through both callbacks and counts what it saw into writtenVars[0];
+/// faultyLastWholeState() shows every field of what it saw.
 int wholeStateEffect(const ParameterList&, predicateCallbackType predicateCallback,
                      numericalFluentCallbackType numericalFluentCallback, int,
                      vector<double>& writtenVars) {
@@ -49,6 +51,21 @@ int wholeStateEffect(const ParameterList&, predicateCallbackType predicateCallba
   NumericalFluentList* fluents = NULL;
   if (!predicateCallback(atoms) || !numericalFluentCallback(fluents)) return 0;
   writtenVars.at(0) = static_cast<double>(atoms->size() * 100 + fluents->size());
+  auto params = [](const ParameterList& pl) {
+    string out;
+    for (size_t i = 0; i < pl.size(); ++i)
+      out += "[" + pl[i].name + "|" + pl[i].type + "|" + pl[i].value + "]";
+    return out;
+  };
+  g_last_whole.clear();
+  for (size_t i = 0; i < atoms->size(); ++i) {
+    const Predicate& p = (*atoms)[i];
+    g_last_whole += p.name + params(p.parameters) + (p.value ? "=true " : "=false ");
+  }
+  for (size_t i = 0; i < fluents->size(); ++i) {
+    const NumericalFluent& f = (*fluents)[i];
+    g_last_whole += f.name + params(f.parameters) + "=" + std::to_string(f.value) + " ";
+  }
   delete atoms;
   delete fluents;
   return 1;
@@ -78,6 +95,9 @@ int faultyInitCalls() {
 }
 const char* faultyLastExit() {
   return g_last_exit.c_str();
+}
+const char* faultyLastWholeState() {
+  return g_last_whole.c_str();
 }
 
 unsigned attacheModuleFlags(const char* functionName) {

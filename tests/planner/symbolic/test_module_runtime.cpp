@@ -300,6 +300,17 @@ TEST(ModuleRuntime, CallbacksReadTheStateAndAreRecorded) {
   EXPECT_EQ(whole[0], 2 * 100 + 1);
   EXPECT_TRUE(w.reads.whole_predicates);
   EXPECT_TRUE(w.reads.whole_fluents);
+  // What the module saw, field by field: lower-case names, parameters naming only the object
+  // (TFD/M's callbacks leave name and type empty), true atoms, fluent values. The runtime builds
+  // these entries from names it prepared once; a second call must see the same list again.
+  ModuleLoader probe(ModuleSearchPath{{kModuleDir}, false});
+  auto last_whole = reinterpret_cast<const char* (*)()>(
+      probe.resolve("libfaultyModule.so", "faultyLastWholeState", "d.pddl", "test"));
+  const std::string expected = "at[||l1]=true free[||l22]=true stepped-on[||l1]=4.000000 ";
+  EXPECT_EQ(last_whole(), expected);
+  std::vector<double> again{0.0};
+  ASSERT_TRUE(r.rt->apply_effect(r.module("whole"), {}, r.state, again).apply);
+  EXPECT_EQ(last_whole(), expected);
 }
 
 TEST(ModuleRuntime, FlagsFromTheAttacheExtension) {
