@@ -329,6 +329,14 @@ bool FFHeuristic::explore_with(const StateView& state, std::vector<Scratch>& scr
   for (AtomId a : complemented_atoms_) {
     if (!state.atom(a)) push(complement_of_[a], 0.0, -1);
   }
+  // Raw pointers for the hot loops: through the vectors the compiler reloads each data pointer
+  // after every store to the scratch arrays (~10 % of the exploration on transport).
+  const std::int32_t* const eff_begin = eff_begin_.data();
+  const std::int32_t* const eff = eff_.data();
+  const std::int32_t* const trigger_begin = trigger_begin_.data();
+  const std::int32_t* const triggers = triggers_.data();
+  const char* const is_goal = is_goal_.data();
+  Scratch* const sc = scratch.data();
   auto fire = [&](std::int32_t k) {
     if (any_relaxed_check_ && relaxed_check_[unary_[k].op]) {
       const OperatorId o = unary_[k].op;
@@ -347,17 +355,17 @@ bool FFHeuristic::explore_with(const StateView& state, std::vector<Scratch>& scr
       }
       if (!(relaxed_ok_[o] & 1u)) return;
     }
-    const double c = static_cast<double>(scratch[k].cost);
+    const double c = static_cast<double>(sc[k].cost);
     if constexpr (kCompact) {
-      if (scratch[k].cost >= static_cast<std::int32_t>(kMaxBuckets)) {
+      if (sc[k].cost >= static_cast<std::int32_t>(kMaxBuckets)) {
         overflow = true;
         return;
       }
     } else {
       if (!(c < kInfinity)) return;
     }
-    const std::int32_t end = eff_begin_[k + 1];
-    for (std::int32_t i = eff_begin_[k]; i < end; ++i) push(eff_[i], c, k);
+    const std::int32_t end = eff_begin[k + 1];
+    for (std::int32_t i = eff_begin[k]; i < end; ++i) push(eff[i], c, k);
   };
   for (std::int32_t k : no_pre_unary_) fire(k);
 
@@ -380,15 +388,16 @@ bool FFHeuristic::explore_with(const StateView& state, std::vector<Scratch>& scr
       heap_.pop_back();
     }
     if (cost > prop_cost_[prop]) continue;  // stale entry
-    if (is_goal_[prop] && marked_[prop] != epoch_) {
+    if (is_goal[prop] && marked_[prop] != epoch_) {
       // marked_ doubles as "goal settled" during exploration; reset before extraction.
       marked_[prop] = epoch_;
       --goals_left;
       if (goals_left == 0) break;
     }
-    for (std::int32_t t = trigger_begin_[prop]; t < trigger_begin_[prop + 1]; ++t) {
-      const std::int32_t k = triggers_[t];
-      Scratch& u = scratch[k];
+    const std::int32_t t_end = trigger_begin[prop + 1];
+    for (std::int32_t t = trigger_begin[prop]; t < t_end; ++t) {
+      const std::int32_t k = triggers[t];
+      Scratch& u = sc[k];
       if constexpr (kCompact) {
         u.cost += static_cast<std::int32_t>(cost);
       } else {
