@@ -92,4 +92,31 @@ bool FailureMemo::failed_somewhere(const GoalId& goal) const {
   return failed_goals_.count(goal_key(goal)) > 0;
 }
 
+void FailureMemo::record_success(const GoalId& goal) {
+  succeeded_goals_.insert(goal_key(goal));
+}
+
+bool FailureMemo::succeeded_somewhere(const GoalId& goal) const {
+  return succeeded_goals_.count(goal_key(goal)) > 0;
+}
+
+bool FailureMemo::prefers_other_grasp(int target, int place, int grasp,
+                                      const std::vector<int>& grasps,
+                                      const std::vector<int>& places) const {
+  constexpr char kTransit = 't', kTransfer = 'f';
+  if (succeeded_somewhere(GoalId{kTransit, target, place, grasp})) return false;
+  for (int g : grasps) {
+    if (g == grasp || !succeeded_somewhere(GoalId{kTransit, target, place, g}) ||
+        failed_somewhere(GoalId{kTransit, target, place, g}))
+      continue;
+    // `g` picks the target here. It stands in for the untried grasps only while it can still be
+    // put down somewhere else: once its put-downs failed at every other place, a plan needs
+    // another grasp from here (no regrasp is possible), and refusing the untried ones would
+    // make the heuristic call the state a dead end.
+    for (int p : places)
+      if (p != place && !failed_somewhere(GoalId{kTransfer, target, p, g})) return true;
+  }
+  return false;
+}
+
 }  // namespace attache::manipulation

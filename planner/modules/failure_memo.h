@@ -25,6 +25,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 #include "planner/modules/geometric_snapshot.h"
 #include "planner/motion/motion_types.h"
@@ -70,6 +71,20 @@ class FailureMemo {
   /// state (the relaxed check's "tried here and failed").
   bool failed_somewhere(const GoalId& goal) const;
 
+  /// Records that `goal` succeeded (in some state): the relaxed check's "known to work here".
+  void record_success(const GoalId& goal);
+  /// True if `goal` succeeded at least once, in any state.
+  bool succeeded_somewhere(const GoalId& goal) const;
+
+  /// The relaxed check's preference among the pick-up grasps of `target` at `place` (encoded
+  /// ids; `grasps` are the target's): true if pick-up `grasp` has never worked there while
+  /// another grasp has, has no proven failure there, and has no proven put-down failure at some
+  /// place of `places` other than `place` (where a regrasp could start). A grasp is never refused
+  /// for good by this: it only ranks the untried grasps behind one known to work, and stops as soon
+  /// as that one is known to lead nowhere.
+  bool prefers_other_grasp(int target, int place, int grasp, const std::vector<int>& grasps,
+                           const std::vector<int>& places) const;
+
   /// Share of the budget for a retry that repeats a budget failure (see retry_work_share).
   static constexpr double kBudgetRetryShare = 0.25;
 
@@ -77,6 +92,7 @@ class FailureMemo {
   std::unordered_map<std::string, motion::PlanStatus> proofs_;  ///< proof key → status
   std::unordered_map<std::string, long> budget_failures_;       ///< world key → growth then
   std::unordered_set<std::string> failed_goals_;                ///< goal key, proofs only
+  std::unordered_set<std::string> succeeded_goals_;             ///< goal key
 };
 
 }  // namespace attache::manipulation

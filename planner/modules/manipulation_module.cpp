@@ -203,6 +203,7 @@ json stats_json(const ManipulationSession& s) {
           {"budget_retries", st.budget_retries},
           {"restarts", st.restarts},
           {"relaxed_rejects", st.relaxed_rejects},
+          {"preference_rejects", st.preference_rejects},
           {"home_returns", st.home_returns},
           {"reused", st.reused},
           {"static_probes", st.static_probes},

@@ -252,6 +252,7 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     r.q_after.assign(mr.q_final.data(), mr.q_final.data() + mr.q_final.size());
     r.q_goal.assign(mr.q_goal.data(), mr.q_goal.data() + mr.q_goal.size());
     r.pose_after = encode_pose(mr.X_WO_final);
+    memo_.record_success(goal);
     if (options_.reuse) remember(kind, state, target, place, grasp, r);
   } else {
     memo_.record(goal, state, r.status, grown_nodes_);
@@ -502,7 +503,14 @@ bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, in
   if (kind == CallKind::Transfer && encoding_->places()[place].scene_place < 0) return false;
   if (!options_.knowledge) return true;
   const char k = static_cast<char>(kind);
-  if (!memo_.failed_somewhere(GoalId{k, target, place, grasp})) return true;
+  if (!memo_.failed_somewhere(GoalId{k, target, place, grasp})) {
+    if (kind == CallKind::Transit && options_.prefer_known &&
+        prefer_other_grasp(target, place, grasp)) {
+      ++stats_.preference_rejects;
+      return false;
+    }
+    return true;
+  }
   // This grasp failed here before. Steer the relaxed plan (and so the preferred operators) to
   // one that has not — but never make the heuristic call a state a dead end by that alone: if
   // every grasp failed here, they all count as possible.
@@ -513,6 +521,16 @@ bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, in
     }
   }
   return true;
+}
+
+bool ManipulationSession::prefer_other_grasp(int target, int place, int grasp) {
+  if (scene_places_.empty()) {
+    const auto& places = encoding_->places();
+    for (int p = 0; p < static_cast<int>(places.size()); ++p)
+      if (places[p].scene_place >= 0) scene_places_.push_back(p);
+  }
+  return memo_.prefers_other_grasp(target, place, grasp, encoding_->grasp_ids(target),
+                                   scene_places_);
 }
 
 const GeometricResult& ManipulationSession::check(CallKind kind, const GeometricSnapshot& state,

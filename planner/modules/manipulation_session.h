@@ -64,11 +64,12 @@ struct SessionStats {
   long budget_retries = 0;     ///< calls given a short budget: same goal ran out of work before
   long restarts = 0;           ///< attempts after a call's first (ModuleOptions::attempts)
   long relaxed_rejects = 0;    ///< relaxed calls answered "no" from what was learnt
-  long home_returns = 0;       ///< put-downs that end back at the initial configuration
-  long static_probes = 0;      ///< goal failures checked again with the other movables away
-  long static_proofs = 0;      ///< ... that failed there too (refused in any state from then on)
-  long reused = 0;             ///< calls answered by an earlier state's re-certified trajectory
-  long reuse_rejects = 0;      ///< earlier trajectories the re-certification refused
+  long preference_rejects = 0;  ///< ... "no" for an untried grasp where another one worked
+  long home_returns = 0;        ///< put-downs that end back at the initial configuration
+  long static_probes = 0;       ///< goal failures checked again with the other movables away
+  long static_proofs = 0;       ///< ... that failed there too (refused in any state from then on)
+  long reused = 0;              ///< calls answered by an earlier state's re-certified trajectory
+  long reuse_rejects = 0;       ///< earlier trajectories the re-certification refused
   long reuse_stops =
       0;  ///< re-certifications stopped (cancel, wall clock, work limit): not re-used
   double motion_seconds = 0;
@@ -106,7 +107,9 @@ class ManipulationSession {
   /// The heuristic's relaxed question (TFD/M relaxed = 1): could the call succeed in some state
   /// the relaxed plan reaches? "No" for a start place as put-down target; with
   /// ModuleOptions::knowledge also for a grasp that failed at this place before while another
-  /// grasp has not (so the relaxed plan, and the preferred operators, try that one). Else "yes".
+  /// grasp has not (so the relaxed plan, and the preferred operators, try that one), and (with
+  /// ModuleOptions::prefer_known) for a pick-up grasp not yet known to work at this place while
+  /// another one is (prefer_other_grasp). Else "yes".
   bool relaxed_check(CallKind kind, int target, int place, int grasp);
   /// Effect applicator: the checker's result for the same call (planned again on a miss).
   const GeometricResult& apply(CallKind kind, const GeometricSnapshot& state, int target, int place,
@@ -145,6 +148,10 @@ class ManipulationSession {
  private:
   GeometricResult plan(CallKind kind, const GeometricSnapshot& state, int target, int place,
                        int grasp, const std::string& key);
+  /// The relaxed check's preference (ModuleOptions::prefer_known): true if pick-up `grasp` of
+  /// `target` at `place` has not worked there but another grasp has (and has not failed there),
+  /// and that one can still be put down at some other place.
+  bool prefer_other_grasp(int target, int place, int grasp);
   /// Refusals that need no motion query (start place, occupied place, a failure the memo holds
   /// as proven); true and `r` filled if the call is refused.
   bool fail_fast(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
@@ -178,6 +185,7 @@ class ManipulationSession {
   std::unique_ptr<motion::MotionPlanner> planner_;
   std::unique_ptr<GeometricKnowledge> knowledge_;
   FailureMemo memo_;
+  std::vector<int> scene_places_;  ///< encoded places that are scene places (prefer_other_grasp)
   long grown_nodes_ = 0;  ///< roadmap nodes added by growth in all calls (FailureMemo's clock)
   std::unordered_map<std::string, GeometricResult> cache_;
   /// Successful results by the call without the other movables' poses (reuse_key()), oldest

@@ -46,6 +46,10 @@ struct ModuleOptions {
   /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
   /// learnt statically unreachable. Off: they always answer "yes", as in the paper.
   bool knowledge = false;
+  /// With knowledge=1: a pick-up grasp that has worked at a place is preferred there over the
+  /// grasps not yet tried at it (prefer=1, default; ManipulationSession::relaxed_check). prefer=0:
+  /// only failed grasps are avoided.
+  bool prefer_known = true;
   /// Usable goal configurations a query collects before its roadmap search (goals=N;
   /// motion::QueryOptions::max_goal_candidates); 0: the motion planner's default.
   int goal_candidates = 0;

@@ -16,3 +16,9 @@ add_dependencies(test_integrated_planner attache_manipulation)
 attache_test(test_dexterity_problems SOURCES test_dexterity_problems.cpp
              DEPS attache_integrated LABELS integrated TIMEOUT 600)
 add_dependencies(test_dexterity_problems attache_manipulation)
+
+# The failure memo alone (no scene, no motion query): compiled from its source, since the module
+# library exports only the TFD/M entry points.
+attache_test(test_failure_memo
+             SOURCES test_failure_memo.cpp ${ATTACHE_SOURCE_ROOT}/planner/modules/failure_memo.cpp
+             DEPS attache_manipulation_domain attache_motion LABELS integrated TIMEOUT 60)

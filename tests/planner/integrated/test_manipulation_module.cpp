@@ -302,6 +302,49 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
   EXPECT_GE(report["stats"]["relaxed_rejects"].get<long>(), static_cast<long>(failed.size()));
 }
 
+TEST_F(ManipulationModule, RelaxedChecksPreferAGraspThatWorkedAtThePlace) {
+  for (const bool prefer : {true, false}) {
+    init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1",
+          prefer ? "prefer=1" : "prefer=0"});
+    load("tables");
+    using testing::fake_fluents;
+    using testing::fake_predicates;
+    const int red = enc().find_movable("red_box");
+    ASSERT_GE(red, 0);
+    const std::string place = enc().places()[enc().initial_place(red)].name;
+    const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
+    ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
+    // The grasps the helper tried before `grasp` failed (the relaxed check avoids them either
+    // way); those after it were never tried: with prefer=1 they rank behind `grasp`.
+    long untried = 0;
+    bool after = false;
+    for (int g : enc().grasp_ids(red)) {
+      const std::string name = enc().grasps()[g];
+      const double relaxed =
+          lib.check_transit(call("red_box", place, name), fake_predicates, fake_fluents, 1);
+      if (name == grasp) {
+        EXPECT_EQ(relaxed, 0.0);
+        after = true;
+      } else if (after) {
+        ++untried;
+        EXPECT_EQ(relaxed, prefer ? modules::INFINITE_COST : 0.0) << name;
+      } else {
+        EXPECT_EQ(relaxed, modules::INFINITE_COST) << name << " failed here";
+      }
+    }
+    ASSERT_GT(untried, 0) << "the last grasp of red_box was the first reachable one";
+    // Elsewhere nothing is known: every grasp is possible to the heuristic (the target is not
+    // there, but the relaxed plan may put it there).
+    for (int g : enc().grasp_ids(red))
+      EXPECT_EQ(lib.check_transit(call("red_box", "table2_p1", enc().grasps()[g]), fake_predicates,
+                                  fake_fluents, 1),
+                0.0);
+    lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
+    const auto report = nlohmann::json::parse(lib.report());
+    EXPECT_EQ(report["stats"]["preference_rejects"].get<long>(), prefer ? untried : 0);
+  }
+}
+
 TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
   load("tables");
