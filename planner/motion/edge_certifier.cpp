@@ -21,17 +21,59 @@ struct Pending {
 struct Segment {
   double t0, t1;
   std::uint32_t begin, end;  ///< range in the Pending pool
+  std::uint32_t r0, r1;      ///< bounds at the ends (index into certify()'s EndBounds)
+};
+
+/// What certify() keeps of an evaluated configuration for the bounds of the segments ending there.
+struct EndBounds {
+  RadiusTable R;      ///< radii about the joint axes (MotionBounds::radii_at)
+  Eigen::VectorXd V;  ///< point speeds for the edge's dq (MotionBounds::speeds_at)
 };
 
 }  // namespace
 
 EdgeCertifier::EdgeCertifier(const ClearanceModel& model, const MotionBounds& bounds,
                              double safety_distance)
-    : model_(model), safety_(safety_distance) {
+    : model_(model), bounds_(bounds), safety_(safety_distance) {
   weights_.reserve(model.num_pairs());
+  slots_.reserve(model.num_pairs());
   for (std::size_t i = 0; i < model.num_pairs(); ++i) {
-    weights_.push_back(bounds.pair_weights(model.pair(i)));
+    const BodyPair& pair = model.pair(i);
+    weights_.push_back(bounds.pair_weights(pair));
+    PairSlots slots;
+    slots.a = bounds.slot(pair.a);
+    slots.b = bounds.slot(pair.b);
+    // Joints with a zero whole-range pair weight move both bodies rigidly together (or neither).
+    for (int j = 0; j < weights_.back().size(); ++j) {
+      if (weights_.back()[j] > 0) slots.joints.push_back(j);
+    }
+    for (int b : {slots.a, slots.b}) {
+      if (b >= 0 && std::find(used_slots_.begin(), used_slots_.end(), b) == used_slots_.end())
+        used_slots_.push_back(b);
+    }
+    slots_.push_back(std::move(slots));
   }
+}
+
+double EdgeCertifier::motion_bound(std::size_t pair, const RadiusTable& W,
+                                   const Eigen::VectorXd& abs_dq) const {
+  const PairSlots& p = slots_[pair];
+  double lambda = 0;
+  for (int j : p.joints) {
+    const double w = (p.a >= 0 ? W(p.a, j) : 0.0) + (p.b >= 0 ? W(p.b, j) : 0.0);
+    lambda += w * abs_dq[j];
+  }
+  return lambda;
+}
+
+double EdgeCertifier::motion_bound(std::size_t pair, const RadiusTable& W,
+                                   const Eigen::VectorXd& rates,
+                                   const Eigen::VectorXd& abs_dq) const {
+  const PairSlots& p = slots_[pair];
+  // Both bodies' speed bounds hold in the world frame, so their sum bounds how fast the pair's
+  // distance changes; the weight sum leaves out the joints that move both rigidly.
+  const double speeds = (p.a >= 0 ? rates[p.a] : 0.0) + (p.b >= 0 ? rates[p.b] : 0.0);
+  return std::min(motion_bound(pair, W, abs_dq), speeds);
 }
 
 bool EdgeCertifier::clearance(ClearanceQuery& query, const Eigen::VectorXd& q, double margin,
@@ -54,11 +96,17 @@ bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::Vec
   eta.assign(weights_.size(), 0.0);
   query.set_configuration(q);
   ++stats.configurations;
+  // λ of any segment from q with this |Δq|: the one-end weights bound the two-end ones that
+  // certify() uses (the recursion is monotone and R_a + S >= its maximum over the segment).
+  KinematicsData kin(*bounds_.robot_model());
+  RadiusTable R, W;
+  bounds_.radii_at(q, kin, R, &used_slots_);
+  bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
   // eta >= min(d, want) - tol: asking for tol + slack more than s + λ/2 makes an answer at the
   // cap pass certify()'s strict test, λ < (η_a - s) + (η_b - s).
   const double base = safety_ + query.tolerance() + kWantSlack;
   for (std::size_t p = 0; p < weights_.size(); ++p) {
-    eta[p] = query.lower_bound(p, base + 0.5 * weights_[p].dot(abs_dq));
+    eta[p] = query.lower_bound(p, base + 0.5 * motion_bound(p, W, abs_dq));
     ++stats.pair_queries;
     if (!(eta[p] > safety_)) return false;
   }
@@ -75,6 +123,8 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   const Eigen::VectorXd dq = q_b - q_a;
   const Eigen::VectorXd abs_dq = dq.cwiseAbs();
 
+  // The whole-range bound first: most pairs of most edges pass with it, and it needs no
+  // kinematics.
   std::vector<Pending> pool;
   for (std::size_t p = 0; p < weights_.size(); ++p) {
     const double lambda = weights_[p].dot(abs_dq);
@@ -83,9 +133,43 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   }
   if (pool.empty()) return EdgeStatus::Free;
 
+  // Radii about the joint axes and point speeds (for the whole segment's dq) at every evaluated
+  // configuration (ends, then midpoints): each sub-segment's bounds come from its own two ends
+  // (motion_bounds.h).
+  KinematicsData kin(*bounds_.robot_model());
+  std::vector<EndBounds> ends(2);
+  const auto evaluate = [&](const Eigen::VectorXd& q, EndBounds& out) {
+    bounds_.radii_at(q, kin, out.R, &used_slots_);
+    bounds_.speeds_at(kin, dq, out.V, &used_slots_);
+  };
+  evaluate(q_a, ends[0]);
+  evaluate(q_b, ends[1]);
+  // Bounds of the sub-segment between two evaluated configurations that is `share` of the edge:
+  // speeds scale with it (they are linear in dq).
+  Eigen::VectorXd V_0, V_1;
+  const auto sub_segment = [&](const EndBounds& e0, const EndBounds& e1,
+                               const Eigen::VectorXd& abs_sub, double share, RadiusTable& W_sub,
+                               Eigen::VectorXd& rates) {
+    bounds_.segment_weights(e0.R, &e1.R, abs_sub, W_sub, &used_slots_);
+    V_0 = share * e0.V;
+    V_1 = share * e1.V;
+    bounds_.segment_rates(W_sub, abs_sub, V_0, &V_1, rates, &used_slots_);
+  };
+  RadiusTable W, W_left, W_right;
+  Eigen::VectorXd rates, rates_left, rates_right;
+  sub_segment(ends[0], ends[1], abs_dq, 1.0, W, rates);
+  std::size_t open = 0;
+  for (const Pending& pending : pool) {
+    const double lambda = std::min(pending.lambda, motion_bound(pending.pair, W, rates, abs_dq));
+    if (lambda < pending.eta0 + pending.eta1 - 2 * s) continue;
+    pool[open++] = {pending.pair, pending.eta0, pending.eta1, lambda};
+  }
+  pool.resize(open);
+  if (pool.empty()) return EdgeStatus::Free;
+
   // Breadth-first over sub-segments: coarse midpoints first finds blocked edges early, and every
   // midpoint is evaluated once for all pairs still open on that sub-segment.
-  std::vector<Segment> segments{{0.0, 1.0, 0, static_cast<std::uint32_t>(pool.size())}};
+  std::vector<Segment> segments{{0.0, 1.0, 0, static_cast<std::uint32_t>(pool.size()), 0, 1}};
   std::vector<Pending> left, right;
   Eigen::VectorXd q_m(q_a.size());
   int evaluations = 0;
@@ -96,33 +180,49 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
     q_m = q_a + t_m * dq;
     query.set_configuration(q_m);
     ++stats.configurations;
+    const auto r_m = static_cast<std::uint32_t>(ends.size());
+    ends.emplace_back();
+    evaluate(q_m, ends.back());
+    const double share = 0.5 * (seg.t1 - seg.t0);
+    const Eigen::VectorXd abs_dq_half = share * abs_dq;
+    sub_segment(ends[seg.r0], ends[r_m], abs_dq_half, share, W_left, rates_left);
+    sub_segment(ends[r_m], ends[seg.r1], abs_dq_half, share, W_right, rates_right);
     left.clear();
     right.clear();
     for (std::uint32_t e = seg.begin; e < seg.end; ++e) {
       const Pending pending = pool[e];
+      // Each half moves at most half the parent's λ (uniform rate), and at most what its own
+      // ends' radii allow.
       const double half = 0.5 * pending.lambda;
+      const double lambda_l =
+          std::min(half, motion_bound(pending.pair, W_left, rates_left, abs_dq_half));
+      const double lambda_r =
+          std::min(half, motion_bound(pending.pair, W_right, rates_right, abs_dq_half));
       // Enough clearance at the midpoint proves both halves at once.
-      const double need = half + 2 * s - std::min(pending.eta0, pending.eta1);
+      const double need =
+          std::max(lambda_l + 2 * s - pending.eta0, lambda_r + 2 * s - pending.eta1);
       const double want = std::max(s, need) + tol + kWantSlack;
       const double eta_m = query.lower_bound(pending.pair, want);
       ++stats.pair_queries;
       // eta >= min(d, want) - tol with want > s, so eta <= s - tol proves d <= s.
       if (eta_m <= s - tol) return EdgeStatus::Blocked;
-      const bool left_ok = half < pending.eta0 + eta_m - 2 * s;
-      const bool right_ok = half < eta_m + pending.eta1 - 2 * s;
+      const bool left_ok = lambda_l < pending.eta0 + eta_m - 2 * s;
+      const bool right_ok = lambda_r < eta_m + pending.eta1 - 2 * s;
       if ((!left_ok || !right_ok) && half < kMinResolvableMotion) return EdgeStatus::Unproven;
-      if (!left_ok) left.push_back({pending.pair, pending.eta0, eta_m, half});
-      if (!right_ok) right.push_back({pending.pair, eta_m, pending.eta1, half});
+      if (!left_ok) left.push_back({pending.pair, pending.eta0, eta_m, lambda_l});
+      if (!right_ok) right.push_back({pending.pair, eta_m, pending.eta1, lambda_r});
     }
     if (!left.empty()) {
       const auto begin = static_cast<std::uint32_t>(pool.size());
       pool.insert(pool.end(), left.begin(), left.end());
-      segments.push_back({seg.t0, t_m, begin, static_cast<std::uint32_t>(pool.size())});
+      segments.push_back(
+          {seg.t0, t_m, begin, static_cast<std::uint32_t>(pool.size()), seg.r0, r_m});
     }
     if (!right.empty()) {
       const auto begin = static_cast<std::uint32_t>(pool.size());
       pool.insert(pool.end(), right.begin(), right.end());
-      segments.push_back({t_m, seg.t1, begin, static_cast<std::uint32_t>(pool.size())});
+      segments.push_back(
+          {t_m, seg.t1, begin, static_cast<std::uint32_t>(pool.size()), r_m, seg.r1});
     }
   }
   return EdgeStatus::Free;

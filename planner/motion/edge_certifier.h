@@ -9,6 +9,12 @@
 // minus the motion, (η_a + η_b - λ) / 2 > s. Pairs that fail the test are bisected (adaptively,
 // only where needed) until every sub-segment passes or a midpoint proves the pair closer than s.
 // There is no sampling resolution: "Free" is a proof (given certified lower bounds η).
+//
+// The weights are configuration-dependent (MotionBounds::segment_weights): every (sub-)segment
+// gets them from the bodies' radii about the joint axes at its own two ends, which hold along it
+// (proof in motion_bounds.h), capped by the whole-range weights and, for a half, by half its
+// parent's λ. Each pair's λ is the sum over the joints that move one body and not the other, or
+// the sum of both bodies' speed bounds (MotionBounds::segment_rates) when that is less.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -82,18 +88,36 @@ class EdgeCertifier {
   EdgeStatus certify(ClearanceQuery& query, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
                      CertifierStats& stats) const;
 
-  /// λ_P for a joint-space displacement.
+  /// λ_P for a joint-space displacement anywhere in the joint range (whole-range weights).
   double motion_bound(std::size_t pair, const Eigen::VectorXd& abs_dq) const {
     return weights_[pair].dot(abs_dq);
   }
+  /// λ_P from body weights W (MotionBounds::segment_weights) for a displacement abs_dq.
+  double motion_bound(std::size_t pair, const RadiusTable& W, const Eigen::VectorXd& abs_dq) const;
+  /// The same, or less with per-body speed bounds `rates` (MotionBounds::segment_rates).
+  double motion_bound(std::size_t pair, const RadiusTable& W, const Eigen::VectorXd& rates,
+                      const Eigen::VectorXd& abs_dq) const;
   /// max_P λ_P: the clearance margin above s worth resolving at the end of a straight motion of
   /// at most |Δq| = abs_dq (per joint); beyond it every pair passes the test without bisection.
+  /// Whole-range weights: an upper bound of the configuration-dependent λ anywhere.
   double max_motion_bound(const Eigen::VectorXd& abs_dq) const;
 
+  const MotionBounds& bounds() const { return bounds_; }
+
  private:
+  /// A pair as the configuration-dependent bound sees it: the bodies' rows in a RadiusTable
+  /// (-1: does not move) and the configuration coordinates that move one body and not the other.
+  struct PairSlots {
+    int a = -1, b = -1;
+    std::vector<int> joints;
+  };
+
   const ClearanceModel& model_;
+  const MotionBounds& bounds_;
   double safety_;
   std::vector<Eigen::VectorXd> weights_;
+  std::vector<PairSlots> slots_;
+  std::vector<int> used_slots_;  ///< bodies of the model's pairs that move
 };
 
 }  // namespace attache::motion

@@ -13,6 +13,37 @@ double axis_distance(const Vec3& p, const Vec3& a) {
   return (p - a * a.dot(p)).norm();
 }
 
+/// Bodies with at most this many vertices keep them as their hull points; larger meshes are
+/// replaced by the 8 corners of their bounding box in the link frame (a looser hull, but radii
+/// at a configuration then cost 8 points per body and joint).
+constexpr std::size_t kMaxExactHullPoints = 16;
+
+/// [m] Added to every radius computed at a configuration: rounding in the forward kinematics
+/// and the distance computation is ~1e-15 m; this keeps R an upper bound with a wide margin.
+constexpr double kRadiusSlack = 1e-9;
+
+std::vector<Vec3> hull_points(const std::vector<Vec3>& points) {
+  if (points.size() <= kMaxExactHullPoints) return points;
+  Aabb box;
+  for (const Vec3& p : points) box.extend(p);
+  std::vector<Vec3> corners;
+  for (int c = 0; c < 8; ++c) {
+    corners.emplace_back(c & 1 ? box.max.x() : box.min.x(), c & 2 ? box.max.y() : box.min.y(),
+                         c & 4 ? box.max.z() : box.min.z());
+  }
+  return corners;
+}
+
+/// max over t in [0, 1] of min(r_a + t s, r_b + (1 - t) s): the largest radius a segment can
+/// reach when it starts at r_a, ends at r_b and changes by at most s over its length (at a
+/// uniform rate). r_b < 0: only the start is known.
+double largest_radius_on_segment(double r_a, double r_b, double s) {
+  if (r_b < 0) return r_a + s;
+  if (!(s > 0)) return std::min(r_a, r_b);
+  const double t = std::clamp((r_b - r_a + s) / (2 * s), 0.0, 1.0);
+  return std::min(r_a + t * s, r_b + (1 - t) * s);
+}
+
 }  // namespace
 
 MotionBounds::MotionBounds(const RobotModel& robot, const std::optional<Attachment>& attachment,
@@ -31,6 +62,162 @@ MotionBounds::MotionBounds(const RobotModel& robot, const std::optional<Attachme
     points_L.reserve(attached_mesh_O->num_vertices());
     for (const Vec3& v : attached_mesh_O->vertices()) points_L.push_back(attachment_->X_LO * v);
     if (!points_L.empty()) attached_radii_ = radii_for(attachment_->link, points_L);
+  }
+  for (int l = 0; l < n_links; ++l) add_slot(l, robot.links()[l].collision_L.vertices());
+  range_weights_ = RadiusTable::Zero(n_links + 1, robot.dof());
+  range_weights_.topRows(n_links) = link_radii_;
+  if (attachment_) {
+    std::vector<Vec3> points_L;
+    for (const Vec3& v : attached_mesh_O->vertices()) points_L.push_back(attachment_->X_LO * v);
+    add_slot(attachment_->link, points_L);
+    range_weights_.row(n_links) = attached_radii_.transpose();
+  } else {
+    add_slot(-1, {});
+  }
+}
+
+void MotionBounds::add_slot(int link, const std::vector<Vec3>& points_L) {
+  Slot slot;
+  slot.link = link;
+  slot.hull_L = hull_points(points_L);
+  for (int l = link; l >= 0 && robot_.links()[l].parent_joint >= 0;) {
+    const int j = robot_.links()[l].parent_joint;
+    if (robot_.joints()[j].q_index >= 0) slot.chain.push_back(j);
+    l = robot_.joints()[j].parent_link;
+  }
+  slots_.push_back(std::move(slot));
+}
+
+int MotionBounds::slot(const BodyId& body) const {
+  switch (body.kind) {
+    case BodyKind::Link:
+      return body.index;
+    case BodyKind::Attached:
+      return attachment_ ? static_cast<int>(robot_.links().size()) : -1;
+    case BodyKind::Static:
+    case BodyKind::Movable:
+      break;
+  }
+  return -1;
+}
+
+void MotionBounds::radii_at(const Eigen::VectorXd& q, KinematicsData& kin, RadiusTable& R,
+                            const std::vector<int>* slots) const {
+  // Distances from axes do not depend on where the robot stands: the identity root will do.
+  forward_kinematics(robot_, Isometry3::Identity(), q, kin);
+  R.setZero(num_slots(), robot_.dof());
+  Vec3 points_W[kMaxExactHullPoints];
+  const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
+  for (int row = 0; row < n_rows; ++row) {
+    const int b = slots ? (*slots)[row] : row;
+    const Slot& slot = slots_[b];
+    if (slot.hull_L.empty()) continue;
+    const Isometry3& X_WL = kin.X_WL[slot.link];
+    const std::size_t n = slot.hull_L.size();
+    for (std::size_t i = 0; i < n; ++i) points_W[i] = X_WL * slot.hull_L[i];
+    for (int j : slot.chain) {
+      const Joint& joint = robot_.joints()[j];
+      const int k = joint.q_index;
+      if (joint.type != JointType::Revolute) {
+        R(b, k) = range_weights_(b, k);
+        continue;
+      }
+      // The child frame holds the joint's axis at its origin (kinematics.cpp).
+      const Isometry3& X_WC = kin.X_WL[joint.child_link];
+      const Vec3 a = (X_WC.linear() * joint.axis_J).normalized();
+      const Vec3 o = X_WC.translation();
+      // Squared distances, one square root: this loop is most of the bound's cost.
+      double r2 = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 d = points_W[i] - o;
+        r2 = std::max(r2, (d - a * a.dot(d)).squaredNorm());
+      }
+      R(b, k) = std::min(std::sqrt(r2) + kRadiusSlack, range_weights_(b, k));
+    }
+  }
+}
+
+void MotionBounds::segment_weights(const RadiusTable& R_a, const RadiusTable* R_b,
+                                   const Eigen::VectorXd& abs_dq, RadiusTable& W,
+                                   const std::vector<int>* slots) const {
+  W.setZero(num_slots(), robot_.dof());
+  const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
+  for (int row = 0; row < n_rows; ++row) {
+    const int b = slots ? (*slots)[row] : row;
+    // Distal joints first: S is how far the body's points can move relative to the next
+    // joint's axis, from the weights already bounded.
+    double s = 0;
+    for (int j : slots_[b].chain) {
+      const int k = robot_.joints()[j].q_index;
+      const double range = range_weights_(b, k);
+      double w = range;
+      if (robot_.joints()[j].type == JointType::Revolute) {
+        const double r_b = R_b ? (*R_b)(b, k) : -1.0;
+        w = std::min(range, largest_radius_on_segment(R_a(b, k), r_b, s));
+      }
+      W(b, k) = w;
+      s += w * abs_dq[k];
+    }
+  }
+}
+
+void MotionBounds::speeds_at(const KinematicsData& kin, const Eigen::VectorXd& dq,
+                             Eigen::VectorXd& V, const std::vector<int>* slots) const {
+  V.setZero(num_slots());
+  const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
+  for (int row = 0; row < n_rows; ++row) {
+    const int b = slots ? (*slots)[row] : row;
+    const Slot& slot = slots_[b];
+    if (slot.hull_L.empty()) continue;
+    // v(p) = Ω × p + c: Ω = Σ a_j dq_j, c = Σ (o_j × a_j) dq_j (+ a_j dq_j when prismatic).
+    Vec3 omega = Vec3::Zero(), c = Vec3::Zero();
+    for (int j : slot.chain) {
+      const Joint& joint = robot_.joints()[j];
+      const Isometry3& X_WC = kin.X_WL[joint.child_link];
+      const Vec3 a = (X_WC.linear() * joint.axis_J).normalized();
+      const double rate = dq[joint.q_index];
+      if (joint.type == JointType::Revolute) {
+        omega += rate * a;
+        c += rate * X_WC.translation().cross(a);
+      } else {
+        c += rate * a;
+      }
+    }
+    const Isometry3& X_WL = kin.X_WL[slot.link];
+    double v2 = 0;
+    for (const Vec3& p_L : slot.hull_L) {
+      v2 = std::max(v2, (omega.cross(X_WL * p_L) + c).squaredNorm());
+    }
+    V[b] = std::sqrt(v2) + kRadiusSlack;
+  }
+}
+
+void MotionBounds::segment_rates(const RadiusTable& W, const Eigen::VectorXd& abs_dq,
+                                 const Eigen::VectorXd& V_a, const Eigen::VectorXd* V_b,
+                                 Eigen::VectorXd& lambda, const std::vector<int>* slots) const {
+  lambda.setZero(num_slots());
+  const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
+  for (int row = 0; row < n_rows; ++row) {
+    const int b = slots ? (*slots)[row] : row;
+    const std::vector<int>& chain = slots_[b].chain;
+    // Θ for the proximal-most joint is the sum over the whole chain; walking distal first,
+    // Θ_j = total - (revolute |Δq| strictly distal to j).
+    double theta_total = 0;
+    for (int j : chain) {
+      if (robot_.joints()[j].type == JointType::Revolute)
+        theta_total += abs_dq[robot_.joints()[j].q_index];
+    }
+    double s = 0, distal_turn = 0, growth = 0, sum = 0;
+    for (int j : chain) {
+      const int k = robot_.joints()[j].q_index;
+      const double theta = theta_total - distal_turn;
+      growth += abs_dq[k] * (s + theta * W(b, k));
+      s += W(b, k) * abs_dq[k];
+      if (robot_.joints()[j].type == JointType::Revolute) distal_turn += abs_dq[k];
+    }
+    sum = s;
+    const double speed = largest_radius_on_segment(V_a[b], V_b ? (*V_b)[b] : -1.0, growth);
+    lambda[b] = std::min(sum, speed);
   }
 }
 

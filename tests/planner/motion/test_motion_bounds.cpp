@@ -1,7 +1,10 @@
 // Motion bounds must bound the path length of every point: a point's trajectory along a straight
 // joint-space segment, measured densely, is never longer than w · |Δq| (link), the relative
 // distance between points of two links never varies by more than the pair bound, and a held
-// object's points obey its own bound.
+// object's points obey its own bound. The configuration-dependent bounds (radii at a segment's
+// ends, MotionBounds::segment_weights) are checked the same way, step by step: what the
+// certifier needs is a uniform rate (no point moves more than λ dt in any part dt of the
+// segment), and a bound without the growth term of motion_bounds.h must fail the same check.
 
 #include <gtest/gtest.h>
 
@@ -9,8 +12,10 @@
 
 #include "core/kinematics.h"
 #include "core/scene_loader.h"
+#include "planner/motion/edge_certifier.h"
 #include "planner/motion/motion_bounds.h"
 #include "planner/motion/scene_bodies.h"
+#include "tests/planner/motion/support/fcl_clearance_world.h"
 
 namespace attache::motion {
 namespace {
@@ -130,6 +135,211 @@ TEST(MotionBounds, HeldObjectAndRigidPairs) {
   EXPECT_EQ(bounds.pair_weights(rigid).maxCoeff(), 0.0);
   // Statics do not move at all.
   EXPECT_EQ(bounds.body_weights({BodyKind::Static, 0}).maxCoeff(), 0.0);
+}
+
+/// A random segment: full-range ends, or a random direction of random length from a random start
+/// (short segments are what trees and bisection certify).
+void random_segment(const RobotModel& robot, std::mt19937_64& rng, int s, Eigen::VectorXd& q_a,
+                    Eigen::VectorXd& q_b) {
+  constexpr double kLengths[] = {0.05, 0.3, 1.0, 3.0};  // [rad], then full range
+  q_a = random_q(robot, rng);
+  const int kind = s % 5;
+  if (kind == 4) {
+    q_b = random_q(robot, rng);
+    return;
+  }
+  Eigen::VectorXd u(robot.dof());
+  for (int j = 0; j < robot.dof(); ++j) u[j] = std::normal_distribution<double>()(rng);
+  q_b = (q_a + kLengths[kind] * u.normalized())
+            .cwiseMax(robot.lower_limits())
+            .cwiseMin(robot.upper_limits());
+}
+
+/// Every vertex of every moving body (link or held object), with the link it is fixed in.
+struct BodyPoints {
+  int slot;
+  int link;
+  std::vector<Vec3> points_L;
+};
+
+std::vector<BodyPoints> moving_bodies(const RobotModel& robot, const MotionBounds& bounds,
+                                      const std::optional<Attachment>& held,
+                                      const TriangleMesh* held_mesh) {
+  std::vector<BodyPoints> bodies;
+  for (int l : collision_links(robot)) {
+    bodies.push_back(
+        {bounds.slot({BodyKind::Link, l}), l, robot.links()[l].collision_L.vertices()});
+  }
+  if (held) {
+    BodyPoints b{bounds.slot({BodyKind::Attached, 0}), held->link, {}};
+    for (const Vec3& v : held_mesh->vertices()) b.points_L.push_back(held->X_LO * v);
+    bodies.push_back(std::move(b));
+  }
+  return bodies;
+}
+
+/// Per body, the largest displacement of any of its vertices in one of kDenseSteps equal steps
+/// of the segment (the densely sampled true motion).
+std::vector<double> largest_steps(const Scene& scene, const std::vector<BodyPoints>& bodies,
+                                  const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b) {
+  KinematicsData kin(*scene.robot);
+  std::vector<std::vector<Vec3>> previous(bodies.size());
+  std::vector<double> largest(bodies.size(), 0.0);
+  for (int k = 0; k <= kDenseSteps; ++k) {
+    forward_kinematics(*scene.robot, scene.X_WR, q_a + (q_b - q_a) * k / kDenseSteps, kin);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      std::vector<Vec3> now;
+      for (const Vec3& p : bodies[b].points_L) now.push_back(kin.X_WL[bodies[b].link] * p);
+      if (k > 0) {
+        for (std::size_t i = 0; i < now.size(); ++i)
+          largest[b] = std::max(largest[b], (now[i] - previous[b][i]).norm());
+      }
+      previous[b] = std::move(now);
+    }
+  }
+  return largest;
+}
+
+/// Largest ratio, over bodies, of their largest step to the share of λ_B a step may use
+/// (λ_B / kDenseSteps); <= 1 means the bound holds at a uniform rate.
+double worst_rate(const std::vector<BodyPoints>& bodies, const std::vector<double>& largest,
+                  const Eigen::VectorXd& lambda) {
+  double worst = 0;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    // Rounding of the poses (~1e-16 m) matters where a body barely moves.
+    const double step = largest[b] - kAbsoluteSlack;
+    const double share = lambda[bodies[b].slot] / kDenseSteps;
+    if (step > 0) worst = std::max(worst, step / (share * (1 + kRelativeSlack)));
+  }
+  return worst;
+}
+
+/// λ_B for every slot from body weights.
+Eigen::VectorXd body_lambdas(const RadiusTable& W, const Eigen::VectorXd& abs_dq) {
+  return W * abs_dq;
+}
+
+TEST(MotionBounds, SegmentWeightsBoundEveryPointAtAUniformRate) {
+  const Scene scene = tables();
+  const RobotModel& robot = *scene.robot;
+  ASSERT_FALSE(scene.movables.empty());
+  const MovableObject& object = scene.movables.front();
+  ASSERT_FALSE(object.grasps.empty());
+  Attachment a;
+  a.movable = 0;
+  a.link = robot.tool_link();
+  a.X_LO = object.grasps.front().X_OG.inverse();
+  const MotionBounds bounds(robot, a, &object.mesh_O);
+  const std::vector<BodyPoints> bodies = moving_bodies(robot, bounds, a, &object.mesh_O);
+  std::mt19937_64 rng(11);
+  KinematicsData kin(robot);
+  RadiusTable R_a, R_b, W, W_one_end, no_growth;
+  Eigen::VectorXd V_a, V_b, rates;
+  int without_growth_fails = 0, speeds_without_growth_fail = 0;
+  double ratio_sum = 0, rate_ratio_sum = 0;
+  int ratio_count = 0;
+  for (int s = 0; s < 2 * kSegments; ++s) {
+    Eigen::VectorXd q_a, q_b;
+    random_segment(robot, rng, s, q_a, q_b);
+    const Eigen::VectorXd abs_dq = (q_b - q_a).cwiseAbs();
+    bounds.radii_at(q_a, kin, R_a);
+    bounds.speeds_at(kin, q_b - q_a, V_a);
+    bounds.radii_at(q_b, kin, R_b);
+    bounds.speeds_at(kin, q_b - q_a, V_b);
+    bounds.segment_weights(R_a, &R_b, abs_dq, W);
+    bounds.segment_weights(R_a, nullptr, abs_dq, W_one_end);
+    bounds.segment_rates(W, abs_dq, V_a, &V_b, rates);
+    // Never above the whole-range weights; the one-end weights (clearance_for_motion's) never
+    // below the two-end ones (certify()'s).
+    EXPECT_TRUE((W.array() <= bounds.range_weights().array()).all());
+    EXPECT_TRUE((W.array() <= W_one_end.array()).all()) << "segment " << s;
+    const Eigen::VectorXd lambda = body_lambdas(W, abs_dq);
+    const std::vector<double> steps = largest_steps(scene, bodies, q_a, q_b);
+    EXPECT_LE(worst_rate(bodies, steps, lambda), 1.0) << "segment " << s;
+    EXPECT_LE(worst_rate(bodies, steps, body_lambdas(W_one_end, abs_dq)), 1.0);
+    // The speed bounds (exact speeds at the ends plus how much they can change).
+    EXPECT_TRUE((rates.array() <= lambda.array() * (1 + kRelativeSlack) + kAbsoluteSlack).all());
+    EXPECT_LE(worst_rate(bodies, steps, rates), 1.0) << "segment " << s;
+    // The larger end speed alone is not a bound: the speed between the ends can be higher.
+    speeds_without_growth_fail += worst_rate(bodies, steps, V_a.cwiseMax(V_b)) > 1;
+    // The radii at q_a alone (no growth term S) are not a bound: the distal joints move the
+    // points away from the proximal axes along the way.
+    no_growth = R_a.cwiseMin(bounds.range_weights());
+    without_growth_fails += worst_rate(bodies, steps, body_lambdas(no_growth, abs_dq)) > 1;
+    const Eigen::VectorXd range_lambda = body_lambdas(bounds.range_weights(), abs_dq);
+    for (const BodyPoints& b : bodies) {
+      if (s % 5 < 2 && range_lambda[b.slot] > 0) {  // short segments
+        ratio_sum += lambda[b.slot] / range_lambda[b.slot];
+        rate_ratio_sum += rates[b.slot] / range_lambda[b.slot];
+        ++ratio_count;
+      }
+    }
+  }
+  EXPECT_GT(without_growth_fails, 0) << "the dense check must see what the growth term is for";
+  EXPECT_GT(speeds_without_growth_fail, 0) << "... and what the speed growth G is for";
+  ASSERT_GT(ratio_count, 0);
+  const double mean_ratio = ratio_sum / ratio_count;
+  std::printf(
+      "short segments: configuration-dependent λ / whole-range λ = %.2f on average, with the "
+      "speed bounds %.2f\n",
+      mean_ratio, rate_ratio_sum / ratio_count);
+  EXPECT_LT(mean_ratio, 0.9) << "valid but no tighter than the whole-range bound";
+}
+
+TEST(MotionBounds, SegmentPairBoundLimitsHowFastTheirDistanceCanChange) {
+  // The certifier's pair λ (EdgeCertifier::motion_bound with segment weights): the distance
+  // between any point of A and any point of B changes by at most λ_AB dt in every part dt.
+  const Scene scene = tables();
+  const RobotModel& robot = *scene.robot;
+  const MotionBounds bounds(robot);
+  const testing::FclClearanceWorld world(scene);
+  const std::vector<int> links = collision_links(robot);
+  std::vector<BodyPair> pairs;
+  for (int la : links) {
+    for (int lb : links) {
+      if (la < lb && !robot.adjacent(la, lb))
+        pairs.push_back({{BodyKind::Link, la}, {BodyKind::Link, lb}});
+    }
+  }
+  for (std::size_t st = 0; st < scene.statics.size(); ++st) {
+    pairs.push_back({{BodyKind::Link, links.back()}, {BodyKind::Static, static_cast<int>(st)}});
+  }
+  const std::unique_ptr<ClearanceModel> model = world.make_model(pairs, initial_geometry(scene));
+  const EdgeCertifier certifier(*model, bounds, scene.options.safety_distance);
+  std::mt19937_64 rng(13);
+  KinematicsData kin(robot), dense(robot);
+  RadiusTable R_a, R_b, W;
+  Eigen::VectorXd V_a, V_b, rates;
+  for (int s = 0; s < 4 * kSegments; ++s) {
+    Eigen::VectorXd q_a, q_b;
+    random_segment(robot, rng, s, q_a, q_b);
+    const Eigen::VectorXd abs_dq = (q_b - q_a).cwiseAbs();
+    bounds.radii_at(q_a, kin, R_a);
+    bounds.speeds_at(kin, q_b - q_a, V_a);
+    bounds.radii_at(q_b, kin, R_b);
+    bounds.speeds_at(kin, q_b - q_a, V_b);
+    bounds.segment_weights(R_a, &R_b, abs_dq, W);
+    bounds.segment_rates(W, abs_dq, V_a, &V_b, rates);
+    const std::size_t p = rng() % pairs.size();
+    const double lambda = certifier.motion_bound(p, W, rates, abs_dq);
+    EXPECT_LE(lambda, certifier.motion_bound(p, abs_dq) * (1 + kRelativeSlack));
+    const BodyPair& pair = pairs[p];
+    const auto& va = robot.links()[pair.a.index].collision_L.vertices();
+    const TriangleMesh& mesh_b = body_mesh(scene, initial_geometry(scene), pair.b);
+    const Vec3 pa = va[rng() % va.size()], pb = mesh_b.vertices()[rng() % mesh_b.num_vertices()];
+    double previous = 0;
+    for (int k = 0; k <= kDenseSteps; ++k) {
+      forward_kinematics(robot, scene.X_WR, q_a + (q_b - q_a) * k / kDenseSteps, dense);
+      const Vec3 xb = body_pose(scene, initial_geometry(scene), dense, pair.b) * pb;
+      const double d = (dense.X_WL[pair.a.index] * pa - xb).norm();
+      if (k > 0) {
+        EXPECT_LE(std::abs(d - previous),
+                  lambda / kDenseSteps * (1 + kRelativeSlack) + kAbsoluteSlack)
+            << "segment " << s << " step " << k;
+      }
+      previous = d;
+    }
+  }
 }
 
 }  // namespace
