@@ -36,6 +36,7 @@ struct SearchRun {
   std::vector<OperatorId> plan;
   SearchStatistics stats;
   std::string name;
+  std::int64_t solving_expanded = 0;  ///< expansions of the search that gave `status`
 };
 
 SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
@@ -87,6 +88,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
+  run.solving_expanded = run.stats.expanded;
   return run;
 }
 
@@ -199,6 +201,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
                          options.weight, false, options.goal_count, cost_type,
                          options.pair_dead_end_check);
     add(run.stats, again.stats);
+    run.solving_expanded = again.stats.expanded;
     run.stats.restarts = 1;
     run.status = again.status;
     run.plan = again.plan;
@@ -319,16 +322,20 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
                                     distance_first ? HeuristicCost::One : HeuristicCost::PlusOne,
                                     distance_first);
   r.search = run.stats;
+  r.solving_expanded = run.solving_expanded;
   r.status = run.status;
   r.algorithm = run.name;
   if (r.status == SearchStatus::Solved) timeline(task, oracle.get(), run.plan, r);
   if (distance_first && r.status == SearchStatus::Solved) {
     SearchLimits improve = options.limits;
     improve.time_limit_seconds = remaining(seconds_since(t0));
-    improve.node_limit =
-        std::max<std::int64_t>(options.improve_min_expansions,
-                               static_cast<std::int64_t>(options.improve_fraction *
-                                                         static_cast<double>(run.stats.expanded)));
+    // In proportion to the effort of the search that found the plan: a stalled first search's
+    // expansions say nothing about how hard a cheaper plan is to find (transport p24-p30: the
+    // improvement spent a third of the run and never found one).
+    improve.node_limit = std::max<std::int64_t>(
+        options.improve_min_expansions,
+        static_cast<std::int64_t>(options.improve_fraction *
+                                  static_cast<double>(run.solving_expanded)));
     if (options.limits.node_limit > 0) {
       improve.node_limit =
           std::min(improve.node_limit, options.limits.node_limit - r.search.expanded);
@@ -337,6 +344,7 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
     if (improve.node_limit > 0 && !cancelled &&
         (options.limits.time_limit_seconds <= 0 ||
          seconds_since(t0) < options.limits.time_limit_seconds)) {
+      r.improvement_node_limit = improve.node_limit;
       const SearchRun better = run_search(
           task, generator, oracle.get(), improve, SearchAlgorithm::LazyGreedy, options.weight, true,
           options.goal_count, HeuristicCost::PlusOne, options.pair_dead_end_check);

@@ -54,8 +54,9 @@ struct PlannerOptions {
   /// (LAMA's first iteration: cost-sensitive greedy search finds plans far later, e.g. crew
   /// planning), then run one cost-sensitive lazy GBFS (FF with cost + 1, same heuristics and
   /// preferred operators, no restart) for at most max(improve_min_expansions,
-  /// improve_fraction × the first search's expansions) and the remaining time, and keep its
-  /// plan if it is cheaper. The first plan is never lost to the second search's limits.
+  /// improve_fraction × the expansions of the search that found the plan — the restart's when
+  /// the first search stalled, not the stalled search's too) and the remaining time, and keep
+  /// its plan if it is cheaper. The first plan is never lost to the second search's limits.
   /// Off by default: the integrated planner, whose module calls are geometric checks, keeps one
   /// search; parse_search_algorithm("portfolio") (the CLI's default) turns it on.
   bool distance_first = false;
@@ -132,6 +133,10 @@ struct PlanResult {
   std::string algorithm;  ///< configuration that found the answer
 
   SearchStatistics search;
+  /// Expansions of the search that found the first plan (the restart's after a stall) and the
+  /// expansion limit the cost-sensitive improvement search got from it (0: it did not run).
+  std::int64_t solving_expanded = 0;
+  std::int64_t improvement_node_limit = 0;
   GroundingStats grounding;
   std::vector<ModuleReport> modules;
   double grounding_seconds = 0.0;

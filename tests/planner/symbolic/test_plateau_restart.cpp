@@ -129,6 +129,41 @@ TEST(PlateauRestart, PortfolioRestartAlternatesNoveltyAndDefersNonPreferredSucce
   EXPECT_TRUE(validate_steps(g, plain).valid);
 }
 
+TEST(PlateauRestart, ImprovementBudgetCountsTheRestartNotTheStalledSearch) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
+  PlannerOptions o = stalling_portfolio();
+  // Without an improvement search the total is the stalled search plus the restart.
+  o.improve_min_expansions = 0;
+  o.improve_fraction = 0.0;
+  const PlanResult first = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(first.status, SearchStatus::Solved) << to_string(first.status);
+  ASSERT_EQ(first.search.restarts, 1);
+  EXPECT_EQ(first.improvement_node_limit, 0);
+  const std::int64_t restart_expanded = first.search.expanded - kTinyRestartBudget;
+  EXPECT_EQ(first.solving_expanded, restart_expanded);
+  // A large fraction makes the difference to a budget that also counts the stalled search's
+  // expansions (fraction × kTinyRestartBudget more) plain.
+  constexpr double kFraction = 10.0;
+  o.improve_fraction = kFraction;
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.solving_expanded, restart_expanded);
+  EXPECT_EQ(r.improvement_node_limit,
+            static_cast<std::int64_t>(kFraction * static_cast<double>(restart_expanded)));
+  EXPECT_LE(r.search.expanded - first.search.expanded, r.improvement_node_limit);
+  EXPECT_TRUE(validate_steps(g, r).valid);
+  // Without a restart the search that found the plan is the first one.
+  const Grounded small = ground_text(kCostGripper, cost_gripper_problem(2));
+  PlannerOptions plain;
+  parse_search_algorithm("portfolio", plain);
+  plain.improve_min_expansions = 0;
+  plain.improve_fraction = 0.0;
+  const PlanResult once = plan_ground(small.domain, small.problem, small.task, plain);
+  ASSERT_EQ(once.status, SearchStatus::Solved);
+  EXPECT_EQ(once.search.restarts, 0);
+  EXPECT_EQ(once.solving_expanded, once.search.expanded);
+}
+
 TEST(PlateauRestart, PortfolioThatDoesNotStallDefersNothing) {
   // A first search that does not stall (enough budget) never restarts, so the options alone
   // do not defer anything: deferral belongs to the restart only.
