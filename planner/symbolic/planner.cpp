@@ -167,6 +167,7 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
   if (restart && (limits.node_limit <= 0 || limits.node_limit > options.restart_after_expansions)) {
     limits.node_limit = options.restart_after_expansions;
   }
+  if (restart) limits.stall_limit = options.restart_stall_expansions;
   SearchRun run = run_search(task, generator, oracle, limits, options.algorithm, options.weight,
                              options.preferred_operators, options.goal_count, cost_type,
                              options.pair_dead_end_check, options.novelty_list);

@@ -30,6 +30,11 @@ enum class SearchAlgorithm {
 
 /// Expansions after which the default configuration gives up on its first search and restarts.
 constexpr std::int64_t kDefaultRestartAfterExpansions = 20000;
+/// ... or once it has not improved its best FF value for this many expansions. Above every
+/// stall of a first search that then found a plan in the IPC and TFD/M sets (longest: IPC
+/// driverlog p12, 9 732 expansions at one value before its goal); transport p28 stalls from
+/// expansion 1 874 on.
+constexpr std::int64_t kDefaultRestartStallExpansions = 12000;
 
 /// Defaults are the "portfolio" configuration without distance_first: lazy GBFS alternating FF
 /// and the goal count with preferred operators, restarting without preferred operators after
@@ -50,6 +55,9 @@ struct PlannerOptions {
   /// heuristics and the preferred operators instead: evaluating successors before queueing
   /// them keeps the dead ends out of the open lists (peg solitaire p29). 0 disables.
   std::int64_t restart_after_expansions = kDefaultRestartAfterExpansions;
+  /// The first search also restarts after this many expansions without a better FF value
+  /// (0: only restart_after_expansions counts). Only with restart_after_expansions > 0.
+  std::int64_t restart_stall_expansions = kDefaultRestartStallExpansions;
   /// When operator costs differ (durations, :metric costs): search first with unit-cost FF
   /// (LAMA's first iteration: cost-sensitive greedy search finds plans far later, e.g. crew
   /// planning), then run one cost-sensitive lazy GBFS (FF with cost + 1, same heuristics and

@@ -32,6 +32,9 @@ struct SearchProgress {
 struct SearchLimits {
   double time_limit_seconds = 0.0;  ///< <= 0: none
   std::int64_t node_limit = 0;      ///< max expansions; <= 0: none
+  /// Stop with NodeLimit after this many expansions in a row without a better best value of the
+  /// first heuristic (a search that stopped making progress); <= 0: none.
+  std::int64_t stall_limit = 0;
   /// Polled between expansions; may be null. Not owned.
   const CancellationToken* cancel = nullptr;
   /// Called from the searching thread about every `progress_interval_seconds` and whenever the

@@ -92,6 +92,11 @@ bool SearchEngine::limit_reached(SearchStatus* why) {
     *why = SearchStatus::NodeLimit;
     return true;
   }
+  if (limits_.stall_limit > 0 &&
+      stats_.expanded - last_improvement_expanded_ >= limits_.stall_limit) {
+    *why = SearchStatus::NodeLimit;
+    return true;
+  }
   // The clock is read on every call (~20 ns, far below one expansion). Reading it only every 64th
   // expansion let a search with expensive expansions (module calls, large heuristics) overrun its
   // time limit by 64 expansions, and a lazy search popping duplicates, which do not count as
@@ -113,6 +118,7 @@ bool SearchEngine::limit_reached(SearchStatus* why) {
 void SearchEngine::note_h(double h) {
   if (h < best_h_) {
     best_h_ = h;
+    last_improvement_expanded_ = stats_.expanded;
     if (limits_.progress) {
       last_progress_ = elapsed();
       limits_.progress(

@@ -72,6 +72,7 @@ class SearchEngine {
  private:
   std::chrono::steady_clock::time_point start_time_;
   double last_progress_ = 0.0;
+  std::int64_t last_improvement_expanded_ = 0;  ///< stats_.expanded when best_h_ last improved
 };
 
 }  // namespace attache::symbolic

@@ -9,6 +9,7 @@
 
 #include "planner/symbolic/eager_search.h"
 #include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/lazy_search.h"
 #include "planner/symbolic/plan_reader.h"
 #include "planner/symbolic/plan_validator.h"
 #include "planner/symbolic/planner.h"
@@ -174,6 +175,56 @@ TEST(PlateauRestart, PortfolioThatDoesNotStallDefersNothing) {
   ASSERT_EQ(r.status, SearchStatus::Solved);
   EXPECT_EQ(r.search.restarts, 0);
   EXPECT_EQ(r.search.deferred, 0);
+}
+
+TEST(StallLimit, LazySearchStopsAfterThatManyExpansionsWithoutABetterValue) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
+  const SuccessorGenerator gen(g.task);
+  FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
+  LazySearchOptions o;
+  o.heuristics = {&ff};
+  constexpr std::int64_t kStall = 2;
+  SearchLimits limits;
+  limits.stall_limit = kStall;
+  std::int64_t last_improvement = -1;
+  double best = kInfinity;
+  // The progress callback runs whenever the best value improves (and on its interval, which
+  // never passes here: one-hour interval).
+  limits.progress_interval_seconds = 3600.0;
+  limits.progress = [&](const SearchProgress& p) {
+    if (p.best_h < best) {
+      best = p.best_h;
+      last_improvement = p.expanded;
+    }
+  };
+  LazySearch stalled(g.task, gen, nullptr, limits, o);
+  ASSERT_EQ(stalled.run(), SearchStatus::NodeLimit);  // FF plateaus on gripper: it stalls
+  ASSERT_GE(last_improvement, 0);
+  EXPECT_EQ(stalled.statistics().expanded, last_improvement + kStall);
+  // Without the limit the same search finds a plan.
+  limits.stall_limit = 0;
+  LazySearch unlimited(g.task, gen, nullptr, limits, o);
+  EXPECT_EQ(unlimited.run(), SearchStatus::Solved);
+  EXPECT_GT(unlimited.statistics().expanded, stalled.statistics().expanded);
+}
+
+TEST(StallLimit, PortfolioRestartsAStalledFirstSearchBeforeItsExpansionBudget) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);
+  constexpr std::int64_t kLargeBudget = 1000000;
+  o.restart_after_expansions = kLargeBudget;
+  o.restart_stall_expansions = 0;
+  const PlanResult patient = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(patient.status, SearchStatus::Solved);
+  EXPECT_EQ(patient.search.restarts, 0);
+  o.restart_stall_expansions = 1;
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << to_string(r.status);
+  EXPECT_EQ(r.search.restarts, 1);
+  EXPECT_NE(r.algorithm.find(" then "), std::string::npos) << r.algorithm;
+  const ValidationResult v = validate_steps(g, r);
+  EXPECT_TRUE(v.valid) << v.reason;
 }
 
 struct EagerRun {
