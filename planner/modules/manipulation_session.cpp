@@ -457,6 +457,7 @@ void ManipulationSession::return_home(const motion::WorldState& world, int targe
   mr.stats.seconds += home.stats.seconds;
   mr.stats.roadmap_nodes = home.stats.roadmap_nodes;
   mr.stats.nodes_added += home.stats.nodes_added;
+  mr.stats.work += home.stats.work;  // the way home is part of what the put-down cost
   mr.stats.path_length += home.stats.path_length;
   ++stats_.home_returns;
 }
