@@ -327,7 +327,12 @@ PlanResult plan_ground(const Domain& domain, const Problem& problem, const Groun
   r.status = run.status;
   r.algorithm = run.name;
   if (r.status == SearchStatus::Solved) timeline(task, oracle.get(), run.plan, r);
-  if (distance_first && r.status == SearchStatus::Solved) {
+  // After a restart the plan came from a search that greedy lazy search could not do, and a
+  // cost-sensitive lazy greedy search is what stalled: no restarted TFD/M instance ever got a
+  // cheaper plan from it (transport p24-p30, 8 000 expansions on p28), so by default the first
+  // plan stands.
+  const bool improve_plan = run.stats.restarts == 0 || options.improve_after_restart;
+  if (distance_first && r.status == SearchStatus::Solved && improve_plan) {
     SearchLimits improve = options.limits;
     improve.time_limit_seconds = remaining(seconds_since(t0));
     // In proportion to the effort of the search that found the plan: a stalled first search's

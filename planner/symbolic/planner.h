@@ -94,6 +94,9 @@ struct PlannerOptions {
   bool plateau_restart = false;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;
+  /// Run the improvement search (see distance_first) also when the plan came from the restart;
+  /// off: it never found a cheaper plan there (transport p24-p30) and cost a fifth of the run.
+  bool improve_after_restart = false;
   SearchLimits limits;  ///< time_limit_seconds counts from the start of grounding
   ModuleSearchPath module_path;
   bool memoize_modules = true;

@@ -146,6 +146,14 @@ TEST(PlateauRestart, ImprovementBudgetCountsTheRestartNotTheStalledSearch) {
   // expansions (fraction × kTinyRestartBudget more) plain.
   constexpr double kFraction = 10.0;
   o.improve_fraction = kFraction;
+  // By default a plan from the restart is not improved at all.
+  const PlanResult kept = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(kept.status, SearchStatus::Solved);
+  EXPECT_EQ(kept.improvement_node_limit, 0);
+  EXPECT_EQ(kept.search.expanded, first.search.expanded);
+  EXPECT_EQ(kept.algorithm.find("cheaper"), std::string::npos) << kept.algorithm;
+  EXPECT_EQ(kept.algorithm.find("improved"), std::string::npos) << kept.algorithm;
+  o.improve_after_restart = true;
   const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
   ASSERT_EQ(r.status, SearchStatus::Solved);
   EXPECT_EQ(r.solving_expanded, restart_expanded);
