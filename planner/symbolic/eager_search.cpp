@@ -145,7 +145,7 @@ SearchStatus EagerSearch::search() {
         parent_[sid] = e.id;
         creating_op_[sid] = o;
         g_[sid] = g;
-        if (defer && !pref) {
+        if (defer && (!pref || options_.defer_preferred)) {
           const std::size_t n = options_.heuristics.size();
           if (h_.size() < (std::size_t(sid) + 1) * n) h_.resize((std::size_t(sid) + 1) * n);
           for (std::size_t i = 0; i < n; ++i)
@@ -154,7 +154,7 @@ SearchStatus EagerSearch::search() {
           deferred_[sid] = 1;
           ++stats_.deferred;
           status_[sid] = NodeStatus::Open;
-          push(sid, false);
+          push(sid, pref);
           continue;
         }
         if (!evaluate(sid, registry_.view(sid))) {

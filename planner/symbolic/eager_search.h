@@ -27,6 +27,11 @@ struct EagerSearchOptions {
   /// queued under their parent's values and evaluated when popped (then expanded), as in lazy
   /// search; preferred successors are evaluated before queueing as usual.
   bool defer_non_preferred = false;
+  /// With defer_non_preferred: preferred successors are queued unevaluated too (in the
+  /// preferred lists, under their parent's values), so every state is evaluated only when it is
+  /// popped — lazy search's one evaluation per expansion, with duplicates detected and novelty
+  /// ranked on the generated states.
+  bool defer_preferred = false;
 };
 
 class EagerSearch final : public SearchEngine {

@@ -42,7 +42,8 @@ struct SearchRun {
 SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, ModuleOracle* oracle,
                      const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
                      bool preferred, bool with_goalcount, HeuristicCost cost_type, bool pair_check,
-                     bool novelty = false, bool defer_non_preferred = false) {
+                     bool novelty = false, bool defer_non_preferred = false,
+                     bool defer_preferred = false) {
   FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
   std::unique_ptr<PairFilteredHeuristic> filtered;
@@ -66,6 +67,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     o.preferred_operators = preferred;
     o.novelty_list = novelty && algorithm == SearchAlgorithm::EagerGreedy;
     o.defer_non_preferred = defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy;
+    o.defer_preferred = o.defer_non_preferred && defer_preferred;
     if (algorithm == SearchAlgorithm::WeightedAStar) {
       o.weight = weight;
       char buf[64];
@@ -84,7 +86,9 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     run.name += "(ff-unit)";
   }
   if (novelty && algorithm == SearchAlgorithm::EagerGreedy) run.name += "+novelty";
-  if (defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy) run.name += "+deferred";
+  if (defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy) {
+    run.name += defer_preferred ? "+deferred(all)" : "+deferred";
+  }
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
@@ -185,9 +189,11 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     // count in 22 000).
     const bool dead_end_heavy = run.stats.retired_heuristics > 0;
     // After a plateau stall (not a dead-end-heavy search) the restart alternates the novelty list
-    // and evaluates only the preferred successors before queueing them, the others when they
-    // are popped: it then explores far more states per FF evaluation (transport p27: 94 000
-    // evaluations and 28 s of CPU instead of 174 000 and 42 s; ~25 successors per expansion).
+    // and evaluates its successors only when they are popped (with plateau_defer_preferred; else
+    // only the non-preferred ones): it then explores far more states per FF evaluation
+    // (transport p27: 94 000 evaluations and 28 s of CPU with the preferred ones evaluated
+    // first, instead of 174 000 and 42 s evaluating all; ~25 successors per expansion; p28:
+    // 30 000 evaluations deferring all, 81 000 deferring the non-preferred).
     const bool plateau = options.plateau_restart && !dead_end_heavy;
     const bool novelty = options.novelty_list || plateau;
     SearchLimits second = base;
@@ -197,7 +203,8 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
         eager_restart || dead_end_heavy
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
-                         options.pair_dead_end_check, novelty, plateau)
+                         options.pair_dead_end_check, novelty, plateau,
+                         plateau && options.plateau_defer_preferred)
             : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
                          options.weight, false, options.goal_count, cost_type,
                          options.pair_dead_end_check);

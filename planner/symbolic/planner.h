@@ -92,6 +92,11 @@ struct PlannerOptions {
   /// what keeps dead ends out (peg solitaire p29), so that restart stays plain eager with FF and
   /// the goal count. Off by default like distance_first; "portfolio" turns it on.
   bool plateau_restart = false;
+  /// The plateau restart defers the preferred successors too (EagerSearchOptions::
+  /// defer_preferred): one FF evaluation per expansion instead of one per preferred successor.
+  /// Transport p28: 30 000 evaluations for 30 000 expansions instead of 81 000 for 16 000,
+  /// ~40 % less CPU in the restart; p24-p27 within ±20 %.
+  bool plateau_defer_preferred = true;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;
   /// Run the improvement search (see distance_first) also when the plan came from the restart;

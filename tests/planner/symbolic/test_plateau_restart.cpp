@@ -256,6 +256,28 @@ EagerRun run_eager(const GroundTask& t, bool defer_non_preferred) {
   return r;
 }
 
+TEST(EagerSearch, DeferringPreferredSuccessorsTooEvaluatesOnlyPoppedStates) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(4));
+  const SuccessorGenerator gen(g.task);
+  FFHeuristic ff(g.task, HeuristicCost::PlusOne, nullptr);
+  EagerSearchOptions o;
+  o.heuristics = {&ff};
+  o.defer_non_preferred = true;
+  o.defer_preferred = true;
+  EagerSearch e(g.task, gen, nullptr, {}, o);
+  ASSERT_EQ(e.run(), SearchStatus::Solved);
+  const SearchStatistics& s = e.statistics();
+  // Every evaluated state was popped: expanded, a dead end, or the goal (which is not counted
+  // as expanded). Evaluating the preferred successors first evaluates more than that.
+  EXPECT_LE(s.evaluated, s.expanded + s.dead_ends + 1);
+  EXPECT_GT(s.deferred, 0);
+  const EagerRun preferred_first = run_eager(g.task, true);
+  EXPECT_GT(preferred_first.stats.evaluated,
+            preferred_first.stats.expanded + preferred_first.stats.dead_ends + 1);
+  const ValidationResult v = validate_ops(g, e.plan());
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
 TEST(EagerSearch, DeferringNonPreferredSuccessorsEvaluatesFewerStates) {
   const Grounded g = ground_text(kCostGripper, cost_gripper_problem(4));
   const EagerRun eager = run_eager(g.task, false);
