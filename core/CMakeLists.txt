@@ -10,6 +10,7 @@ attache_library(attache_core
           mesh_io.cpp
           obj_reader.cpp
           ply_check.cpp
+          collada_check.cpp
           output_file.cpp
           robot_model.cpp
           kinematics.cpp

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/collada_check.h"
 #include "core/error.h"
 #include "core/obj_reader.h"
 #include "core/ply_check.h"
@@ -92,6 +93,14 @@ const char* export_format(const std::string& ext) {
   return nullptr;
 }
 
+/// A zip archive's local file header signature: "PK", 3, 4.
+bool has_zip_magic(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, sizeof magic);
+  return in.gcount() == 4 && magic[0] == 'P' && magic[1] == 'K' && magic[2] == 3 && magic[3] == 4;
+}
+
 /// assimp's reading of any format it knows (the .obj files read_plain_obj() leaves to it too).
 void read_with_assimp(const std::string& path, const std::string& ext, std::vector<Vec3>& vertices,
                       std::vector<Triangle>& triangles) {
@@ -99,6 +108,15 @@ void read_with_assimp(const std::string& path, const std::string& ext, std::vect
   // assimp reads .ply files, and files of an extension it does not know by their magic line.
   if (ext == ".ply" || (!importer.IsExtensionSupported(ext) && has_ply_magic(path)))
     check_ply_file(path);
+  // Collada by extension (.dae, or .xml claimed by several importers) or by content for an
+  // extension assimp does not know: its reader loops on stray characters in index lists.
+  const bool unknown_ext = !importer.IsExtensionSupported(ext);
+  if (ext == ".dae" || ((ext == ".xml" || unknown_ext) && has_collada_signature(path)))
+    check_collada_file(path);
+  // Zipped Collada (.zae) would reach the same reader with a .dae the check cannot see.
+  if (ext == ".zae" || (unknown_ext && has_zip_magic(path)))
+    throw ParseError(SourceLocation{path},
+                     "cannot read mesh: zip archives (.zae) are not read; unpack the .dae file");
   // Our frames are z-up like URDF/ROS; assimp would otherwise rotate Z_UP Collada files to y-up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

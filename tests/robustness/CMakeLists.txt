@@ -7,6 +7,8 @@ attache_test(test_robustness_open_list SOURCES test_open_list.cpp DEPS attache_s
   LABELS robustness)
 attache_test(test_robustness_ply_check SOURCES test_ply_check.cpp DEPS attache_core
   LABELS robustness)
+attache_test(test_robustness_collada_check SOURCES test_collada_check.cpp DEPS attache_core
+  LABELS robustness)
 attache_test(test_robustness_output_file SOURCES test_output_file.cpp DEPS attache_core
   LABELS robustness)
 # render --out: PNGs written atomically (ui::write_png through write_file_atomically).

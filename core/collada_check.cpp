@@ -1,0 +1,398 @@
+#include "core/collada_check.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "core/error.h"
+
+namespace attache {
+
+namespace {
+
+/// Larger values wrap or turn negative in assimp's int readers (strtol10 clamps those to 0).
+constexpr std::uint64_t kMaxListValue = 2147483647;
+/// assimp's SearchFileHeaderForToken looks at this many leading bytes.
+constexpr std::size_t kSignatureBytes = 200;
+/// Joint and weight: what assimp reads from `<v>` per influence counted in `<vcount>`.
+constexpr std::uint64_t kValuesPerInfluence = 2;
+
+/// How the text of an element is read.
+enum class ListKind {
+  None,     ///< not checked
+  Indices,  ///< `<p>`: strtol10 until the end of the text
+  Counts,   ///< `<vcount>`: strtoul10, a count of times
+  Pairs,    ///< `<v>` of `<vertex_weights>`: strtoul10, a count of times
+  Values,   ///< data arrays: only their number of whitespace-separated values matters
+};
+
+/// Elements whose `count` bounds the lists inside them.
+enum class Container { None, Primitive, VertexWeights };
+
+bool is_primitive(const std::string& name) {
+  return name == "triangles" || name == "lines" || name == "linestrips" || name == "polygons" ||
+         name == "polylist" || name == "trifans" || name == "tristrips";
+}
+
+bool is_data_array(const std::string& name) {
+  return name == "float_array" || name == "Name_array" || name == "IDREF_array";
+}
+
+/// XML whitespace, which is exactly what assimp's SkipSpacesAndLineEnd skips.
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out += c;
+    } else {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\x%02x", u);
+      out += buffer;
+    }
+  }
+  return out;
+}
+
+struct Element {
+  std::string name;
+  ListKind kind = ListKind::None;
+  Container container = Container::None;
+  std::size_t offset = 0;  ///< of its '<'
+  bool has_count = false;
+  std::uint64_t count = 0;
+  std::size_t count_offset = 0;  ///< of the count attribute's value
+  // A list's own numbers.
+  std::uint64_t values = 0;
+  std::uint64_t sum = 0;
+  // A container's lists.
+  std::uint64_t indices = 0;      ///< in its `<p>` lists
+  std::uint64_t counts = 0;       ///< values in its `<vcount>`
+  std::uint64_t counts_sum = 0;   ///< their sum
+  std::uint64_t pair_values = 0;  ///< values in its `<v>`
+};
+
+class ColladaChecker {
+ public:
+  ColladaChecker(std::string path, std::string data)
+      : path_(std::move(path)), data_(std::move(data)) {
+    // assimp hands the file to pugixml as a C string: it ends at the first NUL.
+    const std::size_t nul = data_.find('\0');
+    if (nul != std::string::npos) data_.resize(nul);
+  }
+
+  void check() {
+    std::size_t pos = 0;
+    while (pos < data_.size()) {
+      const std::size_t lt = data_.find('<', pos);
+      const std::size_t text_end = lt == std::string::npos ? data_.size() : lt;
+      text(pos, text_end);
+      if (lt == std::string::npos) break;
+      pos = markup(lt);
+    }
+    // Unclosed elements are pugixml's error; their lists were checked as far as they go.
+  }
+
+ private:
+  [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < offset && i < data_.size(); ++i) {
+      if (data_[i] == '\n') {
+        ++line;
+        line_start = i + 1;
+      }
+    }
+    throw ParseError(SourceLocation{path_, line, static_cast<int>(offset - line_start) + 1},
+                     "invalid COLLADA file: " + message);
+  }
+
+  std::size_t find_or_fail(const char* token, std::size_t from, std::size_t start,
+                           const char* what) const {
+    const std::size_t at = data_.find(token, from);
+    if (at == std::string::npos) fail(start, std::string("unterminated ") + what);
+    return at;
+  }
+
+  /// Handles the markup starting at `lt`; returns the offset after it.
+  std::size_t markup(std::size_t lt) {
+    if (data_.compare(lt, 4, "<!--") == 0) return find_or_fail("-->", lt + 4, lt, "comment") + 3;
+    if (data_.compare(lt, 9, "<![CDATA[") == 0) {
+      const std::size_t end = find_or_fail("]]>", lt + 9, lt, "CDATA section");
+      text(lt + 9, end);
+      return end + 3;
+    }
+    if (data_.compare(lt, 2, "<?") == 0)
+      return find_or_fail("?>", lt + 2, lt, "processing instruction") + 2;
+    if (data_.compare(lt, 2, "<!") == 0) return declaration(lt);
+    if (data_.compare(lt, 2, "</") == 0) {
+      const std::size_t gt = find_or_fail(">", lt + 2, lt, "end tag");
+      if (!open_.empty()) close();
+      return gt + 1;
+    }
+    return start_tag(lt);
+  }
+
+  /// <!DOCTYPE ...> with an optional internal subset in brackets.
+  std::size_t declaration(std::size_t lt) const {
+    int depth = 0;
+    for (std::size_t i = lt + 2; i < data_.size(); ++i) {
+      const char c = data_[i];
+      if (c == '"' || c == '\'') {
+        i = data_.find(c, i + 1);
+        if (i == std::string::npos) break;
+      } else if (c == '[') {
+        ++depth;
+      } else if (c == ']') {
+        --depth;
+      } else if (c == '>' && depth <= 0) {
+        return i + 1;
+      }
+    }
+    fail(lt, "unterminated declaration");
+  }
+
+  std::size_t start_tag(std::size_t lt) {
+    std::size_t i = lt + 1;
+    while (i < data_.size() && !is_space(data_[i]) && data_[i] != '>' && data_[i] != '/') ++i;
+    Element e;
+    e.name = data_.substr(lt + 1, i - lt - 1);
+    e.offset = lt;
+    while (true) {
+      while (i < data_.size() && is_space(data_[i])) ++i;
+      if (i >= data_.size()) fail(lt, "unterminated start tag <" + printable(e.name) + ">");
+      if (data_[i] == '>' || (data_[i] == '/' && i + 1 < data_.size() && data_[i + 1] == '>')) {
+        const bool empty = data_[i] == '/';
+        open(std::move(e));
+        if (empty) close();
+        return i + (empty ? 2 : 1);
+      }
+      const std::size_t name_start = i;
+      while (i < data_.size() && !is_space(data_[i]) && data_[i] != '=' && data_[i] != '>') ++i;
+      const std::string attribute = data_.substr(name_start, i - name_start);
+      while (i < data_.size() && is_space(data_[i])) ++i;
+      if (i >= data_.size() || data_[i] != '=') fail(i, "expected '=' after attribute name");
+      ++i;
+      while (i < data_.size() && is_space(data_[i])) ++i;
+      if (i >= data_.size() || (data_[i] != '"' && data_[i] != '\''))
+        fail(i, "expected a quoted attribute value");
+      const std::size_t value_start = i + 1;
+      const std::size_t value_end = data_.find(data_[i], value_start);
+      if (value_end == std::string::npos) fail(i, "unterminated attribute value");
+      if (attribute == "count") read_count(e, value_start, value_end);
+      i = value_end + 1;
+    }
+  }
+
+  void read_count(Element& e, std::size_t begin, std::size_t end) const {
+    std::size_t b = begin;
+    std::size_t t = end;
+    while (b < t && is_space(data_[b])) ++b;
+    while (t > b && is_space(data_[t - 1])) --t;
+    std::uint64_t value = 0;
+    bool ok = b < t;
+    for (std::size_t i = b; i < t && ok; ++i) {
+      ok = is_digit(data_[i]);
+      value = std::min(value * 10 + static_cast<std::uint64_t>(data_[i] - '0'), kMaxListValue + 1);
+    }
+    if (!ok || value > kMaxListValue)
+      fail(begin, "count of <" + printable(e.name) + "> must be an integer from 0 to " +
+                      std::to_string(kMaxListValue) + ", found '" +
+                      printable(data_.substr(begin, end - begin)) + "'");
+    e.has_count = true;
+    e.count = value;
+    e.count_offset = begin;
+  }
+
+  Container enclosing() const {
+    for (auto it = open_.rbegin(); it != open_.rend(); ++it)
+      if (it->container != Container::None) return it->container;
+    return Container::None;
+  }
+
+  void open(Element e) {
+    const Container around = enclosing();
+    if (is_primitive(e.name)) {
+      e.container = Container::Primitive;
+    } else if (e.name == "vertex_weights") {
+      e.container = Container::VertexWeights;
+    } else if (e.name == "p" && around == Container::Primitive) {
+      e.kind = ListKind::Indices;
+    } else if (e.name == "vcount" && around != Container::None) {
+      e.kind = ListKind::Counts;
+    } else if (e.name == "v" && around == Container::VertexWeights) {
+      e.kind = ListKind::Pairs;
+    } else if (is_data_array(e.name)) {
+      e.kind = ListKind::Values;
+    }
+    if (!open_.empty()) finish_value(open_.back());
+    open_.push_back(std::move(e));
+  }
+
+  void close() {
+    finish_value(open_.back());
+    Element e = std::move(open_.back());
+    open_.pop_back();
+    if (e.kind == ListKind::Values && e.has_count && e.count > e.values)
+      fail(e.count_offset, "<" + e.name + "> declares count=" + std::to_string(e.count) +
+                               " but holds " + std::to_string(e.values) + " values");
+    if (e.kind == ListKind::Indices || e.kind == ListKind::Counts || e.kind == ListKind::Pairs)
+      add_to_container(e);
+    if (e.container == Container::Primitive) check_primitive(e);
+    if (e.container == Container::VertexWeights) check_vertex_weights(e);
+  }
+
+  void add_to_container(const Element& list) {
+    for (auto it = open_.rbegin(); it != open_.rend(); ++it) {
+      if (it->container == Container::None) continue;
+      if (list.kind == ListKind::Indices) it->indices += list.values;
+      if (list.kind == ListKind::Pairs) it->pair_values += list.values;
+      if (list.kind == ListKind::Counts) {
+        it->counts += list.values;
+        it->counts_sum += list.sum;
+      }
+      return;
+    }
+  }
+
+  void check_primitive(const Element& e) const {
+    const std::string tag = "<" + e.name + ">";
+    if (e.has_count && e.count > e.indices)
+      fail(e.count_offset, tag + " declares count=" + std::to_string(e.count) +
+                               " but its <p> lists hold " + std::to_string(e.indices) + " indices");
+    if (e.counts_sum > e.indices)
+      fail(e.offset, "the <vcount> values of this " + tag + " add up to " +
+                         std::to_string(e.counts_sum) + " vertices but its <p> lists hold " +
+                         std::to_string(e.indices) + " indices");
+  }
+
+  void check_vertex_weights(const Element& e) const {
+    if (e.has_count && e.count > e.counts)
+      fail(e.count_offset, "<vertex_weights> declares count=" + std::to_string(e.count) +
+                               " but its <vcount> holds " + std::to_string(e.counts) + " values");
+    if (e.counts_sum > e.pair_values / kValuesPerInfluence)
+      fail(e.offset, "the <vcount> values of this <vertex_weights> add up to " +
+                         std::to_string(e.counts_sum) + " influences but its <v> holds " +
+                         std::to_string(e.pair_values) + " values (a joint and a weight each)");
+  }
+
+  /// Character data in [begin, end) of the innermost open element (text or CDATA). A value
+  /// never continues across markup (pugixml splits the text there too).
+  void text(std::size_t begin, std::size_t end) {
+    if (open_.empty() || open_.back().kind == ListKind::None) return;
+    Element& e = open_.back();
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t at = i;
+      char c = data_[i];
+      if (c == '&') c = reference(i, end);  // moves i to the reference's ';'
+      if (is_space(c)) {
+        finish_value(e);
+      } else if (e.kind == ListKind::Values) {
+        if (!in_value_) ++e.values;
+        in_value_ = true;
+      } else {
+        if (!is_digit(c)) bad_character(e, at, c, i);
+        if (!in_value_) {
+          in_value_ = true;
+          value_start_ = at;
+          value_ = 0;
+          ++e.values;
+        }
+        value_ = value_ * 10 + static_cast<std::uint64_t>(c - '0');
+        if (value_ > kMaxListValue)
+          fail(value_start_, "value in <" + e.name + "> is larger than " +
+                                 std::to_string(kMaxListValue) +
+                                 " (assimp's reader would wrap it around)");
+      }
+    }
+    finish_value(e);
+  }
+
+  void finish_value(Element& e) {
+    if (in_value_ && e.kind == ListKind::Counts) e.sum += value_;
+    in_value_ = false;
+    value_ = 0;
+  }
+
+  static int digit_value(char c, bool hex) {
+    if (is_digit(c)) return c - '0';
+    if (!hex) return -1;
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  }
+
+  /// Decodes the numeric character reference at data_[i] ('&') and leaves i on its ';'. Returns
+  /// '&' (which no number list allows) for anything else, and for references to non-ASCII
+  /// characters.
+  char reference(std::size_t& i, std::size_t end) const {
+    const std::size_t semicolon = data_.find(';', i);
+    if (semicolon == std::string::npos || semicolon >= end || data_.compare(i, 2, "&#") != 0)
+      return '&';
+    const bool hex = i + 2 < semicolon && (data_[i + 2] == 'x' || data_[i + 2] == 'X');
+    std::size_t j = i + (hex ? 3 : 2);
+    if (j >= semicolon) return '&';
+    constexpr std::uint64_t kFirstNonAscii = 0x80;
+    std::uint64_t code = 0;
+    for (; j < semicolon; ++j) {
+      const int d = digit_value(data_[j], hex);
+      if (d < 0) return '&';
+      code = std::min<std::uint64_t>(code * (hex ? 16 : 10) + static_cast<std::uint64_t>(d),
+                                     kFirstNonAscii);
+    }
+    if (code >= kFirstNonAscii) return '&';
+    i = semicolon;
+    return static_cast<char>(code);
+  }
+
+  /// The list's text at [at, last] is a character no number list allows. In a <p> list a sign
+  /// does not stall assimp (strtol10 skips it) but -1 becomes index 0, a silently wrong mesh.
+  [[noreturn]] void bad_character(const Element& e, std::size_t at, char c,
+                                  std::size_t last) const {
+    const std::string list = "<" + e.name + "> " + (e.kind == ListKind::Indices ? "index " : "") +
+                             "list (it holds unsigned integers separated by whitespace)";
+    if (c == '-') fail(at, "negative value in the " + list);
+    fail(at, "unexpected '" + printable(data_.substr(at, last - at + 1)) + "' in the " + list);
+  }
+
+  std::string path_;
+  std::string data_;
+  std::vector<Element> open_;
+  bool in_value_ = false;
+  std::size_t value_start_ = 0;
+  std::uint64_t value_ = 0;
+};
+
+}  // namespace
+
+bool has_collada_signature(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(kSignatureBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  head.erase(std::remove(head.begin(), head.end(), '\0'), head.end());
+  std::transform(head.begin(), head.end(), head.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return head.find("<collada") != std::string::npos;
+}
+
+void check_collada_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileNotFoundError(path, "cannot open");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw FileNotFoundError(path, "read error");
+  ColladaChecker(path, std::move(data)).check();
+}
+
+}  // namespace attache

@@ -1,0 +1,240 @@
+// The COLLADA check that runs before assimp (core/collada_check.h): every character assimp's
+// index readers would stall on, and every count that would size an allocation beyond what the
+// file holds, is a ParseError at the right line and column; the shipped DAE seed and valid
+// polylist/skin files pass; load_mesh applies the check to .dae files and COLLADA content under
+// an unknown extension, and refuses zipped COLLADA.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/collada_check.h"
+#include "core/error.h"
+#include "core/mesh_io.h"
+
+namespace attache {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A unit cube's 12 triangles on 8 corners (the <p> list is on line 7, its first index in column 4).
+const std::string kHead =
+    "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+    "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+    "<library_geometries><geometry id=\"g\"><mesh>\n"
+    "<source id=\"p\"><float_array id=\"pa\" count=\"24\">0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 "
+    "1 1 1 0 1 1</float_array><technique_common><accessor source=\"#pa\" count=\"8\" "
+    "stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param "
+    "name=\"Z\" type=\"float\"/></accessor></technique_common></source>\n"
+    "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>\n";
+const std::string kCubeIndices =
+    "0 2 1 0 3 2 4 5 6 4 6 7 0 1 5 0 5 4 1 2 6 1 6 5 2 3 7 2 7 6 3 0 4 3 4 7";
+const std::string kTail =
+    "</mesh></geometry></library_geometries>\n"
+    "<library_visual_scenes><visual_scene id=\"s\"><node id=\"n\"><instance_geometry "
+    "url=\"#g\"/></node></visual_scene></library_visual_scenes>\n"
+    "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+
+std::string triangles(const std::string& indices, const std::string& count = "12") {
+  return kHead + "<triangles count=\"" + count +
+         "\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>\n<p>" + indices +
+         "</p></triangles>\n" + kTail;
+}
+
+/// The cube as 12 polylist triangles; `vcount` replaces the 12 threes.
+std::string polylist(const std::string& vcount = "3 3 3 3 3 3 3 3 3 3 3 3") {
+  return kHead +
+         "<polylist count=\"12\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>\n"
+         "<vcount>" +
+         vcount + "</vcount>\n<p>" + kCubeIndices + "</p></polylist>\n" + kTail;
+}
+
+/// The cube with a skin on one joint; `count`, `vcount` and `v` fill <vertex_weights> (line 10).
+std::string skin(const std::string& count, const std::string& vcount, const std::string& v) {
+  const std::string controller =
+      "<library_controllers><controller id=\"c\"><skin source=\"#g\">"
+      "<source id=\"j\"><Name_array id=\"ja\" count=\"1\">b</Name_array></source>"
+      "<source id=\"w\"><float_array id=\"wa\" count=\"1\">1</float_array></source>"
+      "<joints><input semantic=\"JOINT\" source=\"#j\"/></joints>\n"
+      "<vertex_weights count=\"" +
+      count + "\"><vcount>" + vcount + "</vcount><v>" + v +
+      "</v></vertex_weights></skin></controller></library_controllers>\n";
+  std::string file = triangles(kCubeIndices);
+  file.insert(file.find("<library_visual_scenes>"), controller);
+  return file;
+}
+
+class ColladaCheckTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("attache_collada_check_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string file = (dir_ / name).string();
+    std::ofstream(file, std::ios::binary) << bytes;
+    return file;
+  }
+
+  /// "L:C message" of the ParseError for `bytes`, or "accepted".
+  std::string error_of(const std::string& bytes) const {
+    const std::string file = write("input.dae", bytes);
+    try {
+      check_collada_file(file);
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.where().file, file);
+      EXPECT_EQ(e.code(), ExitCode::DataError);
+      EXPECT_EQ(e.message().rfind("invalid COLLADA file: ", 0), 0u) << e.message();
+      return std::to_string(e.where().line) + ":" + std::to_string(e.where().column) + " " +
+             e.message().substr(std::string("invalid COLLADA file: ").size());
+    }
+    return "accepted";
+  }
+
+  /// Just "L:C" of the error.
+  std::string where_of(const std::string& bytes) const {
+    const std::string message = error_of(bytes);
+    return message.substr(0, message.find(' '));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ColladaCheckTest, ValidFilesPassAndLoad) {
+  EXPECT_EQ(error_of(triangles(kCubeIndices)), "accepted");
+  EXPECT_EQ(error_of(polylist()), "accepted");
+  EXPECT_EQ(error_of(skin("8", "1 1 1 1 1 1 1 1", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0")), "accepted");
+  // Whitespace of every kind, character references to digits and spaces, CDATA, comments.
+  EXPECT_EQ(error_of(triangles("\n\t0 2 1&#32;0 3 &#x32;\r\n" + kCubeIndices.substr(12) + " ")),
+            "accepted");
+  EXPECT_EQ(error_of(triangles("<![CDATA[" + kCubeIndices + "]]>")), "accepted");
+  EXPECT_EQ(error_of(triangles(kCubeIndices + "<!-- ] -->")), "accepted");
+  // What the check accepts assimp reads: the cube's 12 triangles.
+  EXPECT_EQ(load_mesh(write("cube.dae", triangles(kCubeIndices))).num_triangles(), 12u);
+  EXPECT_EQ(load_mesh(write("poly.dae", polylist())).num_triangles(), 12u);
+}
+
+TEST_F(ColladaCheckTest, TheShippedDaeSeedsPass) {
+  const fs::path corpus = fs::path(ATTACHE_SOURCE_DIR) / "tests/fuzz/corpus/mesh";
+  int seeds = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
+    if (entry.path().extension() != ".dae") continue;
+    // Fuzz seeds carry the extension selector in byte 0.
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(error_of(bytes.substr(1)), "accepted") << entry.path();
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 1);
+}
+
+TEST_F(ColladaCheckTest, TheFuzzFindingIsRejectedAtItsBracket) {
+  // tests/fuzz/regressions/mesh/dae-p-stray-bracket-assimp-oom: `]` in <p> on line 7, column 115
+  // of the file (byte 0 selects the extension). assimp pushed zeros until 2 GB.
+  const fs::path input =
+      fs::path(ATTACHE_SOURCE_DIR) / "tests/fuzz/regressions/mesh/dae-p-stray-bracket-assimp-oom";
+  std::ifstream in(input, std::ios::binary);
+  ASSERT_TRUE(in.good()) << input;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string file = write("finding.dae", bytes.substr(1));
+  EXPECT_EQ(error_of(bytes.substr(1)).substr(0, 21), "7:115 unexpected ']' ");
+  EXPECT_THROW(load_mesh(file), ParseError);
+}
+
+TEST_F(ColladaCheckTest, StallingCharactersInIndexListsNameLineAndColumn) {
+  // Each of these made assimp 5.2.5's <p> loop push indices until memory ran out.
+  EXPECT_EQ(where_of(triangles("0 2 1 ] " + kCubeIndices.substr(6))), "7:10");
+  EXPECT_EQ(error_of(triangles("0 2 1 x " + kCubeIndices.substr(6))).substr(0, 20),
+            "7:10 unexpected 'x' ");
+  EXPECT_EQ(where_of(triangles("0 2 1,0 " + kCubeIndices.substr(8))), "7:9");
+  EXPECT_EQ(where_of(triangles("0 2 1a " + kCubeIndices.substr(6))), "7:9");
+  EXPECT_EQ(error_of(triangles("0 2 \f1 " + kCubeIndices.substr(6))).substr(0, 21),
+            "7:8 unexpected '\\x0c'");
+  EXPECT_EQ(where_of(triangles("0 2 \v1 " + kCubeIndices.substr(6))), "7:8");
+  EXPECT_EQ(error_of(triangles("0 2 &#12;1 " + kCubeIndices.substr(6))).substr(0, 23),
+            "7:8 unexpected '&#12;' ");
+  EXPECT_EQ(where_of(triangles("0 2 &amp; " + kCubeIndices.substr(6))), "7:8");
+  EXPECT_EQ(where_of(triangles("<![CDATA[0 2 ] " + kCubeIndices.substr(4) + "]]>")), "7:17");
+  EXPECT_EQ(where_of(triangles("0 2 \xff " + kCubeIndices.substr(4))), "7:8");
+  // A sign: assimp's strtol10 skips it (no loop) but reads -1 as index 0, a silently wrong mesh.
+  EXPECT_EQ(error_of(triangles("0 2 -1 " + kCubeIndices.substr(6))).substr(0, 23),
+            "7:8 negative value in t");
+  EXPECT_EQ(where_of(triangles("0 2 -] " + kCubeIndices.substr(6))), "7:8");
+  EXPECT_EQ(where_of(triangles("0 2 +1 " + kCubeIndices.substr(6))), "7:8");
+  // Too large for assimp's int reader (it would wrap or clamp the value to 0).
+  EXPECT_EQ(error_of(triangles("0 2 2147483648 " + kCubeIndices.substr(6))).substr(0, 19),
+            "7:8 value in <p> is");
+  EXPECT_EQ(error_of(triangles("0 2 2147483647 " + kCubeIndices.substr(6))), "accepted");
+  // <p> of a <ph> (assimp's pre-order walk reads it too).
+  const std::string ph = "<ph><p>0 1 ] 2</p><h>3</h></ph>";
+  std::string polygons = triangles(kCubeIndices);
+  polygons.replace(polygons.find("<p>"), 0, ph);
+  for (std::size_t at; (at = polygons.find("triangles")) != std::string::npos;)
+    polygons.replace(at, 9, "polygons");
+  EXPECT_EQ(where_of(polygons), "7:12");
+}
+
+TEST_F(ColladaCheckTest, StallingCharactersInCountListsNameLineAndColumn) {
+  // <vcount> of a polylist: strtoul10 stalls on these and pushes 0 for every declared primitive.
+  EXPECT_EQ(error_of(polylist("3 3 ] 3 3 3 3 3 3 3 3 3")).substr(0, 34),
+            "7:13 unexpected ']' in the <vcount");
+  EXPECT_EQ(where_of(polylist("3 3 -3 3 3 3 3 3 3 3 3 3")), "7:13");
+  EXPECT_EQ(where_of(polylist("3 3 +3 3 3 3 3 3 3 3 3 3")), "7:13");
+  // <vcount> and <v> of a skin.
+  EXPECT_EQ(where_of(skin("8", "1 1 ] 1 1 1 1 1", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0")), "10:39");
+  EXPECT_EQ(where_of(skin("8", "1 1 1 1 1 1 1 1", "0 0 ] 0 0 0 0 0 0 0 0 0 0 0 0 0")), "10:66");
+  // Outside those elements the same characters are not this check's business.
+  std::string other = triangles(kCubeIndices);
+  other.replace(other.find("<library_visual_scenes>"), 0, "<asset><p>]</p><v>x</v></asset>\n");
+  EXPECT_EQ(error_of(other), "accepted");
+}
+
+TEST_F(ColladaCheckTest, CountsBeyondTheFilesValuesNameTheirAttribute) {
+  // Declared counts size allocations (reserve, or zero-filled resize for skins) before assimp
+  // finds out the values are missing.
+  EXPECT_EQ(error_of(triangles(kCubeIndices, "300000000")),
+            "6:19 <triangles> declares count=300000000 but its <p> lists hold 36 indices");
+  EXPECT_EQ(error_of(triangles(kCubeIndices, "-5")).substr(0, 40),
+            "6:19 count of <triangles> must be an int");
+  EXPECT_EQ(where_of(triangles(kCubeIndices, "4294967296")), "6:19");
+  EXPECT_EQ(error_of(polylist("3 3 3 3 3 3 3 3 3 3 3 300000000")),
+            "6:1 the <vcount> values of this <polylist> add up to 300000033 vertices but its "
+            "<p> lists hold 36 indices");
+  std::string big_array = triangles(kCubeIndices);
+  big_array.replace(big_array.find("count=\"24\""), 10, "count=\"1000000000\"");
+  EXPECT_EQ(error_of(big_array),
+            "4:44 <float_array> declares count=1000000000 but holds 24 values");
+  EXPECT_EQ(error_of(skin("300000000", "1 1 1 1 1 1 1 1", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0")),
+            "10:24 <vertex_weights> declares count=300000000 but its <vcount> holds 8 values");
+  EXPECT_EQ(error_of(skin("8", "1 1 1 1 1 1 1 300000000", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0")),
+            "10:1 the <vcount> values of this <vertex_weights> add up to 300000007 influences but "
+            "its <v> holds 16 values (a joint and a weight each)");
+}
+
+TEST_F(ColladaCheckTest, LoadMeshChecksColladaByExtensionAndContentAndRefusesZae) {
+  const std::string bad = triangles("0 2 1 ] " + kCubeIndices.substr(6));
+  for (const std::string name : {"bad.dae", "bad.DAE", "bad.xml", "bad.geom"}) {
+    try {
+      load_mesh(write(name, bad));
+      ADD_FAILURE() << name << " was loaded";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.where().line, 7) << name << ": " << e.what();
+      EXPECT_EQ(e.where().column, 10) << name << ": " << e.what();
+    }
+  }
+  EXPECT_TRUE(has_collada_signature(write("sig.geom", bad)));
+  EXPECT_FALSE(has_collada_signature(write("plain.geom", "solid x\nendsolid x\n")));
+  EXPECT_FALSE(has_collada_signature((dir_ / "missing.dae").string()));
+  EXPECT_THROW(load_mesh(write("archive.zae", std::string("PK\3\4") + bad)), ParseError);
+  EXPECT_THROW(load_mesh(write("archive.bin", std::string("PK\3\4") + bad)), ParseError);
+}
+
+}  // namespace
+}  // namespace attache
