@@ -171,11 +171,22 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
   if (restart && (limits.node_limit <= 0 || limits.node_limit > options.restart_after_expansions)) {
     limits.node_limit = options.restart_after_expansions;
   }
-  if (restart) limits.stall_limit = options.restart_stall_expansions;
+  // The caller's stall limit (base.stall_limit) bounds every search; the restart's own stall
+  // trigger may only make the first search stop earlier. Overwriting it dropped the caller's
+  // limit from the first search, and restart_stall_expansions = 0 then meant no limit at all.
+  const bool restart_stall =
+      restart && options.restart_stall_expansions > 0 &&
+      (base.stall_limit <= 0 || options.restart_stall_expansions < base.stall_limit);
+  if (restart_stall) limits.stall_limit = options.restart_stall_expansions;
   SearchRun run = run_search(task, generator, oracle, limits, options.algorithm, options.weight,
                              options.preferred_operators, options.goal_count, cost_type,
                              options.pair_dead_end_check, options.novelty_list);
-  if (restart && run.status == SearchStatus::NodeLimit &&
+  // A stop before the expansion budget is a stall; when the stall limit was the caller's, the
+  // caller's limit ended the run (as with base.node_limit) and nothing restarts.
+  const bool caller_stall_stop = !restart_stall && base.stall_limit > 0 &&
+                                 run.status == SearchStatus::NodeLimit &&
+                                 (limits.node_limit <= 0 || run.stats.expanded < limits.node_limit);
+  if (restart && run.status == SearchStatus::NodeLimit && !caller_stall_stop &&
       (base.node_limit <= 0 || run.stats.expanded < base.node_limit)) {
     // The first configuration stalled: search again without the preferred-operator queues,
     // which are what holds greedy search in a deep local minimum, with the rest of the budget.
@@ -227,6 +238,7 @@ void parse_search_algorithm(const std::string& text_in, PlannerOptions& o) {
     o.preferred_operators = defaults.preferred_operators;
     o.goal_count = defaults.goal_count;
     o.restart_after_expansions = defaults.restart_after_expansions;
+    o.restart_stall_expansions = defaults.restart_stall_expansions;
     o.distance_first = true;
     o.pair_dead_end_check = true;
     o.plateau_restart = true;

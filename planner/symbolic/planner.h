@@ -56,7 +56,9 @@ struct PlannerOptions {
   /// them keeps the dead ends out of the open lists (peg solitaire p29). 0 disables.
   std::int64_t restart_after_expansions = kDefaultRestartAfterExpansions;
   /// The first search also restarts after this many expansions without a better FF value
-  /// (0: only restart_after_expansions counts). Only with restart_after_expansions > 0.
+  /// (0: only restart_after_expansions counts). Only with restart_after_expansions > 0. A
+  /// caller's limits.stall_limit still bounds every search: when it is not above this value, it
+  /// is what stops the first search, and the run ends with NodeLimit instead of restarting.
   std::int64_t restart_stall_expansions = kDefaultRestartStallExpansions;
   /// When operator costs differ (durations, :metric costs): search first with unit-cost FF
   /// (LAMA's first iteration: cost-sensitive greedy search finds plans far later, e.g. crew

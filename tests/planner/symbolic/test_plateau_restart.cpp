@@ -235,6 +235,33 @@ TEST(StallLimit, PortfolioRestartsAStalledFirstSearchBeforeItsExpansionBudget) {
   EXPECT_TRUE(v.valid) << v.reason;
 }
 
+TEST(StallLimit, PortfolioKeepsTheCallersStallLimit) {
+  // The first search's stall trigger used to overwrite SearchLimits::stall_limit: with
+  // restart_stall_expansions = 0 the caller's limit was gone from the first search, which then
+  // ran on to a plan.
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);
+  EXPECT_EQ(o.restart_stall_expansions, kDefaultRestartStallExpansions);
+  constexpr std::int64_t kLargeBudget = 1000000;
+  o.restart_after_expansions = kLargeBudget;
+  o.restart_stall_expansions = 0;
+  o.limits.stall_limit = 1;
+  const PlanResult stopped = plan_ground(g.domain, g.problem, g.task, o);
+  // The caller's limit ends the run like its node limit would: no restart, no plan.
+  EXPECT_EQ(stopped.status, SearchStatus::NodeLimit) << to_string(stopped.status);
+  EXPECT_EQ(stopped.search.restarts, 0);
+  EXPECT_LT(stopped.search.expanded, kLargeBudget);
+  // A restart trigger below the caller's limit still restarts the first search.
+  o.limits.stall_limit = kLargeBudget;
+  o.restart_stall_expansions = 1;
+  const PlanResult restarted = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(restarted.status, SearchStatus::Solved) << to_string(restarted.status);
+  EXPECT_EQ(restarted.search.restarts, 1);
+  const ValidationResult v = validate_steps(g, restarted);
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
 struct EagerRun {
   SearchStatus status;
   std::vector<OperatorId> plan;
