@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <vector>
 
 #include "core/error.h"
@@ -81,6 +82,12 @@ struct Element {
   std::uint64_t counts = 0;       ///< values in its `<vcount>`
   std::uint64_t counts_sum = 0;   ///< their sum
   std::uint64_t pair_values = 0;  ///< values in its `<v>`
+  // Data arrays and accessors.
+  std::string id;
+  std::string source;        ///< an accessor's "#array-id"
+  std::uint64_t stride = 1;  ///< an accessor's
+  std::uint64_t first = 0;   ///< an accessor's offset attribute
+  std::uint64_t params = 0;  ///< an accessor's <param> elements
 };
 
 class ColladaChecker {
@@ -102,6 +109,7 @@ class ColladaChecker {
       pos = markup(lt);
     }
     // Unclosed elements are pugixml's error; their lists were checked as far as they go.
+    for (const Element& accessor : accessors_) check_accessor(accessor);
   }
 
  private:
@@ -190,12 +198,30 @@ class ColladaChecker {
       const std::size_t value_start = i + 1;
       const std::size_t value_end = data_.find(data_[i], value_start);
       if (value_end == std::string::npos) fail(i, "unterminated attribute value");
-      if (attribute == "count") read_count(e, value_start, value_end);
+      attribute_value(e, attribute, value_start, value_end);
       i = value_end + 1;
     }
   }
 
-  void read_count(Element& e, std::size_t begin, std::size_t end) const {
+  void attribute_value(Element& e, const std::string& attribute, std::size_t begin,
+                       std::size_t end) const {
+    if (attribute == "count") {
+      e.has_count = true;
+      e.count = read_integer(e, attribute, begin, end);
+      e.count_offset = begin;
+    } else if (attribute == "id") {
+      e.id = data_.substr(begin, end - begin);
+    } else if (e.name == "accessor" && attribute == "source") {
+      e.source = data_.substr(begin, end - begin);
+    } else if (e.name == "accessor" && attribute == "stride") {
+      e.stride = read_integer(e, attribute, begin, end);
+    } else if (e.name == "accessor" && attribute == "offset") {
+      e.first = read_integer(e, attribute, begin, end);
+    }
+  }
+
+  std::uint64_t read_integer(const Element& e, const std::string& attribute, std::size_t begin,
+                             std::size_t end) const {
     std::size_t b = begin;
     std::size_t t = end;
     while (b < t && is_space(data_[b])) ++b;
@@ -207,12 +233,10 @@ class ColladaChecker {
       value = std::min(value * 10 + static_cast<std::uint64_t>(data_[i] - '0'), kMaxListValue + 1);
     }
     if (!ok || value > kMaxListValue)
-      fail(begin, "count of <" + printable(e.name) + "> must be an integer from 0 to " +
+      fail(begin, attribute + " of <" + printable(e.name) + "> must be an integer from 0 to " +
                       std::to_string(kMaxListValue) + ", found '" +
                       printable(data_.substr(begin, end - begin)) + "'");
-    e.has_count = true;
-    e.count = value;
-    e.count_offset = begin;
+    return value;
   }
 
   Container enclosing() const {
@@ -237,6 +261,13 @@ class ColladaChecker {
       e.kind = ListKind::Values;
     }
     if (!open_.empty()) finish_value(open_.back());
+    if (e.name == "param") {
+      for (auto it = open_.rbegin(); it != open_.rend(); ++it) {
+        if (it->name != "accessor") continue;
+        ++it->params;
+        break;
+      }
+    }
     open_.push_back(std::move(e));
   }
 
@@ -247,6 +278,10 @@ class ColladaChecker {
     if (e.kind == ListKind::Values && e.has_count && e.count > e.values)
       fail(e.count_offset, "<" + e.name + "> declares count=" + std::to_string(e.count) +
                                " but holds " + std::to_string(e.values) + " values");
+    // assimp keeps exactly `count` values of an array (0 without the attribute); the last of
+    // several arrays with one id wins, as in its data library.
+    if (e.kind == ListKind::Values) arrays_[e.id] = {e.count, e.name};
+    if (e.name == "accessor") accessors_.push_back(std::move(e));
     if (e.kind == ListKind::Indices || e.kind == ListKind::Counts || e.kind == ListKind::Pairs)
       add_to_container(e);
     if (e.container == Container::Primitive) check_primitive(e);
@@ -264,6 +299,22 @@ class ColladaChecker {
       }
       return;
     }
+  }
+
+  /// assimp 5.2.5 reads an accessor's values without comparing them with its array's size
+  /// (an array without a count is empty: a null pointer read): value k of element i is at
+  /// offset + i * stride + k, k below the number of params.
+  void check_accessor(const Element& e) const {
+    if (e.count == 0 || e.source.size() < 2 || e.source[0] != '#') return;
+    const auto array = arrays_.find(e.source.substr(1));
+    if (array == arrays_.end()) return;  // assimp reports the unresolved reference itself
+    const std::uint64_t needed = e.first + (e.count - 1) * e.stride + std::max(e.stride, e.params);
+    if (needed > array->second.count)
+      fail(e.offset, "<accessor> of '" + printable(e.source) + "' reads " + std::to_string(needed) +
+                         " values (offset " + std::to_string(e.first) + ", count " +
+                         std::to_string(e.count) + ", stride " + std::to_string(e.stride) + ", " +
+                         std::to_string(e.params) + " params) but its <" + array->second.name +
+                         "> declares count=" + std::to_string(array->second.count));
   }
 
   void check_primitive(const Element& e) const {
@@ -369,6 +420,12 @@ class ColladaChecker {
   std::string path_;
   std::string data_;
   std::vector<Element> open_;
+  struct DataArray {
+    std::uint64_t count = 0;
+    std::string name;
+  };
+  std::map<std::string, DataArray> arrays_;
+  std::vector<Element> accessors_;
   bool in_value_ = false;
   std::size_t value_start_ = 0;
   std::uint64_t value_ = 0;

@@ -6,7 +6,8 @@
 // of the text: one stray `]` in a `<p>` list makes it push zeros forever (a 1 KB file grew past
 // 2 GB in seconds and would run into the OOM killer). The `<vcount>` and `<v>` loops stop only
 // after a declared count, and some counts size allocations before any value is read
-// (`<vertex_weights count>` and the sum of its `<vcount>` are resized into zero-filled vectors).
+// (`<vertex_weights count>` and the sum of its `<vcount>` are resized into zero-filled vectors),
+// and accessors are read without comparing them with the size of their array.
 // So load_mesh checks the file first: every index list holds unsigned integers separated by
 // whitespace, and every declared count fits in the values the file holds, naming the file, line
 // and column of what is wrong. Linear in the file size; it reads only what these lists need, the
@@ -31,7 +32,10 @@ bool has_collada_signature(const std::string& path);
 /// - `<vertex_weights count>` is at most the number of its `<vcount>` values, which sum to at
 ///   most half the number of its `<v>` values (assimp reads a joint and a weight per influence);
 /// - `<float_array>`, `<Name_array>` and `<IDREF_array>` declare at most as many values as they
-///   hold; every `count` is a plain non-negative integer.
+///   hold, and every `<accessor>` reads only values its array declares (offset + (count - 1) *
+///   stride + max(stride, params) at most the array's count; assimp reads past the array, or
+///   through a null pointer when the array has no count);
+/// - every `count`, and an accessor's `stride` and `offset`, is a plain non-negative integer.
 /// The file ends at its first NUL byte, as for assimp's XML parser. Throws FileNotFoundError if
 /// unreadable and ParseError ("path:line:column: error: invalid COLLADA file: ...") for anything
 /// else. Thread-safe.

@@ -218,6 +218,49 @@ TEST_F(ColladaCheckTest, CountsBeyondTheFilesValuesNameTheirAttribute) {
             "its <v> holds 16 values (a joint and a weight each)");
 }
 
+TEST_F(ColladaCheckTest, AccessorsMustStayInsideTheirArray) {
+  // The second fuzz finding: a float_array whose count attribute is misspelt is empty for
+  // assimp, which then read the accessor's 36 values through a null pointer (SEGV).
+  const fs::path input = fs::path(ATTACHE_SOURCE_DIR) /
+                         "tests/fuzz/regressions/mesh/dae-accessor-beyond-its-array-assimp-segv";
+  std::ifstream in(input, std::ios::binary);
+  ASSERT_TRUE(in.good()) << input;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(error_of(bytes.substr(1)),
+            "5:277 <accessor> of '#pa' reads 36 values (offset 0, count 12, stride 3, 3 params) "
+            "but its <float_array> declares count=0");
+  EXPECT_THROW(load_mesh(write("finding.dae", bytes.substr(1))), ParseError);
+
+  const std::string cube = triangles(kCubeIndices);
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string file = cube;
+    file.replace(file.find(from), from.size(), to);
+    return file;
+  };
+  const std::string accessor = "<accessor source=\"#pa\" count=\"8\" stride=\"3\">";
+  // (one character shorter, so the accessor starts a column earlier)
+  EXPECT_EQ(where_of(with("count=\"24\"", "cont=\"24\"")), "4:126");
+  EXPECT_EQ(error_of(with(accessor, "<accessor source=\"#pa\" count=\"9\" stride=\"3\">")),
+            "4:127 <accessor> of '#pa' reads 27 values (offset 0, count 9, stride 3, 3 params) "
+            "but its <float_array> declares count=24");
+  EXPECT_EQ(where_of(with(accessor, "<accessor source=\"#pa\" count=\"8\" stride=\"4\">")),
+            "4:127");
+  EXPECT_EQ(where_of(with(accessor,
+                          "<accessor source=\"#pa\" count=\"8\" offset=\"1\" "
+                          "stride=\"3\">")),
+            "4:127");
+  // Three params on a stride of 1: the last element's Z is two values past the array.
+  EXPECT_EQ(where_of(with(accessor, "<accessor source=\"#pa\" count=\"24\" stride=\"1\">")),
+            "4:127");
+  EXPECT_EQ(where_of(with(accessor, "<accessor source=\"#pa\" count=\"8\" stride=\"-3\">")),
+            "4:168");
+  // Within bounds: fewer elements, or an offset that still fits.
+  EXPECT_EQ(error_of(with(accessor,
+                          "<accessor source=\"#pa\" count=\"7\" offset=\"3\" "
+                          "stride=\"3\">")),
+            "accepted");
+}
+
 TEST_F(ColladaCheckTest, LoadMeshChecksColladaByExtensionAndContentAndRefusesZae) {
   const std::string bad = triangles("0 2 1 ] " + kCubeIndices.substr(6));
   for (const std::string name : {"bad.dae", "bad.DAE", "bad.xml", "bad.geom"}) {
