@@ -4,6 +4,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 #include "app/commands/command.h"
 #include "app/commands/json_measurements.h"
@@ -140,6 +141,7 @@ int run_plan_task(const Domain& domain, const Problem& problem,
   PlannerOptions po;
   parse_search_algorithm(o.search.empty() ? kDefaultSearch : o.search, po);
   if (o.restart_after >= 0) po.restart_after_expansions = o.restart_after;
+  if (o.restart_stall >= 0) po.restart_stall_expansions = o.restart_stall;
   po.limits.time_limit_seconds = o.time_limit;
   po.limits.node_limit = o.node_limit;
   po.module_path.dirs = o.module_path;
@@ -210,11 +212,18 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
                   "count, e.g. 'gbfs(ff,goalcount)'");
   sub->add_option("--restart-after", opts->restart_after,
                   "DOMAIN PROBLEM: expansions after which the portfolio's first search gives up "
-                  "and restarts (0: never; default 20000)")
+                  "and restarts (0: never; default 20000); it also restarts earlier when it "
+                  "stalls, see --restart-stall")
       ->check([](const std::string& v) {
         return v.empty() || v[0] == '-' ? "must be a number of expansions >= 0, got " + v
                                         : std::string();
       });
+  sub->add_option("--restart-stall", opts->restart_stall,
+                  "DOMAIN PROBLEM: the portfolio's first search also restarts after this many "
+                  "expansions in a row without a better FF value (0: only --restart-after "
+                  "counts; default " +
+                      std::to_string(symbolic::kDefaultRestartStallExpansions) + ")")
+      ->check(non_negative_number());
   // Checked here, not in run_plan: --scene/--problem mode takes the same flags, and a negative
   // or NaN limit there was silently taken for "no limit".
   sub->add_option("--time-limit", opts->time_limit, "Seconds for grounding and search (0: none)")

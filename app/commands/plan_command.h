@@ -1,6 +1,7 @@
 #pragma once
 // `attache-cli plan DOMAIN PROBLEM [--search portfolio|lazy-gbfs|gbfs|wastar:W[(ff,goalcount)]]
-//  [--restart-after N] [--time-limit S] [--node-limit N] [--module-path DIR]... [--no-module-cache]
+//  [--restart-after N] [--restart-stall N] [--time-limit S] [--node-limit N] [--module-path DIR]...
+//  [--no-module-cache]
 //  [--json]`
 //
 // Solves a PDDL/M task with the symbolic planner (planner/symbolic/planner.h). Output: the plan
@@ -30,6 +31,7 @@ struct PlanCommandOptions {
   std::string problem;  ///< PROBLEM positional
   std::string search;   ///< empty: the mode's default, kDefaultSearch here, lazy-gbfs for --scene
   std::int64_t restart_after = -1;  ///< --restart-after; < 0: the configuration's own
+  std::int64_t restart_stall = -1;  ///< --restart-stall; < 0: the configuration's own
   double time_limit = 0.0;          ///< seconds, <= 0: none
   std::int64_t node_limit = 0;      ///< expansions, <= 0: none
   std::vector<std::string> module_path;

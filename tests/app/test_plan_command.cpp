@@ -184,6 +184,29 @@ TEST_F(PlanCommand, RestartAfterRunsTheSecondSearch) {
   EXPECT_NE(text.err.find(", 1 restart"), std::string::npos) << text.err;
 }
 
+TEST_F(PlanCommand, RestartStallSetsTheStallRestart) {
+  // With an expansion budget far above the search, only a stall restarts it: FF plateaus on
+  // gripper, so one expansion without a better value restarts, and 0 switches the stall off.
+  auto restarts = [&](const char* stall) {
+    const CliResult r = run_cli({"plan", domain_, problem_, "--restart-after", "1000000",
+                                 "--restart-stall", stall, "--json"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(validate(j.at("plan_text")).code, 0);
+    return j.at("statistics").at("restarts").get<int>();
+  };
+  EXPECT_EQ(restarts("1"), 1);
+  EXPECT_EQ(restarts("0"), 0);
+  for (const char* bad : {"-1", "abc", "1.5"}) {
+    SCOPED_TRACE(bad);
+    const CliResult r = run_cli({"plan", domain_, problem_, "--restart-stall", bad});
+    EXPECT_EQ(r.code, static_cast<int>(ExitCode::Usage)) << r.err;
+    EXPECT_NE(r.err.find("--restart-stall"), std::string::npos) << r.err;
+  }
+  const CliResult help = run_cli({"plan", "--help"});
+  EXPECT_NE(help.out.find("--restart-stall"), std::string::npos) << help.out;
+}
+
 TEST_F(PlanCommand, UnsolvableTaskExitsOne) {
   // Reachable state space is tiny and has no state with the ball in both grippers.
   const std::string p =
