@@ -1,8 +1,7 @@
 #pragma once
 // `attache-cli plan DOMAIN PROBLEM [--search portfolio|lazy-gbfs|gbfs|wastar:W[(ff,goalcount)]]
 //  [--restart-after N] [--restart-stall N] [--time-limit S] [--node-limit N] [--module-path DIR]...
-//  [--no-module-cache]
-//  [--json]`
+//  [--no-module-cache] [--json]`
 //
 // Solves a PDDL/M task with the symbolic planner (planner/symbolic/planner.h). Output: the plan
 // in IPC format on stdout (pipe it to `attache-cli validate DOMAIN PROBLEM -`), statistics on
