@@ -445,6 +445,10 @@ void ManipulationSession::return_home(const motion::WorldState& world, int targe
   after.q = mr.q_final;
   if ((after.q - scene_->q_initial).cwiseAbs().maxCoeff() == 0.0) return;
   const motion::MotionResult home = planner_->plan_to(after, scene_->q_initial, q);
+  // The way home is part of what the put-down cost, whether or not it was found.
+  mr.stats.seconds += home.stats.seconds;
+  mr.stats.nodes_added += home.stats.nodes_added;
+  mr.stats.work += home.stats.work;
   if (!home.ok()) return;  // still a valid put-down; it just ends where the retreat does
   std::vector<Eigen::VectorXd> path = mr.path;
   path.insert(path.end(), home.path.begin() + 1, home.path.end());
@@ -454,10 +458,7 @@ void ManipulationSession::return_home(const motion::WorldState& world, int targe
                             planner_->options().acceleration_per_velocity));
   mr.path = std::move(path);
   mr.q_final = home.q_final;
-  mr.stats.seconds += home.stats.seconds;
   mr.stats.roadmap_nodes = home.stats.roadmap_nodes;
-  mr.stats.nodes_added += home.stats.nodes_added;
-  mr.stats.work += home.stats.work;  // the way home is part of what the put-down cost
   mr.stats.path_length += home.stats.path_length;
   ++stats_.home_returns;
 }
