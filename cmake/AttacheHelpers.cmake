@@ -72,5 +72,16 @@ function(attache_test name)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${ATTACHE_SOURCE_ROOT}"
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${ATTACHE_SANITIZER_TEST_PROPERTIES})
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} ${ATTACHE_SANITIZER_TEST_PROPERTIES})
+  # Labels are set by a script CTest reads after the discovered tests: gtest_discover_tests
+  # flattens PROPERTIES into key/value pairs, so a list of labels kept only the first one and
+  # shifted every later pair (`ctest -L symbolic` found nothing).
+  if(ARG_LABELS)
+    set(labels_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    file(WRITE "${labels_script}"
+         "if(DEFINED ${name}_TESTS)\n"
+         "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
+  endif()
 endfunction()
