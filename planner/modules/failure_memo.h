@@ -16,7 +16,8 @@
 //    may succeed (dexterity-11 without the board: a rear cube's top_3 pick that failed in one
 //    state succeeded in the next). It never refuses a call. It only lowers the budget of a retry of
 //    the same goal in a world with the same object poses while the roadmap has not grown since
-//    (retry_work_share()); the relaxed check does not see it (failed_somewhere: proofs only).
+//    (retry_work_share()); the relaxed check does not see it (failed_somewhere: proofs only),
+//    except that repeated ones release the grasp preference (kPreferenceBudgetFailures).
 //
 // IK is a sampled search (motion::QueryOptions::ik_attempts restarts): "no IK" after all of them
 // is taken as a proof here, as the module always has; docs/integration.md states it.
@@ -32,10 +33,13 @@
 
 namespace attache::manipulation {
 
-/// A geometric call's identity without the state: kind ('t' transit / 'f' transfer) and the
+/// The two geometric calls: pick-up (transit, empty hand to the grasp) and put-down (transfer).
+enum class CallKind : char { Transit = 't', Transfer = 'f' };
+
+/// A geometric call's identity without the state: kind (a CallKind's character) and the
 /// encoded (target, place, grasp).
 struct GoalId {
-  char kind = 't';
+  char kind = static_cast<char>(CallKind::Transit);
   int target = -1, place = -1, grasp = -1;
 };
 
@@ -76,14 +80,36 @@ class FailureMemo {
   /// True if `goal` succeeded at least once, in any state.
   bool succeeded_somewhere(const GoalId& goal) const;
 
+  /// The relaxed check's steering away from a grasp that failed (with a proof) at `goal`'s place:
+  /// true if `goal` failed there and some grasp of `grasps` (the target's) has not — so the
+  /// relaxed plan and the preferred operators use that one. Never true for every grasp at once.
+  bool steers_away(const GoalId& goal, const std::vector<int>& grasps) const;
+
   /// The relaxed check's preference among the pick-up grasps of `target` at `place` (encoded
-  /// ids; `grasps` are the target's): true if pick-up `grasp` has never worked there while
-  /// another grasp has, has no proven failure there, and has no proven put-down failure at some
-  /// place of `places` other than `place` (where a regrasp could start). A grasp is never refused
-  /// for good by this: it only ranks the untried grasps behind one known to work, and stops as soon
-  /// as that one is known to lead nowhere.
+  /// ids; `grasps` are the target's, `places` those it can be put down at, `start_place` the one
+  /// it starts on): true if pick-up `grasp` has never worked there while another grasp has, that
+  /// one has no proven failure there and fewer than kPreferenceBudgetFailures budget failures,
+  /// and the preference is safe for the target (preference_is_safe; the same arguments each
+  /// time). It only ranks the untried
+  /// grasps behind one known to work; it never makes the relaxed task lose a way to a place.
   bool prefers_other_grasp(int target, int place, int grasp, const std::vector<int>& grasps,
-                           const std::vector<int>& places) const;
+                           const std::vector<int>& places, int start_place);
+
+  /// True if the preference's "no"s (taken together) leave every (on target place) and
+  /// (holding target grasp) the relaxed check allows without them reachable from every start
+  /// (on any place or held in any grasp): picks and put-downs of the target alone, as the relaxed
+  /// check answers them (steers_away), the other objects' actions being the same either way. So
+  /// the preference cannot make the heuristic call a state a dead end; when it could (e.g. the
+  /// known grasp picked the target at every place it can put it down, and cannot put it down at
+  /// the goal), no grasp of the target is refused by it. Cached per target until the memo learns
+  /// something: pass the same `grasps`, `places` and `start_place` for a target every time.
+  bool preference_is_safe(int target, const std::vector<int>& grasps,
+                          const std::vector<int>& places, int start_place);
+
+  /// Budget failures (NoPath) of a pick-up known to work at a place after which it no longer
+  /// ranks the other grasps behind it there: a search that keeps running out of work on its
+  /// way may not get through at all, and another grasp may.
+  static constexpr int kPreferenceBudgetFailures = 2;
 
   /// Share of the budget for a retry that repeats a budget failure (see retry_work_share).
   static constexpr double kBudgetRetryShare = 0.25;
@@ -93,6 +119,15 @@ class FailureMemo {
   std::unordered_map<std::string, long> budget_failures_;       ///< world key → growth then
   std::unordered_set<std::string> failed_goals_;                ///< goal key, proofs only
   std::unordered_set<std::string> succeeded_goals_;             ///< goal key
+  std::unordered_map<std::string, int> budget_failure_counts_;  ///< goal key → NoPath count
+  /// Whether the preference refuses `grasp` (prefers_other_grasp without the safety check).
+  bool ranks_behind_known(int target, int place, int grasp, const std::vector<int>& grasps) const;
+  struct SafeCache {
+    long version = -1;
+    bool safe = false;
+  };
+  std::unordered_map<int, SafeCache> safe_cache_;  ///< target → preference_is_safe at version_
+  long version_ = 0;                               ///< bumped whenever the memo learns something
 };
 
 }  // namespace attache::manipulation

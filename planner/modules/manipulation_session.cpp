@@ -504,23 +504,18 @@ bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, in
   if (encoding_->grasp_of(target, grasp) < 0) return false;
   if (kind == CallKind::Transfer && encoding_->places()[place].scene_place < 0) return false;
   if (!options_.knowledge) return true;
-  const char k = static_cast<char>(kind);
-  if (!memo_.failed_somewhere(GoalId{k, target, place, grasp})) {
-    if (kind == CallKind::Transit && options_.prefer_known &&
-        prefer_other_grasp(target, place, grasp)) {
-      ++stats_.preference_rejects;
-      return false;
-    }
-    return true;
-  }
-  // This grasp failed here before. Steer the relaxed plan (and so the preferred operators) to
+  const GoalId goal{static_cast<char>(kind), target, place, grasp};
+  // A grasp that failed here before: steer the relaxed plan (and so the preferred operators) to
   // one that has not — but never make the heuristic call a state a dead end by that alone: if
   // every grasp failed here, they all count as possible.
-  for (int g : encoding_->grasp_ids(target)) {
-    if (!memo_.failed_somewhere(GoalId{k, target, place, g})) {
-      ++stats_.relaxed_rejects;
-      return false;
-    }
+  if (memo_.steers_away(goal, encoding_->grasp_ids(target))) {
+    ++stats_.relaxed_rejects;
+    return false;
+  }
+  if (kind == CallKind::Transit && options_.prefer_known &&
+      prefer_other_grasp(target, place, grasp)) {
+    ++stats_.preference_rejects;
+    return false;
   }
   return true;
 }
@@ -532,7 +527,7 @@ bool ManipulationSession::prefer_other_grasp(int target, int place, int grasp) {
       if (places[p].scene_place >= 0) scene_places_.push_back(p);
   }
   return memo_.prefers_other_grasp(target, place, grasp, encoding_->grasp_ids(target),
-                                   scene_places_);
+                                   scene_places_, encoding_->initial_place(target));
 }
 
 const GeometricResult& ManipulationSession::check(CallKind kind, const GeometricSnapshot& state,

@@ -36,8 +36,6 @@ namespace attache::manipulation {
 /// Set (non-empty, not "0") to print every geometric call to stderr.
 inline constexpr const char* kTraceVariable = "ATTACHE_TRACE_MODULES";
 
-enum class CallKind : char { Transit = 't', Transfer = 'f' };
-
 /// A checker's outcome, kept for the applicator and the final plan.
 struct GeometricResult {
   bool ok = false;
@@ -150,7 +148,8 @@ class ManipulationSession {
                        int grasp, const std::string& key);
   /// The relaxed check's preference (ModuleOptions::prefer_known): true if pick-up `grasp` of
   /// `target` at `place` has not worked there but another grasp has (and has not failed there),
-  /// and that one can still be put down at some other place.
+  /// unless refusing the untried grasps could cut the relaxed task's way to some place
+  /// (FailureMemo::prefers_other_grasp, preference_is_safe).
   bool prefer_other_grasp(int target, int place, int grasp);
   /// Refusals that need no motion query (start place, occupied place, a failure the memo holds
   /// as proven); true and `r` filled if the call is refused.

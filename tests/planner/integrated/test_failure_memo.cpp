@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "planner/modules/failure_memo.h"
@@ -10,7 +11,8 @@
 namespace attache::manipulation {
 namespace {
 
-constexpr char kTransit = 't', kTransfer = 'f';
+constexpr char kTransit = static_cast<char>(CallKind::Transit);
+constexpr char kTransfer = static_cast<char>(CallKind::Transfer);
 constexpr int kTarget = 0, kStart = 1;
 const std::vector<int> kGrasps = {0, 1, 2};
 const std::vector<int> kPlaces = {1, 2, 3};  // kStart and two places a regrasp could use
@@ -28,38 +30,39 @@ GeometricSnapshot state_with_target_at(double x) {
 TEST(FailureMemo, NothingIsPreferredBeforeAGraspWorked) {
   FailureMemo memo;
   for (int g : kGrasps)
-    EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, g, kGrasps, kPlaces));
+    EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, g, kGrasps, kPlaces, kStart));
   // A proven failure of one grasp is the relaxed check's other rule, not a preference.
   memo.record(GoalId{kTransit, kTarget, kStart, 0}, state_with_target_at(0.5),
               motion::PlanStatus::GoalInCollision, 0);
   for (int g : kGrasps)
-    EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, g, kGrasps, kPlaces));
+    EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, g, kGrasps, kPlaces, kStart));
 }
 
 TEST(FailureMemo, AGraspThatWorkedIsPreferredOverTheUntriedOnesAtItsPlaceOnly) {
   FailureMemo memo;
   memo.record_success(GoalId{kTransit, kTarget, kStart, 0});
   EXPECT_TRUE(memo.succeeded_somewhere(GoalId{kTransit, kTarget, kStart, 0}));
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 0, kGrasps, kPlaces));
-  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces));
-  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 0, kGrasps, kPlaces, kStart));
+  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
+  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces, kStart));
   // At another place nothing is known: every grasp stays possible there.
-  for (int g : kGrasps) EXPECT_FALSE(memo.prefers_other_grasp(kTarget, 2, g, kGrasps, kPlaces));
+  for (int g : kGrasps)
+    EXPECT_FALSE(memo.prefers_other_grasp(kTarget, 2, g, kGrasps, kPlaces, kStart));
   // Another object is not concerned.
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget + 1, kStart, 1, kGrasps, kPlaces));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget + 1, kStart, 1, kGrasps, kPlaces, kStart));
   // Once the untried grasp has worked too, neither ranks behind the other.
   memo.record_success(GoalId{kTransit, kTarget, kStart, 1});
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
 }
 
 TEST(FailureMemo, APreferredGraspThatFailedThereLaterStopsRankingOthersBehindIt) {
   FailureMemo memo;
   memo.record_success(GoalId{kTransit, kTarget, kStart, 0});
-  ASSERT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces));
+  ASSERT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
   // The same pick proven impossible in another state (e.g. an object moved over it).
   memo.record(GoalId{kTransit, kTarget, kStart, 0}, state_with_target_at(0.5),
               motion::PlanStatus::NoIkSolution, 0);
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
 }
 
 TEST(FailureMemo, APreferredGraspThatCanBePutDownNowhereElseReleasesTheOthers) {
@@ -70,13 +73,99 @@ TEST(FailureMemo, APreferredGraspThatCanBePutDownNowhereElseReleasesTheOthers) {
   // place 3 may still take it, so the untried grasps still rank behind it.
   memo.record(GoalId{kTransfer, kTarget, 2, 0}, holding, motion::PlanStatus::NoIkSolution, 0);
   memo.record(GoalId{kTransfer, kTarget, 3, 0}, holding, motion::PlanStatus::NoPath, 0);
-  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces));
+  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
   // Proven impossible at place 3 too: with this grasp the target can only go back where it
   // was, so no grasp is refused by the preference any more (else the heuristic would see a
   // dead end where another grasp may succeed).
   memo.record(GoalId{kTransfer, kTarget, 3, 0}, holding, motion::PlanStatus::GoalInCollision, 0);
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces));
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces, kStart));
+}
+
+// Places the target can reach from `start` (on a place) in the relaxed task the memo's answers
+// leave: a pick-up needs no steering away and no preference "no", a put-down no steering away.
+std::vector<int> reachable_places(FailureMemo& memo, int start, const std::vector<int>& places) {
+  std::vector<int> on{start};
+  std::vector<int> held;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int at : std::vector<int>(on))
+      for (int g : kGrasps)
+        if (std::find(held.begin(), held.end(), g) == held.end() &&
+            !memo.steers_away(GoalId{kTransit, kTarget, at, g}, kGrasps) &&
+            !memo.prefers_other_grasp(kTarget, at, g, kGrasps, places, start)) {
+          held.push_back(g);
+          grew = true;
+        }
+    for (int g : std::vector<int>(held))
+      for (int to : places)
+        if (std::find(on.begin(), on.end(), to) == on.end() &&
+            !memo.steers_away(GoalId{kTransfer, kTarget, to, g}, kGrasps)) {
+          on.push_back(to);
+          grew = true;
+        }
+  }
+  std::sort(on.begin(), on.end());
+  return on;
+}
+
+// The reviewer's counter-example: grasp 0 picked the target at its start S and at P and Q and
+// put it down at P and Q, and its put-down at the goal G is proven impossible. Some other grasp
+// must stay pickable at S, P or Q, else the relaxed task cannot reach (on target G) although
+// picking with grasp 1 and putting down at G may work: the state would be a dead end.
+TEST(FailureMemo, ThePreferenceNeverRefusesTheOnlyWayToAPlace) {
+  constexpr int kS = 1, kP = 2, kQ = 3, kG = 4;
+  const std::vector<int> places = {kP, kQ, kG};
+  FailureMemo memo;
+  for (int at : {kS, kP, kQ}) memo.record_success(GoalId{kTransit, kTarget, at, 0});
+  for (int at : {kP, kQ}) memo.record_success(GoalId{kTransfer, kTarget, at, 0});
+  memo.record(GoalId{kTransfer, kTarget, kG, 0}, state_with_target_at(0.5),
+              motion::PlanStatus::NoIkSolution, 0);
+  EXPECT_FALSE(memo.preference_is_safe(kTarget, kGrasps, places, kS));
+  for (int at : {kS, kP, kQ})
+    for (int g : {1, 2})
+      EXPECT_FALSE(memo.prefers_other_grasp(kTarget, at, g, kGrasps, places, kS));
+  EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kQ, kG}));
+}
+
+// What the preference is for (dexterity-11): the known grasp cannot put the target down at G,
+// but a regrasp at P, where it has not picked, can. Refusing the untried grasps at S loses no
+// place, so they stay ranked behind it there.
+TEST(FailureMemo, ThePreferenceStaysWhereARegraspStillReachesEveryPlace) {
+  constexpr int kS = 1, kP = 2, kG = 4;
+  const std::vector<int> places = {kP, kG};
+  FailureMemo memo;
+  memo.record_success(GoalId{kTransit, kTarget, kS, 0});
+  memo.record_success(GoalId{kTransfer, kTarget, kP, 0});
+  memo.record(GoalId{kTransfer, kTarget, kG, 0}, state_with_target_at(0.5),
+              motion::PlanStatus::NoIkSolution, 0);
+  EXPECT_TRUE(memo.preference_is_safe(kTarget, kGrasps, places, kS));
+  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kS, 1, kGrasps, places, kS));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kP, 1, kGrasps, places, kS));
+  EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kG}));
+  // Once the known grasp has picked it at P too, the only way to G is gone: released.
+  memo.record_success(GoalId{kTransit, kTarget, kP, 0});
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kS, 1, kGrasps, places, kS));
+  EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kG}));
+}
+
+TEST(FailureMemo, APreferredGraspThatKeepsRunningOutOfWorkThereReleasesTheOthers) {
+  FailureMemo memo;
+  memo.record_success(GoalId{kTransit, kTarget, kStart, 0});
+  ASSERT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
+  for (int k = 1; k < FailureMemo::kPreferenceBudgetFailures; ++k) {
+    memo.record(GoalId{kTransit, kTarget, kStart, 0}, state_with_target_at(0.1 * k),
+                motion::PlanStatus::NoPath, 0);
+    EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
+  }
+  // Budget failures elsewhere do not count.
+  memo.record(GoalId{kTransit, kTarget, 2, 0}, state_with_target_at(0.5),
+              motion::PlanStatus::NoPath, 0);
+  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
+  memo.record(GoalId{kTransit, kTarget, kStart, 0}, state_with_target_at(0.9),
+              motion::PlanStatus::NoPath, 0);
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces, kStart));
 }
 
 }  // namespace
