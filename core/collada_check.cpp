@@ -21,6 +21,9 @@ constexpr std::uint64_t kMaxListValue = 2147483647;
 constexpr std::size_t kSignatureBytes = 200;
 /// Joint and weight: what assimp reads from `<v>` per influence counted in `<vcount>`.
 constexpr std::uint64_t kValuesPerInfluence = 2;
+/// The one negative value COLLADA gives a meaning in `<v>`: joint -1 is the bind shape.
+constexpr std::uint64_t kBindShapeJoint = 1;
+const std::string kUtf8Bom = "\xef\xbb\xbf";
 
 /// How the text of an element is read.
 enum class ListKind {
@@ -37,6 +40,13 @@ enum class Container { None, Primitive, VertexWeights };
 bool is_primitive(const std::string& name) {
   return name == "triangles" || name == "lines" || name == "linestrips" || name == "polygons" ||
          name == "polylist" || name == "trifans" || name == "tristrips";
+}
+
+/// What assimp 5.2.5's ReadIndexData accepts below a primitive: it walks all of the primitive's
+/// descendants in document order (not only its children) and throws at the first other name, so
+/// no list after such an element is read.
+bool is_read_below_primitive(const std::string& name) {
+  return name == "input" || name == "vcount" || name == "p" || name == "extra" || name == "ph";
 }
 
 bool is_data_array(const std::string& name) {
@@ -66,8 +76,20 @@ std::string printable(const std::string& text) {
   return out;
 }
 
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+/// UTF-8 continuation bytes do not start a character (columns count characters).
+bool is_continuation(char c) {
+  return (static_cast<unsigned char>(c) & 0xc0) == 0x80;
+}
+
 struct Element {
   std::string name;
+  /// Indices into the open-element stack, taken from the parent when opened, so that finding
+  /// them costs O(1) however deep the nesting (walking the stack made the check quadratic).
+  std::size_t container_at = kNone;  ///< nearest enclosing primitive or vertex_weights
+  std::size_t accessor_at = kNone;   ///< nearest enclosing accessor
+  bool walk_stopped = false;         ///< a primitive: assimp stops reading its lists (see above)
   ListKind kind = ListKind::None;
   Container container = Container::None;
   std::size_t offset = 0;  ///< of its '<'
@@ -81,6 +103,7 @@ struct Element {
   std::uint64_t indices = 0;      ///< in its `<p>` lists
   std::uint64_t counts = 0;       ///< values in its `<vcount>`
   std::uint64_t counts_sum = 0;   ///< their sum
+  bool has_counts = false;        ///< it has a `<vcount>` assimp reads
   std::uint64_t pair_values = 0;  ///< values in its `<v>`
   // Data arrays and accessors.
   std::string id;
@@ -115,15 +138,19 @@ class ColladaChecker {
  private:
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
     int line = 1;
-    std::size_t line_start = 0;
-    for (std::size_t i = 0; i < offset && i < data_.size(); ++i) {
+    int column = 1;
+    // A byte-order mark is not a character of the first line.
+    const std::size_t first =
+        data_.compare(0, kUtf8Bom.size(), kUtf8Bom) == 0 ? kUtf8Bom.size() : 0;
+    for (std::size_t i = first; i < offset && i < data_.size(); ++i) {
       if (data_[i] == '\n') {
         ++line;
-        line_start = i + 1;
+        column = 1;
+      } else if (!is_continuation(data_[i])) {
+        ++column;
       }
     }
-    throw ParseError(SourceLocation{path_, line, static_cast<int>(offset - line_start) + 1},
-                     "invalid COLLADA file: " + message);
+    throw ParseError(SourceLocation{path_, line, column}, "invalid COLLADA file: " + message);
   }
 
   std::size_t find_or_fail(const char* token, std::size_t from, std::size_t start,
@@ -239,35 +266,36 @@ class ColladaChecker {
     return value;
   }
 
-  Container enclosing() const {
-    for (auto it = open_.rbegin(); it != open_.rend(); ++it)
-      if (it->container != Container::None) return it->container;
-    return Container::None;
-  }
-
   void open(Element e) {
-    const Container around = enclosing();
+    if (!open_.empty()) {
+      const std::size_t parent_at = open_.size() - 1;
+      const Element& parent = open_.back();
+      e.container_at = parent.container != Container::None ? parent_at : parent.container_at;
+      e.accessor_at = parent.name == "accessor" ? parent_at : parent.accessor_at;
+    }
+    Element* container = e.container_at == kNone ? nullptr : &open_[e.container_at];
+    const bool in_primitive = container != nullptr && container->container == Container::Primitive;
+    // assimp reads only direct children of <vertex_weights>.
+    const bool in_weights = container != nullptr &&
+                            container->container == Container::VertexWeights &&
+                            e.container_at == open_.size() - 1;
+    if (in_primitive && !is_read_below_primitive(e.name)) container->walk_stopped = true;
+    const bool primitive_list = in_primitive && !container->walk_stopped;
     if (is_primitive(e.name)) {
       e.container = Container::Primitive;
     } else if (e.name == "vertex_weights") {
       e.container = Container::VertexWeights;
-    } else if (e.name == "p" && around == Container::Primitive) {
+    } else if (e.name == "p" && primitive_list) {
       e.kind = ListKind::Indices;
-    } else if (e.name == "vcount" && around != Container::None) {
+    } else if (e.name == "vcount" && (primitive_list || in_weights)) {
       e.kind = ListKind::Counts;
-    } else if (e.name == "v" && around == Container::VertexWeights) {
+    } else if (e.name == "v" && in_weights) {
       e.kind = ListKind::Pairs;
     } else if (is_data_array(e.name)) {
       e.kind = ListKind::Values;
     }
     if (!open_.empty()) finish_value(open_.back());
-    if (e.name == "param") {
-      for (auto it = open_.rbegin(); it != open_.rend(); ++it) {
-        if (it->name != "accessor") continue;
-        ++it->params;
-        break;
-      }
-    }
+    if (e.name == "param" && e.accessor_at != kNone) ++open_[e.accessor_at].params;
     open_.push_back(std::move(e));
   }
 
@@ -289,15 +317,14 @@ class ColladaChecker {
   }
 
   void add_to_container(const Element& list) {
-    for (auto it = open_.rbegin(); it != open_.rend(); ++it) {
-      if (it->container == Container::None) continue;
-      if (list.kind == ListKind::Indices) it->indices += list.values;
-      if (list.kind == ListKind::Pairs) it->pair_values += list.values;
-      if (list.kind == ListKind::Counts) {
-        it->counts += list.values;
-        it->counts_sum += list.sum;
-      }
-      return;
+    // A list's kind is set only below an open container, which is still open here.
+    Element& container = open_[list.container_at];
+    if (list.kind == ListKind::Indices) container.indices += list.values;
+    if (list.kind == ListKind::Pairs) container.pair_values += list.values;
+    if (list.kind == ListKind::Counts) {
+      container.counts += list.values;
+      container.counts_sum += list.sum;
+      container.has_counts = true;
     }
   }
 
@@ -329,7 +356,15 @@ class ColladaChecker {
   }
 
   void check_vertex_weights(const Element& e) const {
-    if (e.has_count && e.count > e.counts)
+    // Without a <vcount> assimp still resizes its weight counts to `count` (zero-filled, no
+    // influences): allowed up to the file's size in bytes, as a skinned mesh needs more than a
+    // byte per vertex; larger counts only allocate.
+    if (!e.has_counts && e.has_count && e.count > data_.size())
+      fail(e.count_offset, "<vertex_weights> declares count=" + std::to_string(e.count) +
+                               " without a <vcount>: assimp allocates that many weight counts, "
+                               "so without a <vcount> it may not exceed the file's size (" +
+                               std::to_string(data_.size()) + " bytes)");
+    if (e.has_counts && e.has_count && e.count > e.counts)
       fail(e.count_offset, "<vertex_weights> declares count=" + std::to_string(e.count) +
                                " but its <vcount> holds " + std::to_string(e.counts) + " values");
     if (e.counts_sum > e.pair_values / kValuesPerInfluence)
@@ -352,6 +387,14 @@ class ColladaChecker {
       } else if (e.kind == ListKind::Values) {
         if (!in_value_) ++e.values;
         in_value_ = true;
+      } else if (c == '-' && e.kind == ListKind::Pairs && !in_value_) {
+        // Joint -1 (the bind shape): assimp's strtoul10 stops at the sign, so this and the
+        // rest of the list read as 0, but its loop runs only as often as <vcount> says.
+        in_value_ = true;
+        negative_ = true;
+        value_start_ = at;
+        value_ = 0;
+        ++e.values;
       } else {
         if (!is_digit(c)) bad_character(e, at, c, i);
         if (!in_value_) {
@@ -361,6 +404,7 @@ class ColladaChecker {
           ++e.values;
         }
         value_ = value_ * 10 + static_cast<std::uint64_t>(c - '0');
+        if (negative_ && value_ > kBindShapeJoint) bad_negative(e);
         if (value_ > kMaxListValue)
           fail(value_start_, "value in <" + e.name + "> is larger than " +
                                  std::to_string(kMaxListValue) +
@@ -372,6 +416,8 @@ class ColladaChecker {
 
   void finish_value(Element& e) {
     if (in_value_ && e.kind == ListKind::Counts) e.sum += value_;
+    if (in_value_ && negative_ && value_ != kBindShapeJoint) bad_negative(e);
+    negative_ = false;
     in_value_ = false;
     value_ = 0;
   }
@@ -417,6 +463,12 @@ class ColladaChecker {
     fail(at, "unexpected '" + printable(data_.substr(at, last - at + 1)) + "' in the " + list);
   }
 
+  [[noreturn]] void bad_negative(const Element& e) const {
+    fail(value_start_, "negative value in the <" + e.name +
+                           "> list other than -1 (the bind shape; it holds joint and weight "
+                           "indices separated by whitespace)");
+  }
+
   std::string path_;
   std::string data_;
   std::vector<Element> open_;
@@ -427,6 +479,7 @@ class ColladaChecker {
   std::map<std::string, DataArray> arrays_;
   std::vector<Element> accessors_;
   bool in_value_ = false;
+  bool negative_ = false;  ///< the value being read started with '-' (only in <v>)
   std::size_t value_start_ = 0;
   std::uint64_t value_ = 0;
 };

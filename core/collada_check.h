@@ -11,7 +11,8 @@
 // So load_mesh checks the file first: every index list holds unsigned integers separated by
 // whitespace, and every declared count fits in the values the file holds, naming the file, line
 // and column of what is wrong. Linear in the file size; it reads only what these lists need, the
-// rest of the XML is assimp's (which rejects malformed XML itself).
+// rest of the XML is assimp's (which rejects malformed XML itself). Each element costs O(1)
+// beyond its bytes, however deep the nesting.
 
 #include <string>
 
@@ -23,20 +24,24 @@ namespace attache {
 bool has_collada_signature(const std::string& path);
 
 /// Checks the COLLADA file at `path`:
-/// - `<p>` inside a primitive element (triangles, lines, linestrips, polygons, polylist, trifans,
-///   tristrips, also inside their `<ph>`), `<vcount>` inside a primitive element or
-///   `<vertex_weights>`, and `<v>` inside `<vertex_weights>` hold only decimal digits and XML
-///   whitespace (also through character references and CDATA); no value exceeds 2^31 - 1;
+/// - the lists assimp reads hold only decimal digits and XML whitespace (also through character
+///   references and CDATA), no value exceeding 2^31 - 1: `<p>` and `<vcount>` anywhere below a
+///   primitive element (triangles, lines, linestrips, polygons, polylist, trifans, tristrips) up
+///   to the first element below it other than input, vcount, p, extra and ph (assimp 5.2.5 walks
+///   all descendants and throws there), and `<vcount>` and `<v>` that are children of
+///   `<vertex_weights>`; `<v>` may also hold the joint -1 (the bind shape);
 /// - a primitive element's `count` is at most the number of indices in its `<p>` lists, and a
 ///   polylist's `<vcount>` values sum to at most that number;
-/// - `<vertex_weights count>` is at most the number of its `<vcount>` values, which sum to at
-///   most half the number of its `<v>` values (assimp reads a joint and a weight per influence);
+/// - `<vertex_weights count>` is at most the number of its `<vcount>` values (without a
+///   `<vcount>`, at most the file's size in bytes: assimp allocates `count` weight counts), which
+///   sum to at most half the number of its `<v>` values (a joint and a weight per influence);
 /// - `<float_array>`, `<Name_array>` and `<IDREF_array>` declare at most as many values as they
 ///   hold, and every `<accessor>` reads only values its array declares (offset + (count - 1) *
 ///   stride + max(stride, params) at most the array's count; assimp reads past the array, or
 ///   through a null pointer when the array has no count);
 /// - every `count`, and an accessor's `stride` and `offset`, is a plain non-negative integer.
-/// The file ends at its first NUL byte, as for assimp's XML parser. Throws FileNotFoundError if
+/// The file ends at its first NUL byte, as for assimp's XML parser. Columns count characters
+/// (UTF-8; a leading byte-order mark is not one). Throws FileNotFoundError if
 /// unreadable and ParseError ("path:line:column: error: invalid COLLADA file: ...") for anything
 /// else. Thread-safe.
 void check_collada_file(const std::string& path);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -172,7 +173,7 @@ TEST_F(ColladaCheckTest, StallingCharactersInIndexListsNameLineAndColumn) {
   EXPECT_EQ(error_of(triangles("0 2 2147483648 " + kCubeIndices.substr(6))).substr(0, 19),
             "7:8 value in <p> is");
   EXPECT_EQ(error_of(triangles("0 2 2147483647 " + kCubeIndices.substr(6))), "accepted");
-  // <p> of a <ph> (assimp's pre-order walk reads it too).
+  // <p> of a <ph> (assimp 5.2.5's pre-order walk of the primitive reads it too).
   const std::string ph = "<ph><p>0 1 ] 2</p><h>3</h></ph>";
   std::string polygons = triangles(kCubeIndices);
   polygons.replace(polygons.find("<p>"), 0, ph);
@@ -259,6 +260,102 @@ TEST_F(ColladaCheckTest, AccessorsMustStayInsideTheirArray) {
                           "<accessor source=\"#pa\" count=\"7\" offset=\"3\" "
                           "stride=\"3\">")),
             "accepted");
+}
+
+TEST_F(ColladaCheckTest, OnlyTheListsAssimpReadsAreChecked) {
+  // assimp 5.2.5 walks all descendants of a primitive and throws at the first name other than
+  // input, vcount, p, extra and ph: a <p> in <extra> is read (a stall there is a hang), one
+  // behind a <technique> is not (assimp refuses the file with its own error first).
+  auto inside_triangles = [](const std::string& markup) {
+    std::string file = triangles(kCubeIndices);
+    file.replace(file.find("</triangles>"), 0, markup);
+    return file;
+  };
+  EXPECT_EQ(error_of(inside_triangles("<extra><technique profile=\"MAYA\"><p>note: see "
+                                      "docs</p><vcount>-</vcount></technique></extra>")),
+            "accepted");
+  EXPECT_EQ(error_of(inside_triangles("<extra><p>0 ]</p></extra>")),
+            "7:91 unexpected ']' in the <p> index list (it holds unsigned integers separated by "
+            "whitespace)");
+  EXPECT_EQ(where_of(inside_triangles("<extra><vcount>x</vcount></extra>")), "7:94");
+  // <vertex_weights> reads only its children.
+  std::string nested = skin("8", "1 1 1 1 1 1 1 1", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0");
+  nested.replace(nested.find("</vertex_weights>"), 0, "<extra><vcount>]</vcount><v>x</v></extra>");
+  EXPECT_EQ(error_of(nested), "accepted");
+}
+
+TEST_F(ColladaCheckTest, TheBindShapeJointMinusOneIsAllowedInV) {
+  // list_of_ints; assimp's strtoul10 reads -1 (and the rest of the list) as 0, but its <v>
+  // loop runs exactly as often as <vcount> says, so nothing stalls.
+  const std::string vcount = "1 1 1 1 1 1 1 1";
+  EXPECT_EQ(error_of(skin("8", vcount, "-1 0 0 0 -1 0 0 0 0 0 0 0 0 0 0 0")), "accepted");
+  EXPECT_EQ(error_of(skin("8", vcount, "0 0 -2 0 0 0 0 0 0 0 0 0 0 0 0 0")).substr(0, 45),
+            "10:66 negative value in the <v> list other th");
+  EXPECT_EQ(where_of(skin("8", vcount, "0 0 - 0 0 0 0 0 0 0 0 0 0 0 0 0")), "10:66");
+  EXPECT_EQ(where_of(skin("8", vcount, "0 0 -10 0 0 0 0 0 0 0 0 0 0 0 0")), "10:66");
+  EXPECT_EQ(where_of(skin("8", vcount, "0 0 1-1 0 0 0 0 0 0 0 0 0 0 0 0")), "10:67");
+  EXPECT_EQ(where_of(skin("8", vcount, "0 0 -1x 0 0 0 0 0 0 0 0 0 0 0 0")), "10:68");
+  // Still refused where it stalls or silently becomes index 0.
+  EXPECT_EQ(where_of(skin("8", "1 1 -1 1 1 1 1 1", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0")), "10:39");
+  EXPECT_EQ(where_of(triangles("0 2 -1 " + kCubeIndices.substr(6))), "7:8");
+}
+
+TEST_F(ColladaCheckTest, VertexWeightsWithoutVcountAreBoundedByTheFileSize) {
+  auto without_vcount = [](const std::string& count) {
+    std::string file = skin(count, "", "");
+    file.replace(file.find("<vcount></vcount>"), 17, "");
+    return file;
+  };
+  EXPECT_EQ(error_of(without_vcount("8")), "accepted");
+  const std::string big = without_vcount("300000000");
+  EXPECT_EQ(error_of(big),
+            "10:24 <vertex_weights> declares count=300000000 without a <vcount>: "
+            "assimp allocates that many weight counts, so without a <vcount> it "
+            "may not exceed the file's size (" +
+                std::to_string(big.size()) + " bytes)");
+}
+
+TEST_F(ColladaCheckTest, ColumnsCountCharactersNotBytes) {
+  const std::string bom = "\xef\xbb\xbf";
+  const std::string one_line =
+      "<COLLADA><library_geometries><geometry><mesh><triangles count=\"1\"><p>0 x</p>"
+      "</triangles></mesh></geometry></library_geometries></COLLADA>";
+  EXPECT_EQ(where_of(one_line), "1:72");
+  EXPECT_EQ(where_of(bom + one_line), "1:72");
+  // e-acute (2 bytes) and the euro sign (3 bytes) before the list on its line.
+  std::string wide = triangles("0 2 1 ] " + kCubeIndices.substr(6));
+  wide.replace(wide.find("<p>"), 0, "<!--\xc3\xa9\xe2\x82\xac-->");
+  EXPECT_EQ(where_of(wide), "7:19");
+}
+
+TEST_F(ColladaCheckTest, DeepNestingCostsLinearTime) {
+  // Finding the enclosing primitive by walking the open elements made 80 000 nested elements
+  // take 60 s (quadratic); 100 000 must take well under a second. The bound is 5 s of this
+  // process's CPU time, generous for a loaded or sanitized build.
+  constexpr int kDepth = 100000;
+  constexpr double kMaxCpuSeconds = 5.0;
+  auto nest = [](const std::string& open, const std::string& close, const std::string& core) {
+    std::string file = "<COLLADA><library_geometries><geometry><mesh><triangles count=\"0\">";
+    for (int i = 0; i < kDepth; ++i) file += open;
+    file += core;
+    for (int i = 0; i < kDepth; ++i) file += close;
+    return file + "</triangles></mesh></geometry></library_geometries></COLLADA>";
+  };
+  // Each case, file writing included, took over a minute before.
+  auto cpu_seconds_of = [&](const std::string& file, const std::string& expected) {
+    const std::clock_t start = std::clock();
+    EXPECT_EQ(error_of(file).substr(0, expected.size()), expected);
+    return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  };
+  // Elements assimp does not read: the walk stops at the first, nothing is checked.
+  EXPECT_LT(cpu_seconds_of(nest("<a>", "</a>", "<p>0 ]</p><param/>"), "accepted"), kMaxCpuSeconds);
+  // <extra> keeps the walk going: the innermost list is read, and rejected.
+  EXPECT_LT(cpu_seconds_of(nest("<extra>", "</extra>", "<p>0 ]</p>"),
+                           "1:" + std::to_string(66 + 7 * kDepth + 6) + " unexpected ']'"),
+            kMaxCpuSeconds);
+  // Parameters deep below an accessor are counted in O(1) too.
+  EXPECT_LT(cpu_seconds_of(nest("<accessor>", "</accessor>", "<param/>"), "accepted"),
+            kMaxCpuSeconds);
 }
 
 TEST_F(ColladaCheckTest, LoadMeshChecksColladaByExtensionAndContentAndRefusesZae) {
