@@ -23,6 +23,10 @@ constexpr std::size_t kSignatureBytes = 200;
 constexpr std::uint64_t kValuesPerInfluence = 2;
 /// The one negative value COLLADA gives a meaning in `<v>`: joint -1 is the bind shape.
 constexpr std::uint64_t kBindShapeJoint = 1;
+/// assimp 5.2.5 reads scene nodes recursively: 10 000 nested <node>s overflowed an 8 MB stack
+/// (SEGV; 5 000 did not). Real files nest a few dozen levels; this leaves room for sanitized
+/// builds and smaller thread stacks.
+constexpr std::size_t kMaxElementDepth = 512;
 const std::string kUtf8Bom = "\xef\xbb\xbf";
 
 /// How the text of an element is read.
@@ -267,6 +271,10 @@ class ColladaChecker {
   }
 
   void open(Element e) {
+    if (open_.size() >= kMaxElementDepth)
+      fail(e.offset, "<" + printable(e.name) + "> is nested deeper than " +
+                         std::to_string(kMaxElementDepth) +
+                         " elements (assimp's recursive reader overflows its stack)");
     if (!open_.empty()) {
       const std::size_t parent_at = open_.size() - 1;
       const Element& parent = open_.back();

@@ -39,7 +39,9 @@ bool has_collada_signature(const std::string& path);
 ///   hold, and every `<accessor>` reads only values its array declares (offset + (count - 1) *
 ///   stride + max(stride, params) at most the array's count; assimp reads past the array, or
 ///   through a null pointer when the array has no count);
-/// - every `count`, and an accessor's `stride` and `offset`, is a plain non-negative integer.
+/// - every `count`, and an accessor's `stride` and `offset`, is a plain non-negative integer;
+/// - elements nest at most 512 deep (assimp 5.2.5 recurses per scene node: 10 000 nested
+///   `<node>`s overflowed its stack).
 /// The file ends at its first NUL byte, as for assimp's XML parser. Columns count characters
 /// (UTF-8; a leading byte-order mark is not one). Throws FileNotFoundError if
 /// unreadable and ParseError ("path:line:column: error: invalid COLLADA file: ...") for anything

@@ -328,34 +328,47 @@ TEST_F(ColladaCheckTest, ColumnsCountCharactersNotBytes) {
   EXPECT_EQ(where_of(wide), "7:19");
 }
 
-TEST_F(ColladaCheckTest, DeepNestingCostsLinearTime) {
-  // Finding the enclosing primitive by walking the open elements made 80 000 nested elements
-  // take 60 s (quadratic); 100 000 must take well under a second. The bound is 5 s of this
-  // process's CPU time, generous for a loaded or sanitized build.
+TEST_F(ColladaCheckTest, DeepNestingIsRefusedAtTheLimitInLinearTime) {
+  // 10 000 nested <node>s crashed assimp (stack overflow in its recursive scene reader); and
+  // finding the enclosing primitive by walking the open elements made 80 000 nested elements
+  // take 60 s. The bound is 5 s of this process's CPU time, generous for a loaded or sanitized
+  // build; each case took over a minute before.
   constexpr int kDepth = 100000;
+  constexpr int kLimit = 512;
   constexpr double kMaxCpuSeconds = 5.0;
-  auto nest = [](const std::string& open, const std::string& close, const std::string& core) {
-    std::string file = "<COLLADA><library_geometries><geometry><mesh><triangles count=\"0\">";
-    for (int i = 0; i < kDepth; ++i) file += open;
+  const std::string head = "<COLLADA><library_geometries><geometry><mesh><triangles count=\"0\">";
+  auto nest = [&](const std::string& open, const std::string& close, int depth,
+                  const std::string& core) {
+    std::string file = head;
+    for (int i = 0; i < depth; ++i) file += open;
     file += core;
-    for (int i = 0; i < kDepth; ++i) file += close;
+    for (int i = 0; i < depth; ++i) file += close;
     return file + "</triangles></mesh></geometry></library_geometries></COLLADA>";
   };
-  // Each case, file writing included, took over a minute before.
   auto cpu_seconds_of = [&](const std::string& file, const std::string& expected) {
     const std::clock_t start = std::clock();
     EXPECT_EQ(error_of(file).substr(0, expected.size()), expected);
     return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   };
-  // Elements assimp does not read: the walk stops at the first, nothing is checked.
-  EXPECT_LT(cpu_seconds_of(nest("<a>", "</a>", "<p>0 ]</p><param/>"), "accepted"), kMaxCpuSeconds);
+  // 5 elements are open before the nesting: the (kLimit - 5 + 1)-th <a> is one too deep.
+  constexpr int kOpenBefore = 5;
+  EXPECT_LT(cpu_seconds_of(nest("<a>", "</a>", kDepth, ""),
+                           "1:" + std::to_string(67 + 3 * (kLimit - kOpenBefore)) +
+                               " <a> is nested deeper than 512 elements"),
+            kMaxCpuSeconds);
+  EXPECT_EQ(error_of(nest("<a>", "</a>", kLimit - kOpenBefore, "")), "accepted");
+  // Elements assimp does not read stop its walk: nothing after them is checked.
+  EXPECT_EQ(error_of(nest("<a>", "</a>", 400, "<p>0 ]</p><param/>")), "accepted");
   // <extra> keeps the walk going: the innermost list is read, and rejected.
-  EXPECT_LT(cpu_seconds_of(nest("<extra>", "</extra>", "<p>0 ]</p>"),
-                           "1:" + std::to_string(66 + 7 * kDepth + 6) + " unexpected ']'"),
-            kMaxCpuSeconds);
-  // Parameters deep below an accessor are counted in O(1) too.
-  EXPECT_LT(cpu_seconds_of(nest("<accessor>", "</accessor>", "<param/>"), "accepted"),
-            kMaxCpuSeconds);
+  EXPECT_EQ(where_of(nest("<extra>", "</extra>", 400, "<p>0 ]</p>")),
+            "1:" + std::to_string(66 + 7 * 400 + 6));
+  // A deep scene node hierarchy, the case that crashed assimp.
+  std::string scene = triangles(kCubeIndices);
+  std::string nodes;
+  for (int i = 0; i < kDepth; ++i) nodes += "<node>";
+  scene.replace(scene.find("<instance_geometry"), 0, nodes);
+  // (line 9; COLLADA, library_visual_scenes, visual_scene and node "n" are open before)
+  EXPECT_LT(cpu_seconds_of(scene, "9:3106 <node> is nested deeper than 512"), kMaxCpuSeconds);
 }
 
 TEST_F(ColladaCheckTest, LoadMeshChecksColladaByExtensionAndContentAndRefusesZae) {
