@@ -24,12 +24,6 @@ struct Segment {
   std::uint32_t r0, r1;      ///< bounds at the ends (index into certify()'s EndBounds)
 };
 
-/// What certify() keeps of an evaluated configuration for the bounds of the segments ending there.
-struct EndBounds {
-  RadiusTable R;      ///< radii about the joint axes (MotionBounds::radii_at)
-  Eigen::VectorXd V;  ///< point speeds for the edge's dq (MotionBounds::speeds_at)
-};
-
 }  // namespace
 
 EdgeCertifier::EdgeCertifier(const ClearanceModel& model, const MotionBounds& bounds,
@@ -137,30 +131,15 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   // configuration (ends, then midpoints): each sub-segment's bounds come from its own two ends
   // (motion_bounds.h).
   KinematicsData kin(*bounds_.robot_model());
-  std::vector<EndBounds> ends(2);
-  const auto evaluate = [&](const Eigen::VectorXd& q, EndBounds& out) {
-    bounds_.radii_at(q, kin, out.R, &used_slots_);
-    bounds_.speeds_at(kin, dq, out.V, &used_slots_);
-  };
-  evaluate(q_a, ends[0]);
-  evaluate(q_b, ends[1]);
-  // Bounds of the sub-segment between two evaluated configurations that is `share` of the edge:
-  // speeds scale with it (they are linear in dq).
-  Eigen::VectorXd V_0, V_1;
-  const auto sub_segment = [&](const EndBounds& e0, const EndBounds& e1,
-                               const Eigen::VectorXd& abs_sub, double share, RadiusTable& W_sub,
-                               Eigen::VectorXd& rates) {
-    bounds_.segment_weights(e0.R, &e1.R, abs_sub, W_sub, &used_slots_);
-    V_0 = share * e0.V;
-    V_1 = share * e1.V;
-    bounds_.segment_rates(W_sub, abs_sub, V_0, &V_1, rates, &used_slots_);
-  };
-  RadiusTable W, W_left, W_right;
-  Eigen::VectorXd rates, rates_left, rates_right;
-  sub_segment(ends[0], ends[1], abs_dq, 1.0, W, rates);
+  std::vector<EdgePointBounds> ends(2);
+  bounds_.edge_point(q_a, dq, kin, ends[0], &used_slots_);
+  bounds_.edge_point(q_b, dq, kin, ends[1], &used_slots_);
+  SubSegmentBounds whole, left_bounds, right_bounds;
+  bounds_.sub_segment(ends[0], ends[1], abs_dq, 1.0, whole, &used_slots_);
   std::size_t open = 0;
   for (const Pending& pending : pool) {
-    const double lambda = std::min(pending.lambda, motion_bound(pending.pair, W, rates, abs_dq));
+    const double lambda =
+        std::min(pending.lambda, motion_bound(pending.pair, whole.W, whole.rates, abs_dq));
     if (lambda < pending.eta0 + pending.eta1 - 2 * s) continue;
     pool[open++] = {pending.pair, pending.eta0, pending.eta1, lambda};
   }
@@ -182,11 +161,10 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
     ++stats.configurations;
     const auto r_m = static_cast<std::uint32_t>(ends.size());
     ends.emplace_back();
-    evaluate(q_m, ends.back());
-    const double share = 0.5 * (seg.t1 - seg.t0);
-    const Eigen::VectorXd abs_dq_half = share * abs_dq;
-    sub_segment(ends[seg.r0], ends[r_m], abs_dq_half, share, W_left, rates_left);
-    sub_segment(ends[r_m], ends[seg.r1], abs_dq_half, share, W_right, rates_right);
+    bounds_.edge_point(q_m, dq, kin, ends.back(), &used_slots_);
+    bounds_.bisect(ends[seg.r0], ends[r_m], ends[seg.r1], abs_dq, seg.t0, seg.t1, left_bounds,
+                   right_bounds, &used_slots_);
+    const Eigen::VectorXd& abs_dq_half = left_bounds.abs_dq;
     left.clear();
     right.clear();
     for (std::uint32_t e = seg.begin; e < seg.end; ++e) {
@@ -195,9 +173,9 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
       // ends' radii allow.
       const double half = 0.5 * pending.lambda;
       const double lambda_l =
-          std::min(half, motion_bound(pending.pair, W_left, rates_left, abs_dq_half));
-      const double lambda_r =
-          std::min(half, motion_bound(pending.pair, W_right, rates_right, abs_dq_half));
+          std::min(half, motion_bound(pending.pair, left_bounds.W, left_bounds.rates, abs_dq_half));
+      const double lambda_r = std::min(
+          half, motion_bound(pending.pair, right_bounds.W, right_bounds.rates, abs_dq_half));
       // Enough clearance at the midpoint proves both halves at once.
       const double need =
           std::max(lambda_l + 2 * s - pending.eta0, lambda_r + 2 * s - pending.eta1);

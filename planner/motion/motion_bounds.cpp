@@ -221,6 +221,32 @@ void MotionBounds::segment_rates(const RadiusTable& W, const Eigen::VectorXd& ab
   }
 }
 
+void MotionBounds::edge_point(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                              KinematicsData& kin, EdgePointBounds& out,
+                              const std::vector<int>* slots) const {
+  radii_at(q, kin, out.R, slots);
+  speeds_at(kin, dq, out.V, slots);
+}
+
+void MotionBounds::sub_segment(const EdgePointBounds& start, const EdgePointBounds& end,
+                               const Eigen::VectorXd& abs_dq_edge, double share,
+                               SubSegmentBounds& out, const std::vector<int>* slots) const {
+  out.abs_dq = share * abs_dq_edge;
+  segment_weights(start.R, &end.R, out.abs_dq, out.W, slots);
+  const Eigen::VectorXd V_start = share * start.V;
+  const Eigen::VectorXd V_end = share * end.V;
+  segment_rates(out.W, out.abs_dq, V_start, &V_end, out.rates, slots);
+}
+
+void MotionBounds::bisect(const EdgePointBounds& at_t0, const EdgePointBounds& at_mid,
+                          const EdgePointBounds& at_t1, const Eigen::VectorXd& abs_dq_edge,
+                          double t0, double t1, SubSegmentBounds& left, SubSegmentBounds& right,
+                          const std::vector<int>* slots) const {
+  const double share = 0.5 * (t1 - t0);
+  sub_segment(at_t0, at_mid, abs_dq_edge, share, left, slots);
+  sub_segment(at_mid, at_t1, abs_dq_edge, share, right, slots);
+}
+
 Eigen::VectorXd MotionBounds::radii_for(int link, const std::vector<Vec3>& points_L) const {
   // Walk from the link to the root. While only fixed joints were crossed the points are known
   // exactly in the current frame F; past the first actuated joint they are bounded by a ball

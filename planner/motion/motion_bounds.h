@@ -47,6 +47,20 @@ namespace attache::motion {
 /// configuration coordinate.
 using RadiusTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// What a bisection keeps of one evaluated configuration q(t) = q_a + t dq of an edge
+/// (MotionBounds::edge_point): radii there and point speeds for the whole edge's dq.
+struct EdgePointBounds {
+  RadiusTable R;      ///< radii about the joint axes (MotionBounds::radii_at)
+  Eigen::VectorXd V;  ///< point speeds for the edge's dq (MotionBounds::speeds_at)
+};
+
+/// Per-body bounds of one sub-segment of an edge (MotionBounds::bisect).
+struct SubSegmentBounds {
+  Eigen::VectorXd abs_dq;  ///< |Δq| of the sub-segment
+  RadiusTable W;           ///< body weights along it (segment_weights)
+  Eigen::VectorXd rates;   ///< per-body λ (segment_rates: min of W · abs_dq and the speed bound)
+};
+
 /// Per-body motion radii of one robot, optionally with an attached object. Immutable,
 /// thread-safe.
 class MotionBounds {
@@ -95,6 +109,28 @@ class MotionBounds {
   void segment_rates(const RadiusTable& W, const Eigen::VectorXd& abs_dq,
                      const Eigen::VectorXd& V_a, const Eigen::VectorXd* V_b,
                      Eigen::VectorXd& lambda, const std::vector<int>* slots = nullptr) const;
+
+  /// Radii and speeds (for the edge's whole dq) at configuration q of an edge, into `out`.
+  void edge_point(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, KinematicsData& kin,
+                  EdgePointBounds& out, const std::vector<int>* slots = nullptr) const;
+
+  /// Bounds of the sub-segment [q(t0), q(t1)] of an edge q(t) = q_a + t dq, |dq| = abs_dq_edge,
+  /// from edge_point() at its start and end: every point of body B (slot b) moves, at a uniform
+  /// rate, at most out.rates[b] along it (no more than out.rates[b] |t' - t| / (t1 - t0)
+  /// between any q(t), q(t') of it), and at most out.W.row(b) · out.abs_dq. share = t1 - t0:
+  /// the ends' speeds scale with it (they are linear in dq). What certify() uses for each half
+  /// of a bisection; `slots` as for radii_at.
+  void sub_segment(const EdgePointBounds& start, const EdgePointBounds& end,
+                   const Eigen::VectorXd& abs_dq_edge, double share, SubSegmentBounds& out,
+                   const std::vector<int>* slots = nullptr) const;
+
+  /// Both halves of the bisection of the sub-segment [q(t0), q(t1)] of an edge at its midpoint
+  /// t_m, from edge_point() at q(t0), q(t_m) and q(t1): left = [t0, t_m], right = [t_m, t1]
+  /// (sub_segment with share (t1 - t0) / 2 each).
+  void bisect(const EdgePointBounds& at_t0, const EdgePointBounds& at_mid,
+              const EdgePointBounds& at_t1, const Eigen::VectorXd& abs_dq_edge, double t0,
+              double t1, SubSegmentBounds& left, SubSegmentBounds& right,
+              const std::vector<int>* slots = nullptr) const;
 
   /// Weights that hold along the whole straight segment between two configurations with radii
   /// R_a and R_b and |q_b - q_a| = abs_dq (file comment): λ_B = W.row(slot(B)) · abs_dq bounds

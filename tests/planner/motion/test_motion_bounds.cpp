@@ -5,6 +5,7 @@
 // ends, MotionBounds::segment_weights) are checked the same way, step by step: what the
 // certifier needs is a uniform rate (no point moves more than λ dt in any part dt of the
 // segment), and a bound without the growth term of motion_bounds.h must fail the same check.
+// The halves of the certifier's bisection (MotionBounds::bisect) are checked the same way.
 
 #include <gtest/gtest.h>
 
@@ -284,6 +285,93 @@ TEST(MotionBounds, SegmentWeightsBoundEveryPointAtAUniformRate) {
       "speed bounds %.2f\n",
       mean_ratio, rate_ratio_sum / ratio_count);
   EXPECT_LT(mean_ratio, 0.9) << "valid but no tighter than the whole-range bound";
+}
+
+TEST(MotionBounds, BisectionHalvesBoundEveryPointAtAUniformRate) {
+  // What certify() uses for each half of a bisection (MotionBounds::edge_point at the ends and
+  // midpoints of the edge, MotionBounds::bisect): along a random path down the bisection tree
+  // of random edges, every vertex of every moving body moves at most λ_B dt in every part dt of
+  // either half, with and without a held object. The speed term must win on some halves (it is
+  // what an unsound share scaling of the end speeds would break), and each half must be bounded
+  // from its own two ends.
+  constexpr int kBisectionDepth = 5;
+  const Scene scene = tables();
+  const RobotModel& robot = *scene.robot;
+  ASSERT_FALSE(scene.movables.empty());
+  const MovableObject& object = scene.movables.front();
+  ASSERT_FALSE(object.grasps.empty());
+  Attachment a;
+  a.movable = 0;
+  a.link = robot.tool_link();
+  a.X_LO = object.grasps.front().X_OG.inverse();
+  KinematicsData kin(robot);
+  int halves = 0, speed_wins = 0;
+  double worst_seen = 0;
+  for (const bool held : {false, true}) {
+    const std::optional<Attachment> attachment = held ? std::optional<Attachment>(a) : std::nullopt;
+    const TriangleMesh* mesh = held ? &object.mesh_O : nullptr;
+    const MotionBounds bounds(robot, attachment, mesh);
+    const std::vector<BodyPoints> bodies = moving_bodies(robot, bounds, attachment, mesh);
+    std::mt19937_64 rng(held ? 29 : 23);
+    for (int s = 0; s < kSegments; ++s) {
+      Eigen::VectorXd q_a, q_b;
+      random_segment(robot, rng, s, q_a, q_b);
+      const Eigen::VectorXd dq = q_b - q_a;
+      const Eigen::VectorXd abs_dq = dq.cwiseAbs();
+      EdgePointBounds at_t0, at_t1, at_mid;
+      bounds.edge_point(q_a, dq, kin, at_t0);
+      bounds.edge_point(q_b, dq, kin, at_t1);
+      double t0 = 0, t1 = 1;
+      for (int depth = 1; depth <= kBisectionDepth; ++depth) {
+        const double t_m = 0.5 * (t0 + t1);
+        bounds.edge_point(q_a + t_m * dq, dq, kin, at_mid);
+        SubSegmentBounds left, right;
+        bounds.bisect(at_t0, at_mid, at_t1, abs_dq, t0, t1, left, right);
+        for (const bool is_left : {true, false}) {
+          const SubSegmentBounds& half = is_left ? left : right;
+          const double h0 = is_left ? t0 : t_m, h1 = is_left ? t_m : t1;
+          const std::vector<double> steps =
+              largest_steps(scene, bodies, q_a + h0 * dq, q_a + h1 * dq);
+          const double worst = worst_rate(bodies, steps, half.rates);
+          worst_seen = std::max(worst_seen, worst);
+          EXPECT_LE(worst, 1.0) << (held ? "held, " : "empty hand, ") << "segment " << s
+                                << ", depth " << depth << (is_left ? ", left" : ", right");
+          // Each half's bounds are those of its own two ends. The dense check alone cannot see a
+          // half bounded from its neighbour's ends: that bound differs from the half's own by
+          // less than the slack of the growth terms on all of these halves.
+          EdgePointBounds at_h0, at_h1;
+          bounds.edge_point(q_a + h0 * dq, dq, kin, at_h0);
+          bounds.edge_point(q_a + h1 * dq, dq, kin, at_h1);
+          SubSegmentBounds own;
+          bounds.sub_segment(at_h0, at_h1, abs_dq, h1 - h0, own);
+          EXPECT_TRUE(((half.rates - own.rates).array().abs() <=
+                       kRelativeSlack * own.rates.array().abs() + kAbsoluteSlack)
+                          .all())
+              << "depth " << depth << (is_left ? ", left" : ", right") << " is not bounded from "
+              << "its own ends";
+          const Eigen::VectorXd weight_lambda = body_lambdas(half.W, half.abs_dq);
+          EXPECT_LE(worst_rate(bodies, steps, weight_lambda), 1.0);
+          for (const BodyPoints& b : bodies)
+            speed_wins += half.rates[b.slot] < 0.5 * weight_lambda[b.slot];
+          ++halves;
+        }
+        // Down one random half, as the bisection goes where a pair is still open.
+        if (rng() & 1) {
+          t1 = t_m;
+          std::swap(at_t1, at_mid);
+        } else {
+          t0 = t_m;
+          std::swap(at_t0, at_mid);
+        }
+      }
+    }
+  }
+  std::printf(
+      "%d bisection halves: worst point step / λ step = %.3f, speed bound at most half the "
+      "weight bound for %d bodies\n",
+      halves, worst_seen, speed_wins);
+  EXPECT_GT(speed_wins, 0) << "the speed term must matter on the halves";
+  EXPECT_GT(worst_seen, 0.25) << "the dense check must come near the bounds";
 }
 
 TEST(MotionBounds, SegmentPairBoundLimitsHowFastTheirDistanceCanChange) {
