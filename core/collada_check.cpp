@@ -271,6 +271,14 @@ class ColladaChecker {
   }
 
   void open(Element e) {
+    // assimp 5.2.5 builds bones from an instanced skin without relating its <v> indices and
+    // <vertex_weights count> to the joints, weights and mesh (SEGV, 2^63-byte allocation,
+    // ai_assert abort: tests/fuzz/regressions/mesh/dae-skin-*). Collision geometry needs no
+    // skin, so an instanced controller is refused rather than validated half-way.
+    if (e.name == "instance_controller")
+      fail(e.offset,
+           "<instance_controller> (a skinned or morphed instance) is not supported; "
+           "instance the mesh with <instance_geometry>");
     if (open_.size() >= kMaxElementDepth)
       fail(e.offset, "<" + printable(e.name) + "> is nested deeper than " +
                          std::to_string(kMaxElementDepth) +

@@ -41,7 +41,10 @@ bool has_collada_signature(const std::string& path);
 ///   through a null pointer when the array has no count);
 /// - every `count`, and an accessor's `stride` and `offset`, is a plain non-negative integer;
 /// - elements nest at most 512 deep (assimp 5.2.5 recurses per scene node: 10 000 nested
-///   `<node>`s overflowed its stack).
+///   `<node>`s overflowed its stack);
+/// - no `<instance_controller>`: assimp 5.2.5 builds bones from an instanced skin without
+///   checking its indices against its sources (SEGV, huge allocation or abort), and collision
+///   geometry needs no skin.
 /// The file ends at its first NUL byte, as for assimp's XML parser. Columns count characters
 /// (UTF-8; a leading byte-order mark is not one). Throws FileNotFoundError if
 /// unreadable and ParseError ("path:line:column: error: invalid COLLADA file: ...") for anything

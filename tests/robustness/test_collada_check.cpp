@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -369,6 +370,20 @@ TEST_F(ColladaCheckTest, DeepNestingIsRefusedAtTheLimitInLinearTime) {
   scene.replace(scene.find("<instance_geometry"), 0, nodes);
   // (line 9; COLLADA, library_visual_scenes, visual_scene and node "n" are open before)
   EXPECT_LT(cpu_seconds_of(scene, "9:3106 <node> is nested deeper than 512"), kMaxCpuSeconds);
+}
+
+TEST_F(ColladaCheckTest, InstancedControllersAreRefusedAtTheirTag) {
+  // The skin is fine as data (accepted above); instancing it makes assimp build bones from it.
+  std::string file = skin("8", "1 1 1 1 1 1 1 1", "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0");
+  const std::string geometry = "<instance_geometry url=\"#g\"/>";
+  const std::size_t at = file.find(geometry);
+  ASSERT_NE(at, std::string::npos);
+  file.replace(at, geometry.size(), "<instance_controller url=\"#c\"/>");
+  const std::string message = error_of(file);
+  EXPECT_NE(message.find("<instance_controller>"), std::string::npos) << message;
+  const std::size_t line_start = file.rfind('\n', at);
+  const std::size_t line = 1 + std::count(file.begin(), file.begin() + at, '\n');
+  EXPECT_EQ(where_of(file), std::to_string(line) + ":" + std::to_string(at - line_start));
 }
 
 TEST_F(ColladaCheckTest, LoadMeshChecksColladaByExtensionAndContentAndRefusesZae) {
