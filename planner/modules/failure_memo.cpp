@@ -159,18 +159,18 @@ bool FailureMemo::preference_is_safe(int target, const std::vector<int>& grasps,
   }
   auto closure = [&](std::size_t start, const std::vector<char>& picks) {
     std::vector<char> reached(n, 0);
-    std::vector<std::size_t> todo{start};
+    std::vector<std::size_t> frontier{start};
     reached[start] = 1;
-    while (!todo.empty()) {
-      const std::size_t v = todo.back();
-      todo.pop_back();
+    while (!frontier.empty()) {
+      const std::size_t v = frontier.back();
+      frontier.pop_back();
       for (std::size_t w = 0; w < n; ++w) {
         if (reached[w]) continue;
         const bool edge =
             v < np ? (w >= np && picks[v * ng + (w - np)]) : (w < np && put[w * ng + (v - np)]);
         if (edge) {
           reached[w] = 1;
-          todo.push_back(w);
+          frontier.push_back(w);
         }
       }
     }

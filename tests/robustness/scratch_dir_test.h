@@ -1,6 +1,6 @@
 #pragma once
 // A fresh, empty directory per test (named after the test and the process, so parallel CTest
-// runs do not meet), removed afterwards: the fixture of the output-file tests.
+// runs do not meet), removed afterwards: the fixture of the output-file and reader tests.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -29,6 +29,12 @@ class ScratchDirTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  /// Writes `bytes` to `name` in the directory; returns the file's path.
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string file = path(name);
+    std::ofstream(file, std::ios::binary) << bytes;
+    return file;
+  }
   std::size_t files_in_dir() const {
     return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir_),
                                                   std::filesystem::directory_iterator()));

@@ -15,6 +15,7 @@
 #include "core/collada_check.h"
 #include "core/error.h"
 #include "core/mesh_io.h"
+#include "tests/robustness/scratch_dir_test.h"
 
 namespace attache {
 namespace {
@@ -68,22 +69,9 @@ std::string skin(const std::string& count, const std::string& vcount, const std:
   return file;
 }
 
-class ColladaCheckTest : public ::testing::Test {
+class ColladaCheckTest : public test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("attache_collada_check_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const std::string file = (dir_ / name).string();
-    std::ofstream(file, std::ios::binary) << bytes;
-    return file;
-  }
+  ColladaCheckTest() : ScratchDirTest("attache_collada_check_") {}
 
   /// "L:C message" of the ParseError for `bytes`, or "accepted".
   std::string error_of(const std::string& bytes) const {
@@ -105,8 +93,6 @@ class ColladaCheckTest : public ::testing::Test {
     const std::string message = error_of(bytes);
     return message.substr(0, message.find(' '));
   }
-
-  fs::path dir_;
 };
 
 TEST_F(ColladaCheckTest, ValidFilesPassAndLoad) {

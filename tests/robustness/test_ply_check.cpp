@@ -11,6 +11,7 @@
 #include "core/mesh_io.h"
 #include "core/ply_check.h"
 #include "core/primitives.h"
+#include "tests/robustness/scratch_dir_test.h"
 
 namespace attache {
 namespace {
@@ -22,22 +23,9 @@ const std::string kTetHeader =
     "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
 const std::string kTetBody = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
-class PlyCheckTest : public ::testing::Test {
+class PlyCheckTest : public test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("attache_ply_check_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const std::string file = (dir_ / name).string();
-    std::ofstream(file, std::ios::binary) << bytes;
-    return file;
-  }
+  PlyCheckTest() : ScratchDirTest("attache_ply_check_") {}
 
   /// The ParseError's message for `bytes`, with "file:line:column: error: " replaced by "L:C ".
   std::string error_of(const std::string& bytes) const {
@@ -52,8 +40,6 @@ class PlyCheckTest : public ::testing::Test {
     }
     return "accepted";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(PlyCheckTest, WellFormedAsciiAndBinaryFilesPass) {
