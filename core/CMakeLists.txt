@@ -11,6 +11,7 @@ attache_library(attache_core
           obj_reader.cpp
           ply_check.cpp
           collada_check.cpp
+          file_bytes.cpp
           output_file.cpp
           robot_model.cpp
           kinematics.cpp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_bytes.h"
 
 namespace attache {
 
@@ -514,11 +515,7 @@ bool has_collada_signature(const std::string& path) {
 }
 
 void check_collada_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileNotFoundError(path, "cannot open");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FileNotFoundError(path, "read error");
-  ColladaChecker(path, std::move(data)).check();
+  ColladaChecker(path, read_file_bytes(path)).check();
 }
 
 }  // namespace attache

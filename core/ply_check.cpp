@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_bytes.h"
 
 namespace attache {
 
@@ -296,11 +297,7 @@ bool has_ply_magic(const std::string& path) {
 }
 
 void check_ply_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileNotFoundError(path, "cannot open");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FileNotFoundError(path, "read error");
-  PlyChecker(path, std::move(data)).check();
+  PlyChecker(path, read_file_bytes(path)).check();
 }
 
 }  // namespace attache
