@@ -55,7 +55,7 @@ GeometricValidator::GeometricValidator(std::shared_ptr<const Scene> scene)
     b.kind = kind;
     b.index = index;
     b.box_local = mesh.aabb();
-    b.model = std::make_unique<proximity::FclMeshModel>(mesh);
+    b.mesh = &mesh;
     bodies_.push_back(std::move(b));
   };
   for (std::size_t l = 0; l < robot.links().size(); ++l)
@@ -72,6 +72,7 @@ GeometricValidator::GeometricValidator(std::shared_ptr<const Scene> scene)
     add(scene_->movables[i].name, BodyKind::Movable, static_cast<int>(i),
         scene_->movables[i].mesh_O);
   }
+  models_ = std::make_unique<LazyModel[]>(bodies_.size());
   // The held object sits between the fingers: links rigidly joined to (or directly connected
   // with) the tool link touch it by design.
   const int tool = robot.tool_link();
@@ -84,6 +85,15 @@ GeometricValidator::GeometricValidator(std::shared_ptr<const Scene> scene)
 }
 
 GeometricValidator::~GeometricValidator() = default;
+
+const proximity::FclMeshModel& GeometricValidator::model(int body) const {
+  LazyModel& m = models_[static_cast<std::size_t>(body)];
+  std::call_once(m.built, [&] {
+    m.model =
+        std::make_unique<proximity::FclMeshModel>(*bodies_[static_cast<std::size_t>(body)].mesh);
+  });
+  return *m.model;
+}
 
 std::vector<std::pair<int, int>> GeometricValidator::pairs(int held_movable) const {
   const RobotModel& robot = *scene_->robot;
@@ -122,7 +132,6 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
   const double safety = scene.options.safety_distance;
   const double limit = safety - kTolerance;  // what every pair without an exception keeps
   out.clearance_range_end = limit + kMeasureRange;
-  const int n_bodies = static_cast<int>(bodies_.size());
 
   std::vector<Isometry3> world = plan.X_WM_initial;
   std::vector<int> last_place(scene.movables.size(), -1);
@@ -132,6 +141,8 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
   KinematicsData kin(robot);
   std::vector<Isometry3> X_WB(bodies_.size());
   std::vector<Aabb> box_W(bodies_.size());
+  // Bodies are posed on demand: a sample usually measures one or two pairs of hundreds.
+  std::vector<long> posed_at(bodies_.size(), -1);  // per body: the sample X_WB/box_W are of
 
   const auto is_gripper = [&](const Body& b) {
     return b.kind == BodyKind::Link &&
@@ -238,7 +249,10 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
       }
       const bool attached = ph.attached;
       forward_kinematics(robot, scene.X_WR, q, kin);
-      for (int b = 0; b < n_bodies; ++b) {
+      const long sample = out.samples++;
+      const auto pose = [&](int b) {
+        if (posed_at[b] == sample) return;
+        posed_at[b] = sample;
         const Body& body = bodies_[b];
         switch (body.kind) {
           case BodyKind::Link:
@@ -256,12 +270,13 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
             break;
         }
         box_W[b] = world_box(body.box_local, X_WB[b]);
-      }
-      ++out.samples;
-      const Vec3 p_O = X_WB[movable_body_[m]].translation();
+      };
+      std::optional<Vec3> p_O;  // the target's origin, for the contact zone
       for (std::size_t p = 0; p < ph.pairs.size(); ++p) {
         if (!all && ph.budget[p] > kExhausted) continue;
         const auto [ia, ib] = ph.pairs[p];
+        pose(ia);
+        pose(ib);
         const Body& a = bodies_[ia];
         const Body& b = bodies_[ib];
         const bool a_is_target = a.kind == BodyKind::Movable && a.index == m;
@@ -274,9 +289,14 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
         if (attached && (a_is_target || b_is_target)) {
           const Body& other = a_is_target ? b : a;
           if (other.kind == BodyKind::Static &&
-              (other.index == support_from || other.index == support_to))
-            in_zone = std::max(kContactZone - (p_O - p_start).norm(),
-                               kContactZone - (p_O - p_goal).norm());
+              (other.index == support_from || other.index == support_to)) {
+            if (!p_O) {
+              pose(movable_body_[m]);
+              p_O = X_WB[movable_body_[m]].translation();
+            }
+            in_zone = std::max(kContactZone - (*p_O - p_start).norm(),
+                               kContactZone - (*p_O - p_goal).norm());
+          }
         }
         // Clear while the distance keeps its limit, or (in the zone) until the object leaves it.
         const auto budget_for = [&](double d) { return std::max(in_zone, d - pair_limit); };
@@ -286,8 +306,8 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
           ++out.pair_aabb_skips;
           continue;
         }
-        const proximity::DistanceResult r = a.model->distance(
-            X_WB[ia], *b.model, X_WB[ib],
+        const proximity::DistanceResult r = model(ia).distance(
+            X_WB[ia], model(ib), X_WB[ib],
             proximity::QueryRequest::exact().with_cutoff(pair_limit + kMeasureRange));
         ++out.pair_distances;
         const double d = std::max(lb, r.distance);
@@ -321,10 +341,15 @@ GeometricValidation GeometricValidator::validate(const PlanGeometry& plan,
       int i = from;
       double f = 0;          // position in segment i (waypoint i → i + 1)
       double travelled = 0;  // largest pair motion since the last sample
+      int rate_of = -1;      // the segment `rate` is for (several samples share a segment)
+      Eigen::VectorXd rate;  // per pair, per unit of segment
+      double rate_max = 0;
       while (i < to) {
-        const Eigen::VectorXd dq = (s.q[i + 1] - s.q[i]).cwiseAbs();
-        const Eigen::VectorXd rate = ph.W * dq;  // per pair, per unit of segment
-        const double rate_max = n_pairs > 0 ? rate.maxCoeff() : 0.0;
+        if (rate_of != i) {
+          rate = ph.W * (s.q[i + 1] - s.q[i]).cwiseAbs();
+          rate_max = n_pairs > 0 ? rate.maxCoeff() : 0.0;
+          rate_of = i;
+        }
         if (!(rate_max > 0)) {
           ++i, f = 0;
           continue;

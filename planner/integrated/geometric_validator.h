@@ -22,6 +22,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,9 @@ class GeometricValidator {
   static constexpr double kContactZone = 0.08;
 
   /// `scene` (its safety distance is the one the plan was made with) must outlive the validator.
-  /// Builds an FCL hierarchy per body.
+  /// A body's FCL hierarchy is built the first time one of its pairs comes close enough to be
+  /// measured (once, thread-safe): most plans never come near most of a scene's meshes, and
+  /// building all of them was a third of a dexterity plan's validation.
   explicit GeometricValidator(std::shared_ptr<const Scene> scene);
   ~GeometricValidator();
 
@@ -89,16 +92,23 @@ class GeometricValidator {
     BodyKind kind = BodyKind::Static;
     int index = -1;  ///< into RobotModel::links(), Scene::statics or Scene::movables
     Aabb box_local;
+    const TriangleMesh* mesh = nullptr;  ///< the scene's (or the robot's) collision mesh
+  };
+  /// A body's FCL hierarchy, built on first use.
+  struct LazyModel {
+    std::once_flag built;
     std::unique_ptr<proximity::FclMeshModel> model;
   };
+  const proximity::FclMeshModel& model(int body) const;
   /// The pairs checked while `held` (movable index, -1: none) is attached: robot side first.
   std::vector<std::pair<int, int>> pairs(int held) const;
 
   std::shared_ptr<const Scene> scene_;
   manipulation::DomainEncoding encoding_;
   std::vector<Body> bodies_;
-  std::vector<int> movable_body_;     ///< per movable: body index or -1
-  std::vector<bool> grips_attached_;  ///< per body: a link the held object may touch
+  std::unique_ptr<LazyModel[]> models_;  ///< per body (once_flag is not movable)
+  std::vector<int> movable_body_;        ///< per movable: body index or -1
+  std::vector<bool> grips_attached_;     ///< per body: a link the held object may touch
   std::vector<int> gripper_links_;
 };
 

@@ -4,7 +4,8 @@
 //   integrated_validation_bench [--repeat N] [--seed S] PROBLEM.pddl...
 //
 // Each problem is planned once (validation off), then the plan is checked N times; one line per
-// problem: CPU median of the checks, samples, FCL distance queries, AABB skips, min clearance.
+// problem: CPU of the validator's construction and first check, CPU median of the checks, samples,
+// FCL distance queries, AABB skips, min clearance.
 
 #include <algorithm>
 #include <cstdio>
@@ -48,9 +49,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf(
-      "| problem | steps | CPU: FCL models + check median [s] | samples | FCL queries | AABB skips "
+      "| problem | steps | CPU: validator + first check [s] | CPU: check median [s] | samples | "
+      "FCL queries | AABB skips "
       "| "
-      "min clearance [mm] | valid |\n|---|---|---|---|---|---|---|---|\n");
+      "min clearance [mm] | valid |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& p : problems) {
     integrated::IntegratedOptions o;
     o.seed = seed;
@@ -58,15 +60,17 @@ int main(int argc, char** argv) {
     o.validate = false;
     const integrated::IntegratedResult r = integrated::plan_problem_file(p, o);
     if (!r.solved) {
-      std::printf("| %s | unsolved | | | | | | |\n", p.c_str());
+      std::printf("| %s | unsolved | | | | | | | |\n", p.c_str());
       continue;
     }
     auto scene = std::make_shared<Scene>(load_scene(r.scene_file));
+    // What a plan's validation costs: the validator and its first check, which builds the FCL
+    // hierarchies of the bodies it comes near; the repeats time the check alone.
     const double c_build = cpu_seconds();
     const integrated::GeometricValidator validator(scene);
-    const double build_seconds = cpu_seconds() - c_build;
+    integrated::GeometricValidation v = validator.validate(r.geometry);
+    const double first_seconds = cpu_seconds() - c_build;
     std::vector<double> cpu;
-    integrated::GeometricValidation v;
     for (int k = 0; k < repeat; ++k) {
       const double c0 = cpu_seconds();
       v = validator.validate(r.geometry);
@@ -77,8 +81,8 @@ int main(int argc, char** argv) {
     const bool exact = v.min_clearance < v.clearance_range_end;
     std::snprintf(clearance, sizeof clearance, "%s%.1f", exact ? "" : "> ",
                   (exact ? v.min_clearance : v.clearance_range_end) * 1e3);
-    std::printf("| %s | %zu | %.3f + %.3f | %ld | %ld | %ld | %s | %s |\n", p.c_str(),
-                r.geometry.steps.size(), build_seconds, cpu[cpu.size() / 2], v.samples,
+    std::printf("| %s | %zu | %.3f | %.3f | %ld | %ld | %ld | %s | %s |\n", p.c_str(),
+                r.geometry.steps.size(), first_seconds, cpu[cpu.size() / 2], v.samples,
                 v.pair_distances, v.pair_aabb_skips, clearance,
                 v.valid ? "yes" : ("NO: " + v.reason).c_str());
     std::fflush(stdout);
