@@ -91,6 +91,7 @@ nlohmann::json to_json(const PlanResult& r) {
             {"rejected_by_conditions", s.rejected_by_conditions},
             {"restarts", s.restarts},
             {"deferred", s.deferred},
+            {"lookahead_states", s.lookahead_states},
             {"retired_heuristics", s.retired_heuristics},
             {"initial_h", s.initial_h},
             {"grounding_seconds", r.grounding_seconds},

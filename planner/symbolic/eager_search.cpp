@@ -1,15 +1,36 @@
 #include "planner/symbolic/eager_search.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace attache::symbolic {
+
+namespace {
+
+/// A lookahead of one operator only reaches a successor the expansion generates anyway.
+constexpr std::size_t kMinLookaheadSteps = 2;
+/// Lookahead states in a row from one expansion while each lowers the estimate.
+constexpr int kMaxLookaheadChain = 64;
+
+bool propositional_preconditions_hold(const GroundOperator& op, const StateView& state) {
+  for (AtomId a : op.pre_pos) {
+    if (!state.atom(a)) return false;
+  }
+  for (AtomId a : op.pre_neg) {
+    if (state.atom(a)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 EagerSearch::EagerSearch(const GroundTask& task, const SuccessorGenerator& generator,
                          ModuleOracle* modules, const SearchLimits& limits,
                          EagerSearchOptions options)
     : SearchEngine(task, generator, modules, limits),
       options_(std::move(options)),
-      greedy_(options_.weight < 0) {
+      greedy_(options_.weight < 0),
+      lookahead_state_(&layout_) {
   assert(!options_.heuristics.empty());
   for (std::size_t i = 0; i < options_.heuristics.size(); ++i) {
     regular_list_.push_back(open_.add_list(false));
@@ -84,6 +105,100 @@ void EagerSearch::push(StateId id, bool preferred) {
   note_progress(id);
 }
 
+bool EagerSearch::deletes_precondition_of_others(OperatorId o, std::size_t self) const {
+  const GroundOperator& op = task_.operators[o];
+  auto readded = [&op](AtomId a) {
+    for (const std::vector<AtomId>* adds :
+         {&op.start.unconditional.add, &op.end.unconditional.add}) {
+      if (std::find(adds->begin(), adds->end(), a) != adds->end()) return true;
+    }
+    return false;
+  };
+  for (const std::vector<AtomId>* dels : {&op.start.unconditional.del, &op.end.unconditional.del}) {
+    for (AtomId d : *dels) {
+      if (readded(d)) continue;  // e.g. a lock taken at the start and given back at the end
+      for (std::size_t c : candidates_) {
+        if (c == self) continue;
+        const std::vector<AtomId>& pre = task_.operators[lookahead_plan_[c].op].pre_pos;
+        if (std::binary_search(pre.begin(), pre.end(), d)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+void EagerSearch::lookahead_from(StateId id) {
+  const std::size_t n = options_.heuristics.size();
+  for (int chain = 0; chain < kMaxLookaheadChain; ++chain) {
+    const std::vector<RelaxedPlanStep>* plan = options_.heuristics[0]->relaxed_plan();
+    if (plan == nullptr || plan->size() < kMinLookaheadSteps) return;
+    lookahead_plan_.assign(plan->begin(), plan->end());
+    std::stable_sort(
+        lookahead_plan_.begin(), lookahead_plan_.end(),
+        [](const RelaxedPlanStep& a, const RelaxedPlanStep& b) { return a.cost < b.cost; });
+    lookahead_state_.assign(registry_.view(id).data());
+    std::vector<OperatorId> applied;
+    double cost = 0.0;
+    // Cheapest applicable operator first, again from the start after each application: an
+    // operator the relaxed plan needs later often becomes applicable only then. An operator
+    // that deletes a precondition of another applicable one of the plan waits while there is one
+    // that does not (a truck loads what the plan loads here before it drives off).
+    for (;;) {
+      std::size_t pick = lookahead_plan_.size();
+      std::size_t fallback = lookahead_plan_.size();
+      candidates_.clear();
+      for (std::size_t i = 0; i < lookahead_plan_.size(); ++i) {
+        const GroundOperator& op = task_.operators[lookahead_plan_[i].op];
+        if (!op.artificial && propositional_preconditions_hold(op, lookahead_state_.view())) {
+          candidates_.push_back(i);
+        }
+      }
+      for (std::size_t i : candidates_) {
+        if (!deletes_precondition_of_others(lookahead_plan_[i].op, i)) {
+          pick = i;
+          break;
+        }
+        if (fallback == lookahead_plan_.size()) fallback = i;
+      }
+      if (pick == lookahead_plan_.size()) pick = fallback;
+      if (pick == lookahead_plan_.size()) break;
+      const OperatorId o = lookahead_plan_[pick].op;
+      AppliedStep step;
+      const bool ok = applier_.apply(task_.operators[o], lookahead_state_.view(), scratch_, &step);
+      // Applied or refused by its runtime conditions (a module saying no): either way it is not
+      // tried again, so a refused module call is not repeated in every later state.
+      lookahead_plan_.erase(lookahead_plan_.begin() + static_cast<std::ptrdiff_t>(pick));
+      if (!ok) {
+        ++stats_.rejected_by_conditions;
+        continue;
+      }
+      lookahead_state_.assign(scratch_.data());
+      applied.push_back(o);
+      cost += step.cost;
+    }
+    if (applied.size() < kMinLookaheadSteps) return;
+    const auto [sid, is_new] = register_state(lookahead_state_.data());
+    if (!is_new) return;
+    parent_[sid] = id;
+    creating_op_[sid] = applied.back();
+    g_[sid] = g_[id] + cost;
+    ++stats_.generated;
+    ++stats_.lookahead_states;
+    stats_.lookahead_steps += static_cast<std::int64_t>(applied.size());
+    macro_ops_.emplace(sid, std::move(applied));
+    if (!evaluate(sid, registry_.view(sid))) {
+      status_[sid] = NodeStatus::DeadEnd;
+      ++stats_.dead_ends;
+      return;
+    }
+    status_[sid] = NodeStatus::Open;
+    push(sid, true);
+    if (is_goal(registry_.view(sid))) return;  // popped first from the preferred lists
+    if (!(h_[std::size_t(sid) * n] < h_[std::size_t(id) * n])) return;
+    id = sid;
+  }
+}
+
 SearchStatus EagerSearch::search() {
   StateBuffer init = make_initial_state(task_, &layout_);
   const StateId root = register_state(init.data()).first;
@@ -94,6 +209,7 @@ SearchStatus EagerSearch::search() {
   stats_.initial_h = h_[0];
   status_[root] = NodeStatus::Open;
   push(root, false);
+  if (options_.lookahead && greedy_) lookahead_from(root);
 
   SearchStatus why;
   while (!open_.empty()) {
@@ -115,6 +231,7 @@ SearchStatus EagerSearch::search() {
       // with this state's h may count as novel for an atom it shares with it. Recording the
       // atoms under its own h too was not what transport p27 was measured with (docs/pddl.md).
       note_progress(e.id);
+      if (options_.lookahead && greedy_) lookahead_from(e.id);
     }
     if (is_goal(s)) {
       set_solution(e.id);

@@ -32,6 +32,16 @@ struct EagerSearchOptions {
   /// popped — lazy search's one evaluation per expansion, with duplicates detected and novelty
   /// ranked on the generated states.
   bool defer_preferred = false;
+  /// Greedy only: after a state is evaluated, apply the operators of the first heuristic's
+  /// relaxed plan, cheapest first, as long as one is applicable (its runtime and module
+  /// conditions checked as in any expansion; one that fails is dropped), and queue the state
+  /// reached after at least kMinLookaheadSteps of them, evaluated, as a preferred successor —
+  /// YAHSP's lookahead (Vidal 2004) without its plan repair. A lookahead state with a lower
+  /// estimate than its origin looks ahead again (up to kMaxLookaheadChain states). Where FF's
+  /// values rise with each pick-up (the relaxed plan had chosen another vehicle), the lookahead
+  /// carries the whole relaxed plan out at once instead of searching the plateau behind every
+  /// load (transport p29, p30).
+  bool lookahead = false;
 };
 
 class EagerSearch final : public SearchEngine {
@@ -53,6 +63,11 @@ class EagerSearch final : public SearchEngine {
   /// Records the best h values reached (progress for the search engine's reports) and, when the
   /// state improves one of them, boosts the preferred lists by options_.boost.
   void note_progress(StateId id);
+  /// Relaxed-plan lookahead from the evaluated state `id` (options_.lookahead).
+  void lookahead_from(StateId id);
+  /// Whether operator `o` (lookahead_plan_[self]) deletes, for good, a propositional
+  /// precondition of another of the lookahead's applicable candidates_.
+  bool deletes_precondition_of_others(OperatorId o, std::size_t self) const;
 
   EagerSearchOptions options_;
   bool greedy_;
@@ -73,6 +88,9 @@ class EagerSearch final : public SearchEngine {
   std::vector<OperatorId> ops_;
   int novelty_list_ = -1;
   NoveltyTable novelty_;
+  std::vector<RelaxedPlanStep> lookahead_plan_;  ///< scratch of lookahead_from()
+  std::vector<std::size_t> candidates_;          ///< lookahead_plan_ indices applicable now
+  StateBuffer lookahead_state_;
 };
 
 }  // namespace attache::symbolic

@@ -419,6 +419,7 @@ bool FFHeuristic::explore_with(const StateView& state, std::vector<Scratch>& scr
 double FFHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* preferred) {
   explore(state);
   double hadd = 0.0;
+  relaxed_plan_.clear();
   for (std::int32_t g : goals_) {
     if (!(prop_cost_[g] < kInfinity)) {
       last_hadd_ = kInfinity;
@@ -445,6 +446,7 @@ double FFHeuristic::evaluate(const StateView& state, std::vector<OperatorId>* pr
     if (in_plan_[u.op] == epoch_) continue;
     in_plan_[u.op] = epoch_;
     const OperatorId o = u.op;
+    relaxed_plan_.push_back({prop_cost_[p], o});
     h += std::isnan(static_cost_[o]) ? op_cost_[o] : static_cost_[o];
     if (preferred != nullptr) {
       const GroundOperator& op = task_.operators[o];

@@ -36,6 +36,8 @@ class FFHeuristic final : public Heuristic {
 
   double evaluate(const StateView& state, std::vector<OperatorId>* preferred) override;
   const char* name() const override { return "ff"; }
+  /// The relaxed plan of the last finite evaluation (every operator once).
+  const std::vector<RelaxedPlanStep>* relaxed_plan() const override { return &relaxed_plan_; }
 
   /// h_add value of the last evaluate() call (sum of the goals' h_add costs); for tests.
   double last_hadd() const { return last_hadd_; }
@@ -123,6 +125,7 @@ class FFHeuristic final : public Heuristic {
   std::vector<std::pair<double, std::int32_t>> heap_;  ///< non-integral costs: binary heap
   std::vector<std::int32_t> stack_;
   double last_hadd_ = 0.0;
+  std::vector<RelaxedPlanStep> relaxed_plan_;
 };
 
 }  // namespace attache::symbolic

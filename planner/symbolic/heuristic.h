@@ -8,6 +8,13 @@
 
 namespace attache::symbolic {
 
+/// One operator of a relaxed plan: `cost` is the relaxed (h_add) cost of the atom the
+/// extraction chose it for, an order in which the plan's operators can become applicable.
+struct RelaxedPlanStep {
+  double cost;
+  OperatorId op;
+};
+
 class Heuristic {
  public:
   virtual ~Heuristic() = default;
@@ -19,6 +26,11 @@ class Heuristic {
 
   /// Short name for statistics ("ff", "goalcount").
   virtual const char* name() const = 0;
+
+  /// The operators of the relaxed plan behind the last finite evaluate() value, each with the
+  /// relaxed cost of the atom it was chosen for (cheapest first is a valid order to try them);
+  /// null for heuristics that build no relaxed plan. Valid until the next evaluate().
+  virtual const std::vector<RelaxedPlanStep>* relaxed_plan() const { return nullptr; }
 };
 
 /// Number of unsatisfied propositional goal literals (numeric/module goals count once if false).

@@ -31,6 +31,10 @@ class PairFilteredHeuristic final : public Heuristic {
   PairFilteredHeuristic(Heuristic& inner, const GroundTask& task) : inner_(inner), task_(task) {}
   double evaluate(const StateView& state, std::vector<OperatorId>* preferred) override;
   const char* name() const override { return inner_.name(); }
+  /// The inner heuristic's relaxed plan: the pair test only turns values into dead ends.
+  const std::vector<RelaxedPlanStep>* relaxed_plan() const override {
+    return inner_.relaxed_plan();
+  }
   /// States the pair test turned into dead ends so far.
   std::int64_t pruned() const { return pruned_; }
   /// States the pair test ran on.

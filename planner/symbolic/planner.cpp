@@ -43,7 +43,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
                      const SearchLimits& limits, SearchAlgorithm algorithm, double weight,
                      bool preferred, bool with_goalcount, HeuristicCost cost_type, bool pair_check,
                      bool novelty = false, bool defer_non_preferred = false,
-                     bool defer_preferred = false) {
+                     bool defer_preferred = false, bool lookahead = false) {
   FFHeuristic ff(task, cost_type, oracle);
   GoalCountHeuristic gc(task);
   std::unique_ptr<PairFilteredHeuristic> filtered;
@@ -68,6 +68,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
     o.novelty_list = novelty && algorithm == SearchAlgorithm::EagerGreedy;
     o.defer_non_preferred = defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy;
     o.defer_preferred = o.defer_non_preferred && defer_preferred;
+    o.lookahead = lookahead && algorithm == SearchAlgorithm::EagerGreedy;
     if (algorithm == SearchAlgorithm::WeightedAStar) {
       o.weight = weight;
       char buf[64];
@@ -89,6 +90,7 @@ SearchRun run_search(const GroundTask& task, const SuccessorGenerator& gen, Modu
   if (defer_non_preferred && algorithm == SearchAlgorithm::EagerGreedy) {
     run.name += defer_preferred ? "+deferred(all)" : "+deferred";
   }
+  if (lookahead && algorithm == SearchAlgorithm::EagerGreedy) run.name += "+lookahead";
   run.status = engine->run();
   run.plan = engine->plan();
   run.stats = engine->statistics();
@@ -107,6 +109,8 @@ void add(SearchStatistics& a, const SearchStatistics& b) {
   a.rejected_by_conditions += b.rejected_by_conditions;
   a.retired_heuristics += b.retired_heuristics;
   a.deferred += b.deferred;
+  a.lookahead_states += b.lookahead_states;
+  a.lookahead_steps += b.lookahead_steps;
   a.search_seconds += b.search_seconds;
 }
 
@@ -215,7 +219,8 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
                          options.pair_dead_end_check, novelty, plateau,
-                         plateau && options.plateau_defer_preferred)
+                         plateau && options.plateau_defer_preferred,
+                         plateau && options.plateau_lookahead)
             : run_search(task, generator, oracle, second, SearchAlgorithm::LazyGreedy,
                          options.weight, false, options.goal_count, cost_type,
                          options.pair_dead_end_check);

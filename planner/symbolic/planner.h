@@ -99,6 +99,10 @@ struct PlannerOptions {
   /// Transport p28: 30 000 evaluations for 30 000 expansions instead of 81 000 for 16 000,
   /// ~40 % less CPU in the restart; p24-p27 within ±20 %.
   bool plateau_defer_preferred = true;
+  /// The plateau restart also looks ahead along FF's relaxed plans (EagerSearchOptions::
+  /// lookahead): transport's FF values rise with most pick-ups, so the restart otherwise
+  /// searches a plateau behind every load (p29: ~100 000 expansions, over 60 s of CPU).
+  bool plateau_lookahead = true;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;
   /// Run the improvement search (see distance_first) also when the plan came from the restart;

@@ -68,6 +68,10 @@ struct SearchStatistics {
   /// Eager GBFS with defer_non_preferred: successors queued under their parent's values, to be
   /// evaluated only if popped (the portfolio's plateau restart).
   std::int64_t deferred = 0;
+  /// States reached by a relaxed-plan lookahead (EagerSearchOptions::lookahead), and the
+  /// operators those lookaheads applied.
+  std::int64_t lookahead_states = 0;
+  std::int64_t lookahead_steps = 0;
   double initial_h = 0.0;
   double search_seconds = 0.0;
 };

@@ -130,7 +130,14 @@ void SearchEngine::note_h(double h) {
 void SearchEngine::set_solution(StateId goal) {
   plan_.clear();
   plan_cost_ = g_[goal];
-  for (StateId s = goal; parent_[s] != kNoState; s = parent_[s]) plan_.push_back(creating_op_[s]);
+  for (StateId s = goal; parent_[s] != kNoState; s = parent_[s]) {
+    const auto macro = macro_ops_.find(s);
+    if (macro == macro_ops_.end()) {
+      plan_.push_back(creating_op_[s]);
+    } else {
+      plan_.insert(plan_.end(), macro->second.rbegin(), macro->second.rend());
+    }
+  }
   std::reverse(plan_.begin(), plan_.end());
 }
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "planner/symbolic/module_oracle.h"
@@ -63,6 +64,9 @@ class SearchEngine {
   std::vector<OperatorId> creating_op_;
   std::vector<double> g_;
   std::vector<NodeStatus> status_;
+  /// States reached from parent_[s] by several operators at once (a lookahead): the operators,
+  /// in order, the last one being creating_op_[s]. set_solution() expands them.
+  std::unordered_map<StateId, std::vector<OperatorId>> macro_ops_;
 
   SearchStatistics stats_;
   std::vector<OperatorId> plan_;

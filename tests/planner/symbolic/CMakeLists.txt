@@ -5,7 +5,7 @@
 # load the libraries from tests/planner/modules.
 foreach(name pddl_lexer pddl_parser pddl_benchmarks module_runtime plan_reader plan_validator tfd_modular
                 grounder ff_heuristic search module_cache ipc_search grounding_limits
-                pair_reachability plateau_restart)
+                pair_reachability plateau_restart lookahead)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp")
     attache_test(test_symbolic_${name} SOURCES test_${name}.cpp DEPS attache_symbolic
                  LABELS planner symbolic TIMEOUT 120)

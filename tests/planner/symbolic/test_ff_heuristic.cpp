@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
+#include <utility>
 
 #include "planner/symbolic/ff_heuristic.h"
 #include "tests/planner/symbolic/search_test_util.h"
@@ -51,6 +53,28 @@ TEST(FFHeuristic, UnitCostValuesAndPreferredOperators) {
   expected.insert(expected.end(), ac.begin(), ac.end());
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(pref, expected);  // (drive c d) is in the relaxed plan but not applicable
+}
+
+TEST(FFHeuristic, RelaxedPlanListsEachOperatorOnceWithTheCostOfItsAtom) {
+  const auto g = ground_text(kChain, kChainProblem);
+  FFHeuristic h(g.task, HeuristicCost::One, nullptr);
+  ASSERT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 3.0);
+  const std::vector<RelaxedPlanStep>* plan = h.relaxed_plan();
+  ASSERT_NE(plan, nullptr);
+  // {a->b for (visited b) at 1, a->c for (at c) at 1, c->d for (visited d) at 2}: h_FF's three.
+  std::vector<std::pair<std::string, double>> got;
+  for (const RelaxedPlanStep& s : *plan) got.emplace_back(g.task.operators[s.op].name, s.cost);
+  std::sort(got.begin(), got.end());
+  const std::vector<std::pair<std::string, double>> expected{
+      {"(drive a b)", 1.0}, {"(drive a c)", 1.0}, {"(drive c d)", 2.0}};
+  EXPECT_EQ(got, expected);
+  // A goal state has an empty relaxed plan (the previous one is not kept).
+  const auto done = ground_text(kChain, R"(
+(define (problem p) (:domain chain)
+  (:objects a b - place) (:init (at a) (visited b) (road a b)) (:goal (visited b))))");
+  FFHeuristic hd(done.task, HeuristicCost::One, nullptr);
+  h_of_initial(done.task, hd, nullptr);
+  EXPECT_TRUE(hd.relaxed_plan()->empty());
 }
 
 TEST(FFHeuristic, PlusOneCostsAndGoalStateIsZero) {

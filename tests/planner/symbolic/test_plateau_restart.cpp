@@ -95,7 +95,10 @@ PlannerOptions stalling_portfolio() {
 
 TEST(PlateauRestart, PortfolioRestartAlternatesNoveltyAndDefersNonPreferredSuccessors) {
   const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
-  const PlannerOptions o = stalling_portfolio();
+  PlannerOptions o = stalling_portfolio();
+  // The lookahead reaches this goal from the restart's initial state without deferring a
+  // successor (LooksAheadAlongRelaxedPlansUnlessTurnedOff below); off, the deferral is seen.
+  o.plateau_lookahead = false;
   const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
   ASSERT_EQ(r.status, SearchStatus::Solved) << to_string(r.status);
   // The first (lazy, unit-cost) search stalled without retiring the goal count for dead ends:
@@ -128,6 +131,23 @@ TEST(PlateauRestart, PortfolioRestartAlternatesNoveltyAndDefersNonPreferredSucce
   EXPECT_EQ(plain.algorithm.find("+deferred"), std::string::npos) << plain.algorithm;
   EXPECT_EQ(plain.search.deferred, 0);
   EXPECT_TRUE(validate_steps(g, plain).valid);
+}
+
+TEST(PlateauRestart, LooksAheadAlongRelaxedPlansUnlessTurnedOff) {
+  const Grounded g = ground_text(kCostGripper, cost_gripper_problem(kBalls));
+  PlannerOptions o = stalling_portfolio();
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << to_string(r.status);
+  EXPECT_NE(r.algorithm.find("+deferred(all)+lookahead"), std::string::npos) << r.algorithm;
+  EXPECT_GT(r.search.lookahead_states, 0);
+  const ValidationResult v = validate_steps(g, r);
+  EXPECT_TRUE(v.valid) << v.reason << "\n" << format_ipc_plan(r);
+  o.plateau_lookahead = false;
+  const PlanResult off = plan_ground(g.domain, g.problem, g.task, o);
+  ASSERT_EQ(off.status, SearchStatus::Solved) << to_string(off.status);
+  EXPECT_EQ(off.algorithm.find("+lookahead"), std::string::npos) << off.algorithm;
+  EXPECT_EQ(off.search.lookahead_states, 0);
+  EXPECT_TRUE(validate_steps(g, off).valid);
 }
 
 TEST(PlateauRestart, ImprovementBudgetCountsTheRestartNotTheStalledSearch) {

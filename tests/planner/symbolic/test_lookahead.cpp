@@ -1,0 +1,193 @@
+// The eager search's relaxed-plan lookahead (EagerSearchOptions::lookahead; the portfolio's
+// plateau restart that uses it is tested in test_plateau_restart.cpp). Plans are checked by the
+// independent validator after a round trip through the IPC format, module conditions included: a
+// lookahead that skipped a module check or lost an operator of its path gives a plan the validator
+// refuses.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "planner/symbolic/eager_search.h"
+#include "planner/symbolic/ff_heuristic.h"
+#include "planner/symbolic/module_cache.h"
+#include "planner/symbolic/module_runtime.h"
+#include "planner/symbolic/plan_reader.h"
+#include "planner/symbolic/plan_validator.h"
+#include "planner/symbolic/planner.h"  // format_ipc_plan
+#include "planner/symbolic/successor_generator.h"
+#include "tests/planner/symbolic/search_test_util.h"
+
+namespace attache::symbolic {
+namespace {
+
+using test::ground_text;
+using test::Grounded;
+
+// Gripper: FF's relaxed plan picks every ball with both grippers at once, so a lookahead applies
+// part of it and the search continues from there.
+const char* kGripper = R"(
+(define (domain gripper)
+  (:requirements :strips :typing)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
+               (carry ?b - ball ?g - gripper))
+  (:action move :parameters (?from ?to - room)
+    :precondition (at-robby ?from)
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
+    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
+  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (carry ?b ?g) (at-robby ?r))
+    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
+)";
+
+std::string gripper_problem(int balls) {
+  std::string objs, init, goal;
+  for (int i = 1; i <= balls; ++i) {
+    const std::string b = "b" + std::to_string(i);
+    objs += " " + b;
+    init += " (at " + b + " rooma)";
+    goal += " (at " + b + " roomc)";
+  }
+  return "(define (problem g) (:domain gripper) (:objects rooma roomb roomc - room" + objs +
+         " - ball left right - gripper) (:init (at-robby rooma) (free left) (free right)" + init +
+         ") (:goal (and" + goal + ")))";
+}
+
+constexpr int kBalls = 8;
+
+ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& ops,
+                              ModuleRuntime* modules = nullptr) {
+  PlanResult r;
+  double t = 0.0;
+  for (OperatorId o : ops) {
+    const GroundOperator& op = g.task.operators[o];
+    if (op.artificial) continue;
+    PlannedStep s;
+    s.op = o;
+    s.name = op.name;
+    s.start = t;
+    s.duration = 1.0;
+    t += s.duration;
+    r.steps.push_back(s);
+  }
+  const Plan plan = read_plan(format_ipc_plan(r), "plan.txt", g.domain, g.problem);
+  return PlanValidator(g.domain, g.problem, modules).validate(plan);
+}
+
+struct LookaheadRun {
+  SearchStatus status;
+  std::vector<OperatorId> plan;
+  SearchStatistics stats;
+};
+
+/// The plateau restart's configuration (deferred evaluation of every successor), with or
+/// without the lookahead.
+LookaheadRun run_deferred(const GroundTask& t, bool lookahead, ModuleOracle* modules = nullptr) {
+  const SuccessorGenerator gen(t);
+  FFHeuristic ff(t, HeuristicCost::One, modules);
+  EagerSearchOptions o;
+  o.heuristics = {&ff};
+  o.defer_non_preferred = true;
+  o.defer_preferred = true;
+  o.lookahead = lookahead;
+  EagerSearch e(t, gen, modules, {}, o);
+  LookaheadRun r;
+  r.status = e.run();
+  r.plan = e.plan();
+  r.stats = e.statistics();
+  return r;
+}
+
+TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
+  const Grounded g = ground_text(kGripper, gripper_problem(kBalls));
+  const LookaheadRun plain = run_deferred(g.task, false);
+  const LookaheadRun ahead = run_deferred(g.task, true);
+  ASSERT_EQ(plain.status, SearchStatus::Solved);
+  ASSERT_EQ(ahead.status, SearchStatus::Solved);
+  EXPECT_EQ(plain.stats.lookahead_states, 0);
+  EXPECT_GT(ahead.stats.lookahead_states, 0);
+  // Every lookahead state is reached by at least two operators.
+  EXPECT_GE(ahead.stats.lookahead_steps, 2 * ahead.stats.lookahead_states);
+  EXPECT_LT(ahead.stats.expanded, plain.stats.expanded);
+  RecordProperty("expanded_plain", std::to_string(plain.stats.expanded));
+  RecordProperty("expanded_lookahead", std::to_string(ahead.stats.expanded));
+  // The plan holds every operator of every lookahead on its path: it replays to the goal.
+  EXPECT_TRUE(test::replay_reaches_goal(g.task, ahead.plan));
+  const ValidationResult v = validate_ops(g, ahead.plan);
+  EXPECT_TRUE(v.valid) << v.reason;
+  // Deterministic.
+  const LookaheadRun again = run_deferred(g.task, true);
+  EXPECT_EQ(again.plan, ahead.plan);
+  EXPECT_EQ(again.stats.lookahead_states, ahead.stats.lookahead_states);
+}
+
+// Transport with the cube-packing check of TFD/M's transport-modules (libtransportModule.so):
+// a truck of capacity 75 holds one package of size 20 (the README's packing), so FF's relaxed
+// plan — which loads both packages at once — is only partly applicable.
+const char* kTransport = R"(
+(define (domain transport)
+  (:requirements :typing :durative-actions :numeric-fluents :modules)
+  (:types location locatable - object vehicle package - locatable)
+  (:modules (can_load ?v - vehicle ?p - package conditionchecker can_load@libtransportModule.so))
+  (:predicates (road ?l1 ?l2 - location) (at ?x - locatable ?y - location)
+               (in ?x - package ?y - vehicle) (ready-loading ?v - vehicle))
+  (:functions (capacity ?v - vehicle) (road-length ?l1 ?l2 - location)
+              (package-size ?p - package))
+  (:durative-action drive :parameters (?v - vehicle ?l1 ?l2 - location)
+    :duration (= ?duration (road-length ?l1 ?l2))
+    :condition (and (at start (at ?v ?l1)) (at start (road ?l1 ?l2)))
+    :effect (and (at start (not (at ?v ?l1))) (at end (at ?v ?l2))))
+  (:durative-action pick-up :parameters (?v - vehicle ?l - location ?p - package)
+    :duration (= ?duration 1)
+    :condition (and (at start (at ?v ?l)) (over all (at ?v ?l)) (at start (at ?p ?l))
+                    (at start (>= (capacity ?v) (package-size ?p)))
+                    (at start (ready-loading ?v)) (at start ([can_load ?v ?p])))
+    :effect (and (at start (not (at ?p ?l))) (at end (in ?p ?v))
+                 (at start (decrease (capacity ?v) (package-size ?p)))
+                 (at start (not (ready-loading ?v))) (at end (ready-loading ?v))))
+  (:durative-action drop :parameters (?v - vehicle ?l - location ?p - package)
+    :duration (= ?duration 1)
+    :condition (and (at start (at ?v ?l)) (over all (at ?v ?l)) (at start (in ?p ?v))
+                    (at start (ready-loading ?v)))
+    :effect (and (at start (not (in ?p ?v))) (at end (at ?p ?l))
+                 (at end (increase (capacity ?v) (package-size ?p)))
+                 (at start (not (ready-loading ?v))) (at end (ready-loading ?v)))))
+)";
+
+const char* kTransportProblem = R"(
+(define (problem two-packages) (:domain transport)
+  (:objects a b c - location t - vehicle p1 p2 - package)
+  (:init (road a b) (road b a) (road b c) (road c b) (= (road-length a b) 1)
+         (= (road-length b a) 1) (= (road-length b c) 1) (= (road-length c b) 1)
+         (at t a) (ready-loading t) (= (capacity t) 75)
+         (at p1 a) (= (package-size p1) 20) (at p2 a) (= (package-size p2) 20))
+  (:goal (and (at p1 c) (at p2 c))))
+)";
+
+TEST(Lookahead, ChecksModuleConditionsAndDropsTheRefusedOperators) {
+  const Grounded g = ground_text(kTransport, kTransportProblem);
+  const ModuleSearchPath path{{ATTACHE_TEST_MODULE_DIR}, false};
+  ModuleRuntime runtime(g.domain, g.problem, path);
+  runtime.init();
+  MemoizingModuleOracle oracle(g.task, runtime, true);
+  const LookaheadRun ahead = run_deferred(g.task, true, &oracle);
+  ASSERT_EQ(ahead.status, SearchStatus::Solved);
+  EXPECT_GT(ahead.stats.lookahead_states, 0);
+  // can_load refuses the second load (the relaxed plan's second pick-up, and the expansions'
+  // successors while the truck is full).
+  EXPECT_GT(ahead.stats.rejected_by_conditions, 0);
+  // Two trips: the validator's own module runtime re-checks every can_load of the plan.
+  ModuleRuntime check(g.domain, g.problem, path);
+  check.init();
+  const ValidationResult v = validate_ops(g, ahead.plan, &check);
+  EXPECT_TRUE(v.valid) << v.reason;
+  int pick_ups = 0;
+  for (OperatorId o : ahead.plan) pick_ups += g.task.operators[o].name.rfind("(pick-up", 0) == 0;
+  EXPECT_EQ(pick_ups, 2);
+}
+
+}  // namespace
+}  // namespace attache::symbolic
