@@ -1,5 +1,5 @@
 // symbolic-plan-bench DOMAIN PROBLEM [--search X] [--time-limit S] [--restart-after N]
-// [--validate]: one planner run
+// [--validate] [--progress]: one planner run
 // (planner/symbolic/planner.h) printed as one JSON line for tests/bench/symbolic_ipc.py — the same
 // library calls `attache-cli plan` makes, without the GUI/geometry libraries' start-up. With
 // --validate the plan is re-read and checked by the independent validator in the same process.
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   using namespace attache::symbolic;
   if (argc < 3) {
     std::cerr << "usage: symbolic-plan-bench DOMAIN PROBLEM [--search X] [--time-limit S] "
-                 "[--restart-after N] [--validate]\n";
+                 "[--restart-after N] [--validate] [--progress]\n";
     return static_cast<int>(ExitCode::Usage);
   }
   PlannerOptions o;
@@ -38,6 +38,12 @@ int main(int argc, char** argv) {
         o.restart_after_expansions = std::atol(argv[++i]);
       } else if (a == "--validate") {
         validate = true;
+      } else if (a == "--progress") {
+        // Where a search stalls: every new best FF value (and about once a second) on stderr.
+        o.limits.progress = [](const SearchProgress& p) {
+          std::cerr << "progress: expanded " << p.expanded << " evaluated " << p.evaluated
+                    << " best_h " << p.best_h << " t " << p.elapsed_seconds << "\n";
+        };
       } else {
         throw UsageError("unknown argument '" + a + "'");
       }
