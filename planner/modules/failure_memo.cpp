@@ -1,12 +1,15 @@
 #include "planner/modules/failure_memo.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace attache::manipulation {
 namespace {
 
 constexpr char kTransit = static_cast<char>(CallKind::Transit);
 constexpr char kTransfer = static_cast<char>(CallKind::Transfer);
+/// failed_goals_ flags: which proofs a goal failed with somewhere.
+constexpr int kProvedNoIk = 1, kProvedInWorld = 2;
 
 std::string goal_key(const GoalId& g) {
   std::string key(1, g.kind);
@@ -49,6 +52,32 @@ std::string static_key(const GoalId& g, const GeometricSnapshot& state) {
   return key;
 }
 
+/// The target's part of the relaxed task as a graph: nodes 0..np-1 are (on target place),
+/// np..np+ng-1 are (holding target grasp); pick[i * ng + j] is an edge place i -> grasp j,
+/// put[i * ng + j] an edge grasp j -> place i. Row v of the result: the nodes reachable from v
+/// (v included), as 64-bit words (Warshall on bit rows; graphs have a few dozen nodes).
+std::vector<std::uint64_t> reachability(std::size_t np, std::size_t ng,
+                                        const std::vector<char>& pick,
+                                        const std::vector<char>& put) {
+  const std::size_t n = np + ng, words = (n + 63) / 64;
+  std::vector<std::uint64_t> r(n * words, 0);
+  const auto set = [&](std::size_t from, std::size_t to) {
+    r[from * words + to / 64] |= std::uint64_t{1} << (to % 64);
+  };
+  for (std::size_t v = 0; v < n; ++v) set(v, v);
+  for (std::size_t i = 0; i < np; ++i) {
+    for (std::size_t j = 0; j < ng; ++j) {
+      if (pick[i * ng + j]) set(i, np + j);
+      if (put[i * ng + j]) set(np + j, i);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t v = 0; v < n; ++v)
+      if ((r[v * words + k / 64] >> (k % 64)) & 1U)
+        for (std::size_t x = 0; x < words; ++x) r[v * words + x] |= r[k * words + x];
+  return r;
+}
+
 }  // namespace
 
 void FailureMemo::record(const GoalId& goal, const GeometricSnapshot& state,
@@ -57,11 +86,11 @@ void FailureMemo::record(const GoalId& goal, const GeometricSnapshot& state,
   switch (status) {
     case motion::PlanStatus::NoIkSolution:
       proofs_.emplace(ik_key(goal, state), status);
-      failed_goals_.insert(goal_key(goal));
+      failed_goals_[goal_key(goal)] |= kProvedNoIk;
       break;
     case motion::PlanStatus::GoalInCollision:
       proofs_.emplace(world_key(goal, state), status);
-      failed_goals_.insert(goal_key(goal));
+      failed_goals_[goal_key(goal)] |= kProvedInWorld;
       break;
     case motion::PlanStatus::NoPath:
       budget_failures_[world_key(goal, state)] = roadmap_growth;
@@ -75,7 +104,7 @@ void FailureMemo::record(const GoalId& goal, const GeometricSnapshot& state,
 void FailureMemo::record_static_collision(const GoalId& goal, const GeometricSnapshot& state) {
   ++version_;
   proofs_.emplace(static_key(goal, state), motion::PlanStatus::GoalInCollision);
-  failed_goals_.insert(goal_key(goal));
+  failed_goals_[goal_key(goal)] |= kProvedInWorld;
 }
 
 motion::PlanStatus FailureMemo::proven_failure(const GoalId& goal,
@@ -127,60 +156,90 @@ bool FailureMemo::ranks_behind_known(int target, int place, int grasp,
   return false;
 }
 
+const FailureMemo::Refusals& FailureMemo::refusals(int target, const std::vector<int>& grasps,
+                                                   const std::vector<int>& places, int start_place,
+                                                   bool prefer_known) {
+  Refusals& r = refusals_[target];
+  if (r.version == version_ && r.prefer_known == prefer_known && r.grasps == grasps &&
+      r.places == places && r.start_place == start_place)
+    return r;
+  r.version = version_;
+  r.prefer_known = prefer_known;
+  r.grasps = grasps;
+  r.places = places;
+  r.start_place = start_place;
+  r.at = places;
+  if (start_place >= 0 && std::find(r.at.begin(), r.at.end(), start_place) == r.at.end())
+    r.at.push_back(start_place);
+  const std::size_t np = r.at.size(), ng = grasps.size();
+  // Without knowledge every pick-up is possible, and every put-down onto a place that is not
+  // only a start place; the other preconditions (hand empty, free, ...) are the same either way.
+  // A NoIkSolution proof holds in every world (the tool pose alone decides it, and fail_fast
+  // refuses the call in every state from then on): the relaxed check refuses it as well.
+  std::vector<char> pick(np * ng, 1), put(np * ng, 0);
+  std::fill(put.begin(), put.begin() + static_cast<long>(places.size() * ng), 1);
+  r.pick.assign(np * ng, RelaxedRefusal::None);
+  r.put.assign(np * ng, RelaxedRefusal::None);
+  const auto proofs = [&](char kind, std::size_t i, std::size_t j) {
+    const auto it = failed_goals_.find(goal_key(GoalId{kind, target, r.at[i], grasps[j]}));
+    return it == failed_goals_.end() ? 0 : it->second;
+  };
+  for (std::size_t e = 0; e < np * ng; ++e) {
+    if (proofs(kTransit, e / ng, e % ng) & kProvedNoIk) {
+      pick[e] = 0;
+      r.pick[e] = RelaxedRefusal::SteeredAway;
+    }
+    if (put[e] && (proofs(kTransfer, e / ng, e % ng) & kProvedNoIk)) {
+      put[e] = 0;
+      r.put[e] = RelaxedRefusal::SteeredAway;
+    }
+  }
+  const std::vector<std::uint64_t> without = reachability(np, ng, pick, put);
+  const auto refuse = [&](std::vector<char>& edges, std::vector<RelaxedRefusal>& why, std::size_t e,
+                          RelaxedRefusal reason) {
+    if (!edges[e]) return;
+    edges[e] = 0;
+    if (reachability(np, ng, pick, put) == without)
+      why[e] = reason;
+    else
+      edges[e] = 1;  // it would cut a way: the call stays possible for the heuristic
+  };
+  // A goal failure is proven for the world it was found in only: steered away from where that
+  // cuts no way, then the preference on top.
+  for (std::size_t e = 0; e < np * ng; ++e) {
+    for (const char kind : {kTransit, kTransfer}) {
+      if (!steers_away(GoalId{kind, target, r.at[e / ng], grasps[e % ng]}, grasps)) continue;
+      if (kind == kTransit)
+        refuse(pick, r.pick, e, RelaxedRefusal::SteeredAway);
+      else
+        refuse(put, r.put, e, RelaxedRefusal::SteeredAway);
+    }
+  }
+  if (prefer_known)
+    for (std::size_t e = 0; e < np * ng; ++e)
+      if (ranks_behind_known(target, r.at[e / ng], grasps[e % ng], grasps))
+        refuse(pick, r.pick, e, RelaxedRefusal::Preference);
+  return r;
+}
+
+FailureMemo::RelaxedRefusal FailureMemo::relaxed_refusal(const GoalId& goal,
+                                                         const std::vector<int>& grasps,
+                                                         const std::vector<int>& places,
+                                                         int start_place, bool prefer_known) {
+  const Refusals& r = refusals(goal.target, grasps, places, start_place, prefer_known);
+  const auto i = std::find(r.at.begin(), r.at.end(), goal.place) - r.at.begin();
+  const auto j = std::find(grasps.begin(), grasps.end(), goal.grasp) - grasps.begin();
+  if (i == static_cast<long>(r.at.size()) || j == static_cast<long>(grasps.size()))
+    return RelaxedRefusal::None;  // not a place or grasp of the target's graph: nothing learnt
+  const std::size_t e = static_cast<std::size_t>(i) * grasps.size() + static_cast<std::size_t>(j);
+  return goal.kind == kTransit ? r.pick[e] : r.put[e];
+}
+
 bool FailureMemo::prefers_other_grasp(int target, int place, int grasp,
                                       const std::vector<int>& grasps,
                                       const std::vector<int>& places, int start_place) {
-  return ranks_behind_known(target, place, grasp, grasps) &&
-         preference_is_safe(target, grasps, places, start_place);
-}
-
-bool FailureMemo::preference_is_safe(int target, const std::vector<int>& grasps,
-                                     const std::vector<int>& places, int start_place) {
-  SafeCache& cache = safe_cache_[target];
-  if (cache.version == version_) return cache.safe;
-  // The target's part of the relaxed task as a graph: nodes 0..np-1 are (on target place),
-  // np..np+ng-1 are (holding target grasp); a pick-up is an edge place -> grasp, a put-down an
-  // edge grasp -> place. Its other preconditions (hand empty, ...) are the same for every grasp.
-  std::vector<int> at = places;
-  if (start_place >= 0 && std::find(at.begin(), at.end(), start_place) == at.end())
-    at.push_back(start_place);
-  const std::size_t np = at.size(), ng = grasps.size(), n = np + ng;
-  std::vector<char> pick(np * ng), pick_preferred(np * ng), put(np * ng);
-  bool any_refused = false;
-  for (std::size_t i = 0; i < np; ++i) {
-    for (std::size_t j = 0; j < ng; ++j) {
-      const std::size_t e = i * ng + j;
-      pick[e] = !steers_away(GoalId{kTransit, target, at[i], grasps[j]}, grasps);
-      pick_preferred[e] = pick[e] && !ranks_behind_known(target, at[i], grasps[j], grasps);
-      any_refused = any_refused || pick[e] != pick_preferred[e];
-      put[e] =
-          i < places.size() && !steers_away(GoalId{kTransfer, target, at[i], grasps[j]}, grasps);
-    }
-  }
-  auto closure = [&](std::size_t start, const std::vector<char>& picks) {
-    std::vector<char> reached(n, 0);
-    std::vector<std::size_t> frontier{start};
-    reached[start] = 1;
-    while (!frontier.empty()) {
-      const std::size_t v = frontier.back();
-      frontier.pop_back();
-      for (std::size_t w = 0; w < n; ++w) {
-        if (reached[w]) continue;
-        const bool edge =
-            v < np ? (w >= np && picks[v * ng + (w - np)]) : (w < np && put[w * ng + (v - np)]);
-        if (edge) {
-          reached[w] = 1;
-          frontier.push_back(w);
-        }
-      }
-    }
-    return reached;
-  };
-  bool safe = true;
-  for (std::size_t s = 0; any_refused && safe && s < n; ++s)
-    safe = closure(s, pick) == closure(s, pick_preferred);
-  cache = SafeCache{version_, safe};
-  return safe;
+  return relaxed_refusal(GoalId{kTransit, target, place, grasp}, grasps, places, start_place,
+                         true) == RelaxedRefusal::Preference;
 }
 
 }  // namespace attache::manipulation

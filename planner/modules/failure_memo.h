@@ -80,31 +80,38 @@ class FailureMemo {
   /// True if `goal` succeeded at least once, in any state.
   bool succeeded_somewhere(const GoalId& goal) const;
 
-  /// The relaxed check's steering away from a grasp that failed (with a proof) at `goal`'s place:
-  /// true if `goal` failed there and some grasp of `grasps` (the target's) has not — so the
-  /// relaxed plan and the preferred operators use that one. Never true for every grasp at once.
+  /// The rule of the relaxed check's steering away from a grasp that failed (with a proof) at
+  /// `goal`'s place: true if `goal` failed there and some grasp of `grasps` (the target's) has
+  /// not — so the relaxed plan and the preferred operators use that one. A candidate refusal
+  /// only: relaxed_refusal() applies it where it cuts no way to a place.
   bool steers_away(const GoalId& goal, const std::vector<int>& grasps) const;
 
-  /// The relaxed check's preference among the pick-up grasps of `target` at `place` (encoded
-  /// ids; `grasps` are the target's, `places` those it can be put down at, `start_place` the one
-  /// it starts on): true if pick-up `grasp` has never worked there while another grasp has, that
-  /// one has no proven failure there and fewer than kPreferenceBudgetFailures budget failures,
-  /// and the preference is safe for the target (preference_is_safe; the same arguments each
-  /// time). It only ranks the untried
-  /// grasps behind one known to work; it never makes the relaxed task lose a way to a place.
+  /// What the relaxed check refuses from what was learnt.
+  enum class RelaxedRefusal { None, SteeredAway, Preference };
+
+  /// The relaxed check's answer for `goal` (`grasps`: the target's, `places` those it can be put
+  /// down at, `start_place` the one it starts on): SteeredAway or Preference if it refuses the
+  /// call, else None. A call with a NoIkSolution proof is refused (SteeredAway): the tool pose
+  /// alone decides it (the target at that place, or the place, with the grasp), whatever the
+  /// other objects' poses, and the exact check refuses it from then on too. The others are
+  /// candidates: the steering rule (steers_away) for calls with a GoalInCollision proof, then with
+  /// `prefer_known` the preference (a pick-up grasp that has never worked at the place while
+  /// another one has, that one without a proven failure there and with fewer than
+  /// kPreferenceBudgetFailures budget failures). Each is applied, in that order, only if the
+  /// target's part of the relaxed task (a graph of its picks and put-downs, from every start: on
+  /// any place or held in any grasp) still reaches every (on target place) and (holding target
+  /// grasp) it reaches without any of them. A GoalInCollision proves a call impossible for one
+  /// world only (the other objects' poses), while the relaxed check answers for every state: so
+  /// what was learnt never makes the heuristic call a state a dead end that the exact checks'
+  /// proofs do not. Cached per target until the memo learns something (or is asked with other
+  /// grasps, places or start).
+  RelaxedRefusal relaxed_refusal(const GoalId& goal, const std::vector<int>& grasps,
+                                 const std::vector<int>& places, int start_place,
+                                 bool prefer_known);
+
+  /// True if relaxed_refusal(pick-up of `grasp`, prefer_known = true) is Preference.
   bool prefers_other_grasp(int target, int place, int grasp, const std::vector<int>& grasps,
                            const std::vector<int>& places, int start_place);
-
-  /// True if the preference's "no"s (taken together) leave every (on target place) and
-  /// (holding target grasp) the relaxed check allows without them reachable from every start
-  /// (on any place or held in any grasp): picks and put-downs of the target alone, as the relaxed
-  /// check answers them (steers_away), the other objects' actions being the same either way. So
-  /// the preference cannot make the heuristic call a state a dead end; when it could (e.g. the
-  /// known grasp picked the target at every place it can put it down, and cannot put it down at
-  /// the goal), no grasp of the target is refused by it. Cached per target until the memo learns
-  /// something: pass the same `grasps`, `places` and `start_place` for a target every time.
-  bool preference_is_safe(int target, const std::vector<int>& grasps,
-                          const std::vector<int>& places, int start_place);
 
   /// Budget failures (NoPath) of a pick-up known to work at a place after which it no longer
   /// ranks the other grasps behind it there: a search that keeps running out of work on its
@@ -117,17 +124,25 @@ class FailureMemo {
  private:
   std::unordered_map<std::string, motion::PlanStatus> proofs_;  ///< proof key → status
   std::unordered_map<std::string, long> budget_failures_;       ///< world key → growth then
-  std::unordered_set<std::string> failed_goals_;                ///< goal key, proofs only
+  /// goal key → the proofs it failed with somewhere (flags, failure_memo.cpp)
+  std::unordered_map<std::string, int> failed_goals_;
   std::unordered_set<std::string> succeeded_goals_;             ///< goal key
   std::unordered_map<std::string, int> budget_failure_counts_;  ///< goal key → NoPath count
   /// Whether the preference refuses `grasp` (prefers_other_grasp without the safety check).
   bool ranks_behind_known(int target, int place, int grasp, const std::vector<int>& grasps) const;
-  struct SafeCache {
+  /// One target's refusals, as relaxed_refusal() applies them.
+  struct Refusals {
     long version = -1;
-    bool safe = false;
+    bool prefer_known = false;
+    std::vector<int> grasps, places;  ///< the arguments they were computed for
+    int start_place = -1;
+    std::vector<int> at;  ///< places of the graph: `places`, then the start place if not among them
+    std::vector<RelaxedRefusal> pick, put;  ///< per (index in at) * grasps + index in grasps
   };
-  std::unordered_map<int, SafeCache> safe_cache_;  ///< target → preference_is_safe at version_
-  long version_ = 0;                               ///< bumped whenever the memo learns something
+  const Refusals& refusals(int target, const std::vector<int>& grasps,
+                           const std::vector<int>& places, int start_place, bool prefer_known);
+  std::unordered_map<int, Refusals> refusals_;  ///< target → its refusals at version_
+  long version_ = 0;                            ///< bumped whenever the memo learns something
 };
 
 }  // namespace attache::manipulation

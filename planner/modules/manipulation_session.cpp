@@ -504,30 +504,28 @@ bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, in
   if (encoding_->grasp_of(target, grasp) < 0) return false;
   if (kind == CallKind::Transfer && encoding_->places()[place].scene_place < 0) return false;
   if (!options_.knowledge) return true;
-  const GoalId goal{static_cast<char>(kind), target, place, grasp};
   // A grasp that failed here before: steer the relaxed plan (and so the preferred operators) to
-  // one that has not — but never make the heuristic call a state a dead end by that alone: if
-  // every grasp failed here, they all count as possible.
-  if (memo_.steers_away(goal, encoding_->grasp_ids(target))) {
-    ++stats_.relaxed_rejects;
-    return false;
-  }
-  if (kind == CallKind::Transit && options_.prefer_known &&
-      prefer_other_grasp(target, place, grasp)) {
-    ++stats_.preference_rejects;
-    return false;
-  }
-  return true;
-}
-
-bool ManipulationSession::prefer_other_grasp(int target, int place, int grasp) {
+  // one that has not; with prefer_known, rank the untried grasps behind one known to work here.
+  // Neither where it would cut the object's way to a place (FailureMemo::relaxed_refusal): a
+  // failure proven in one world must not make another world a dead end for the heuristic.
   if (scene_places_.empty()) {
     const auto& places = encoding_->places();
     for (int p = 0; p < static_cast<int>(places.size()); ++p)
       if (places[p].scene_place >= 0) scene_places_.push_back(p);
   }
-  return memo_.prefers_other_grasp(target, place, grasp, encoding_->grasp_ids(target),
-                                   scene_places_, encoding_->initial_place(target));
+  switch (memo_.relaxed_refusal(GoalId{static_cast<char>(kind), target, place, grasp},
+                                encoding_->grasp_ids(target), scene_places_,
+                                encoding_->initial_place(target), options_.prefer_known)) {
+    case FailureMemo::RelaxedRefusal::SteeredAway:
+      ++stats_.relaxed_rejects;
+      return false;
+    case FailureMemo::RelaxedRefusal::Preference:
+      ++stats_.preference_rejects;
+      return false;
+    case FailureMemo::RelaxedRefusal::None:
+      break;
+  }
+  return true;
 }
 
 const GeometricResult& ManipulationSession::check(CallKind kind, const GeometricSnapshot& state,

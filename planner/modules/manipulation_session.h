@@ -107,7 +107,8 @@ class ManipulationSession {
   /// ModuleOptions::knowledge also for a grasp that failed at this place before while another
   /// grasp has not (so the relaxed plan, and the preferred operators, try that one), and (with
   /// ModuleOptions::prefer_known) for a pick-up grasp not yet known to work at this place while
-  /// another one is (prefer_other_grasp). Else "yes".
+  /// another one is — each only where it cuts no way of the object to a place or grasp
+  /// (FailureMemo::relaxed_refusal). Else "yes".
   bool relaxed_check(CallKind kind, int target, int place, int grasp);
   /// Effect applicator: the checker's result for the same call (planned again on a miss).
   const GeometricResult& apply(CallKind kind, const GeometricSnapshot& state, int target, int place,
@@ -146,11 +147,6 @@ class ManipulationSession {
  private:
   GeometricResult plan(CallKind kind, const GeometricSnapshot& state, int target, int place,
                        int grasp, const std::string& key);
-  /// The relaxed check's preference (ModuleOptions::prefer_known): true if pick-up `grasp` of
-  /// `target` at `place` has not worked there but another grasp has (and has not failed there),
-  /// unless refusing the untried grasps could cut the relaxed task's way to some place
-  /// (FailureMemo::prefers_other_grasp, preference_is_safe).
-  bool prefer_other_grasp(int target, int place, int grasp);
   /// Refusals that need no motion query (start place, occupied place, a failure the memo holds
   /// as proven); true and `r` filled if the call is refused.
   bool fail_fast(CallKind kind, const GeometricSnapshot& state, int target, int place, int grasp,
@@ -184,7 +180,7 @@ class ManipulationSession {
   std::unique_ptr<motion::MotionPlanner> planner_;
   std::unique_ptr<GeometricKnowledge> knowledge_;
   FailureMemo memo_;
-  std::vector<int> scene_places_;  ///< encoded places that are scene places (prefer_other_grasp)
+  std::vector<int> scene_places_;  ///< encoded places that are scene places (relaxed_check)
   long grown_nodes_ = 0;  ///< roadmap nodes added by growth in all calls (FailureMemo's clock)
   std::unordered_map<std::string, GeometricResult> cache_;
   /// Successful results by the call without the other movables' poses (reuse_key()), oldest

@@ -27,6 +27,38 @@ GeometricSnapshot state_with_target_at(double x) {
   return s;
 }
 
+bool refused(FailureMemo& memo, char kind, int at, int g, const std::vector<int>& places,
+             int start) {
+  return memo.relaxed_refusal(GoalId{kind, kTarget, at, g}, kGrasps, places, start, true) !=
+         FailureMemo::RelaxedRefusal::None;
+}
+
+// Places the target can reach from `start` (on a place) in the relaxed task the memo's answers
+// leave (relaxed_refusal: steering away and the preference).
+std::vector<int> reachable_places(FailureMemo& memo, int start, const std::vector<int>& places) {
+  std::vector<int> on{start};
+  std::vector<int> held;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int at : std::vector<int>(on))
+      for (int g : kGrasps)
+        if (std::find(held.begin(), held.end(), g) == held.end() &&
+            !refused(memo, kTransit, at, g, places, start)) {
+          held.push_back(g);
+          grew = true;
+        }
+    for (int g : std::vector<int>(held))
+      for (int to : places)
+        if (std::find(on.begin(), on.end(), to) == on.end() &&
+            !refused(memo, kTransfer, to, g, places, start)) {
+          on.push_back(to);
+          grew = true;
+        }
+  }
+  std::sort(on.begin(), on.end());
+  return on;
+}
+
 TEST(FailureMemo, NothingIsPreferredBeforeAGraspWorked) {
   FailureMemo memo;
   for (int g : kGrasps)
@@ -75,38 +107,12 @@ TEST(FailureMemo, APreferredGraspThatCanBePutDownNowhereElseReleasesTheOthers) {
   memo.record(GoalId{kTransfer, kTarget, 3, 0}, holding, motion::PlanStatus::NoPath, 0);
   EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
   // Proven impossible at place 3 too: with this grasp the target can only go back where it
-  // was, so no grasp is refused by the preference any more (else the heuristic would see a
-  // dead end where another grasp may succeed).
+  // was, so not every other grasp is refused by the preference any more (else the heuristic
+  // would see a dead end where another grasp may succeed).
   memo.record(GoalId{kTransfer, kTarget, 3, 0}, holding, motion::PlanStatus::GoalInCollision, 0);
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart));
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces, kStart));
-}
-
-// Places the target can reach from `start` (on a place) in the relaxed task the memo's answers
-// leave: a pick-up needs no steering away and no preference "no", a put-down no steering away.
-std::vector<int> reachable_places(FailureMemo& memo, int start, const std::vector<int>& places) {
-  std::vector<int> on{start};
-  std::vector<int> held;
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (int at : std::vector<int>(on))
-      for (int g : kGrasps)
-        if (std::find(held.begin(), held.end(), g) == held.end() &&
-            !memo.steers_away(GoalId{kTransit, kTarget, at, g}, kGrasps) &&
-            !memo.prefers_other_grasp(kTarget, at, g, kGrasps, places, start)) {
-          held.push_back(g);
-          grew = true;
-        }
-    for (int g : std::vector<int>(held))
-      for (int to : places)
-        if (std::find(on.begin(), on.end(), to) == on.end() &&
-            !memo.steers_away(GoalId{kTransfer, kTarget, to, g}, kGrasps)) {
-          on.push_back(to);
-          grew = true;
-        }
-  }
-  std::sort(on.begin(), on.end());
-  return on;
+  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kStart, 1, kGrasps, kPlaces, kStart) &&
+               memo.prefers_other_grasp(kTarget, kStart, 2, kGrasps, kPlaces, kStart));
+  EXPECT_EQ(reachable_places(memo, kStart, kPlaces), kPlaces);
 }
 
 // The reviewer's counter-example: grasp 0 picked the target at its start S and at P and Q and
@@ -121,10 +127,12 @@ TEST(FailureMemo, ThePreferenceNeverRefusesTheOnlyWayToAPlace) {
   for (int at : {kP, kQ}) memo.record_success(GoalId{kTransfer, kTarget, at, 0});
   memo.record(GoalId{kTransfer, kTarget, kG, 0}, state_with_target_at(0.5),
               motion::PlanStatus::NoIkSolution, 0);
-  EXPECT_FALSE(memo.preference_is_safe(kTarget, kGrasps, places, kS));
+  // The preference still ranks some untried grasps behind grasp 0, but not all of them.
+  int preferred = 0;
   for (int at : {kS, kP, kQ})
-    for (int g : {1, 2})
-      EXPECT_FALSE(memo.prefers_other_grasp(kTarget, at, g, kGrasps, places, kS));
+    for (int g : {1, 2}) preferred += memo.prefers_other_grasp(kTarget, at, g, kGrasps, places, kS);
+  EXPECT_GT(preferred, 0);
+  EXPECT_LT(preferred, 6);
   EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kQ, kG}));
 }
 
@@ -139,14 +147,48 @@ TEST(FailureMemo, ThePreferenceStaysWhereARegraspStillReachesEveryPlace) {
   memo.record_success(GoalId{kTransfer, kTarget, kP, 0});
   memo.record(GoalId{kTransfer, kTarget, kG, 0}, state_with_target_at(0.5),
               motion::PlanStatus::NoIkSolution, 0);
-  EXPECT_TRUE(memo.preference_is_safe(kTarget, kGrasps, places, kS));
   EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kS, 1, kGrasps, places, kS));
+  EXPECT_TRUE(memo.prefers_other_grasp(kTarget, kS, 2, kGrasps, places, kS));
   EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kP, 1, kGrasps, places, kS));
   EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kG}));
-  // Once the known grasp has picked it at P too, the only way to G is gone: released.
+  // Once the known grasp has picked it at P too, ranking every untried grasp behind it at S and
+  // P would leave no way to G: one of them stays possible.
   memo.record_success(GoalId{kTransit, kTarget, kP, 0});
-  EXPECT_FALSE(memo.prefers_other_grasp(kTarget, kS, 1, kGrasps, places, kS));
+  int preferred = 0;
+  for (int at : {kS, kP})
+    for (int g : {1, 2}) preferred += memo.prefers_other_grasp(kTarget, at, g, kGrasps, places, kS);
+  EXPECT_LT(preferred, 4);
   EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kG}));
+}
+
+// A goal failure proves a call impossible for one world only (the other objects' poses): grasps
+// 0 and 1 found no clear goal at the start S while another object stood beside it, and grasp 2,
+// untried there, can be put down nowhere the target is wanted (no IK at G). Steering the relaxed
+// check to grasp 2 at S in every state would leave no way to G at all, also in the states where
+// the other object has moved away and grasps 0 and 1 may pick it: each of those states would be
+// a dead end for the heuristic.
+TEST(FailureMemo, AGoalFailureInOneWorldNeverMakesAnotherWorldADeadEnd) {
+  constexpr int kS = 1, kG = 4;
+  const std::vector<int> places = {kG};
+  FailureMemo memo;
+  const GeometricSnapshot blocked = state_with_target_at(0.5);
+  for (int g : {0, 1})
+    memo.record(GoalId{kTransit, kTarget, kS, g}, blocked, motion::PlanStatus::GoalInCollision, 0);
+  memo.record(GoalId{kTransfer, kTarget, kG, 2}, blocked, motion::PlanStatus::NoIkSolution, 0);
+  EXPECT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kG}));
+  // Where grasp 2 can be put down at another place P, a regrasp there reaches G: steering grasps
+  // 0 and 1 away from S cuts no way to a place, so it stays.
+  constexpr int kP = 2;
+  const std::vector<int> with_p = {kP, kG};
+  memo.record_success(GoalId{kTransfer, kTarget, kP, 2});
+  EXPECT_EQ(reachable_places(memo, kS, with_p), (std::vector<int>{kS, kP, kG}));
+  EXPECT_TRUE(refused(memo, kTransit, kS, 0, with_p, kS));
+  EXPECT_TRUE(refused(memo, kTransit, kS, 1, with_p, kS));
+  // The proof that holds in every world is kept where not both can be: grasp 2 is not put
+  // down at G in the relaxed plan, while grasps 0 and 1 may be.
+  EXPECT_TRUE(refused(memo, kTransfer, kG, 2, places, kS));
+  EXPECT_FALSE(refused(memo, kTransit, kS, 0, places, kS) &&
+               refused(memo, kTransit, kS, 1, places, kS));
 }
 
 TEST(FailureMemo, APreferredGraspThatKeepsRunningOutOfWorkThereReleasesTheOthers) {
