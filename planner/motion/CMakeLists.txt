@@ -11,6 +11,7 @@ attache_library(attache_motion
           factor_cache.cpp
           motion_bounds.cpp
           motion_planner.cpp
+          pair_hint.cpp
           path_checker.cpp
           path_shortcutter.cpp
           proximity_clearance_world.cpp

@@ -64,6 +64,17 @@ class ClearanceQuery {
   /// Precondition: set_configuration() was called; i < model.num_pairs().
   virtual double lower_bound(std::size_t i, double want) = 0;
 
+  /// True only if pair `i` is proven closer than `d` at the current configuration (a real
+  /// connecting segment shorter than d, contact, or containment); false proves nothing. One
+  /// bounded "distance >= d?" question without the refinement lower_bound() adds below `want`,
+  /// so a validity check that needs only the yes/no for a pair that fails is far cheaper this
+  /// way. Engines without such proofs return false (the default). Same preconditions.
+  virtual bool closer_than(std::size_t i, double d) {
+    (void)i;
+    (void)d;
+    return false;
+  }
+
   /// True iff every pair is at least `d` apart (early exit on the first pair that is not, and on
   /// pairs whose cheap bound already clears d). Same preconditions.
   virtual bool all_at_least(double d) = 0;

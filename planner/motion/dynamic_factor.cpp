@@ -20,7 +20,7 @@ bool DynamicFactor::node_valid(const Roadmap& roadmap, int node) {
     return node_state_[node] == kValid;
   }
   std::vector<double> eta;
-  const bool valid = certifier_.clearance(*query_, roadmap.node(node).q, margin_, eta, stats_);
+  const bool valid = clearance(roadmap.node(node).q, eta, margin_);
   node_state_[node] = valid ? kValid : kInvalid;
   if (valid) node_eta_.emplace(node, std::move(eta));
   return valid;
@@ -70,7 +70,9 @@ bool DynamicFactor::clearance(const Eigen::VectorXd& q, std::vector<double>& eta
     eta.clear();
     return true;
   }
-  return certifier_.clearance(*query_, q, margin, eta, stats_);
+  return check_with_hint(certifier_, *query_, q, hint_, eta, stats_, [&](std::vector<double>& out) {
+    return certifier_.clearance(*query_, q, margin, out, stats_);
+  });
 }
 
 bool DynamicFactor::clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
@@ -79,7 +81,9 @@ bool DynamicFactor::clearance_for_motion(const Eigen::VectorXd& q, std::vector<d
     eta.clear();
     return true;
   }
-  return certifier_.clearance_for_motion(*query_, q, abs_dq, eta, stats_);
+  return check_with_hint(certifier_, *query_, q, hint_, eta, stats_, [&](std::vector<double>& out) {
+    return certifier_.clearance_for_motion(*query_, q, abs_dq, out, stats_);
+  });
 }
 
 EdgeStatus DynamicFactor::certify(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,

@@ -13,6 +13,7 @@
 #include "planner/motion/clearance_model.h"
 #include "planner/motion/edge_certifier.h"
 #include "planner/motion/motion_bounds.h"
+#include "planner/motion/pair_hint.h"
 #include "planner/motion/roadmap.h"
 
 namespace attache::motion {
@@ -80,6 +81,7 @@ class DynamicFactor {
   std::unordered_map<int, std::vector<double>> node_eta_;
   std::vector<EdgeState> edge_state_;
   CertifierStats stats_;
+  PairHint hint_;  ///< pairs that failed last, asked first (pair_hint.h)
   std::uint64_t cache_hits_ = 0;
 };
 

@@ -130,6 +130,11 @@ class ProximityQuery : public ClearanceQuery {
         coherence_(model.num_pairs()) {}
 
   void set_configuration(const Eigen::VectorXd& q) override {
+    // A validity pre-check (pair_hint.h) and the full check that follows it ask for the same q:
+    // the poses depend on q alone, so they are computed once.
+    if (posed_ && q.size() == q_.size() && q == q_) return;
+    q_ = q;
+    posed_ = true;
     const Scene& scene = *model_.world().scene;
     forward_kinematics(*scene.robot, scene.X_WR, q, kin_);
     for (std::size_t i = 0; i < model_.num_pairs(); ++i) {
@@ -157,6 +162,18 @@ class ProximityQuery : public ClearanceQuery {
     if (r.intersecting || !(r.distance > 0)) return 0.0;
     if (contained(i)) return 0.0;
     return std::max(0.0, std::max(sphere, r.distance - ProximityClearanceWorld::kRoundingSlack));
+  }
+
+  bool closer_than(std::size_t i, double d) override {
+    const BodyGeometry& a = model_.a(i);
+    const BodyGeometry& b = model_.b(i);
+    if (!a.mesh || !b.mesh || sphere_bound(i) >= d) return false;
+    const px::DistanceResult r =
+        px::mesh_distance(*a.mesh, X_WA_[i], *b.mesh, X_WB_[i], px::QueryRequest::bounded(d),
+                          scratch_, &coherence_[i]);
+    // Bounded "no": r.distance is the length of a real connecting segment, shorter than d.
+    if (!r.at_least_threshold || r.intersecting) return true;
+    return contained(i);
   }
 
   bool all_at_least(double d) override {
@@ -197,6 +214,8 @@ class ProximityQuery : public ClearanceQuery {
   }
 
   const ProximityModel& model_;
+  Eigen::VectorXd q_;  ///< configuration of the poses below (valid if posed_)
+  bool posed_ = false;
   KinematicsData kin_;
   std::vector<Isometry3> X_WA_, X_WB_;
   std::vector<px::PairCoherence> coherence_;

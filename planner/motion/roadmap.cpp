@@ -321,12 +321,18 @@ bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& et
 }
 
 bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta, double margin) {
-  return certifier_->clearance(query(0), q, margin, eta, stats_.certifier);
+  return check_with_hint(*certifier_, query(0), q, hint_, eta, stats_.certifier,
+                         [&](std::vector<double>& out) {
+                           return certifier_->clearance(query(0), q, margin, out, stats_.certifier);
+                         });
 }
 
 bool Roadmap::static_clearance_for_motion(const Eigen::VectorXd& q, std::vector<double>& eta,
                                           const Eigen::VectorXd& abs_dq) {
-  return certifier_->clearance_for_motion(query(0), q, abs_dq, eta, stats_.certifier);
+  return check_with_hint(
+      *certifier_, query(0), q, hint_, eta, stats_.certifier, [&](std::vector<double>& out) {
+        return certifier_->clearance_for_motion(query(0), q, abs_dq, out, stats_.certifier);
+      });
 }
 
 EdgeStatus Roadmap::certify_segment(const Eigen::VectorXd& q_a, const std::vector<double>& eta_a,

@@ -22,6 +22,7 @@
 #include "planner/motion/clearance_model.h"
 #include "planner/motion/edge_certifier.h"
 #include "planner/motion/motion_bounds.h"
+#include "planner/motion/pair_hint.h"
 #include "planner/motion/plan_control.h"
 
 namespace attache::motion {
@@ -158,6 +159,8 @@ class Roadmap {
   std::vector<RoadmapNode> nodes_;
   std::vector<RoadmapEdge> edges_;
   RoadmapStats stats_;
+  /// Static pairs that failed last in the sequential checks (static_clearance*), asked first.
+  PairHint hint_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -4,7 +4,8 @@ add_library(attache_motion_testing STATIC support/fcl_clearance_world.cpp)
 target_include_directories(attache_motion_testing PUBLIC "${ATTACHE_SOURCE_ROOT}")
 target_link_libraries(attache_motion_testing PUBLIC attache_motion PRIVATE fcl)
 
-foreach(name motion_bounds edge_certifier trajectory roadmap motion_planner tree_connector)
+foreach(name motion_bounds edge_certifier trajectory roadmap motion_planner tree_connector
+             pair_hint)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp")
     attache_test(test_motion_${name} SOURCES test_${name}.cpp
                  DEPS attache_motion attache_motion_testing LABELS motion)
