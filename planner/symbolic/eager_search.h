@@ -37,10 +37,10 @@ struct EagerSearchOptions {
   /// conditions checked as in any expansion; one that fails is dropped), and queue the state
   /// reached after at least kMinLookaheadSteps of them, evaluated, as a preferred successor —
   /// YAHSP's lookahead (Vidal 2004) without its plan repair. A lookahead state with a lower
-  /// estimate than its origin looks ahead again (up to kMaxLookaheadChain states). Where FF's
-  /// values rise with each pick-up (the relaxed plan had chosen another vehicle), the lookahead
-  /// carries the whole relaxed plan out at once instead of searching the plateau behind every
-  /// load (transport p29, p30).
+  /// estimate than its origin looks ahead again (up to kMaxLookaheadChain states). Where FF
+  /// rises at a load or drive because its relaxed plan had chosen another vehicle for it, the
+  /// lookahead carries that relaxed plan out at once instead of searching the plateau behind the
+  /// step (transport p29, p30).
   bool lookahead = false;
 };
 

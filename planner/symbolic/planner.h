@@ -100,8 +100,9 @@ struct PlannerOptions {
   /// ~40 % less CPU in the restart; p24-p27 within ±20 %.
   bool plateau_defer_preferred = true;
   /// The plateau restart also looks ahead along FF's relaxed plans (EagerSearchOptions::
-  /// lookahead): transport's FF values rise with most pick-ups, so the restart otherwise
-  /// searches a plateau behind every load (p29: ~100 000 expansions, over 60 s of CPU).
+  /// lookahead): on transport FF rises at many loads and drives (the relaxed plan had given the
+  /// package or trip to another vehicle), so the restart otherwise searches a plateau behind
+  /// them (p29: ~100 000 expansions, over 60 s of CPU; with it 169).
   bool plateau_lookahead = true;
   std::int64_t improve_min_expansions = 1000;
   double improve_fraction = 0.5;

@@ -7,10 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "planner/symbolic/eager_search.h"
+#include "planner/symbolic/ff_heuristic.h"
 #include "planner/symbolic/grounder.h"
 #include "planner/symbolic/operator_applier.h"
 #include "planner/symbolic/pddl_parser.h"
 #include "planner/symbolic/state.h"
+#include "planner/symbolic/successor_generator.h"
 #include "planner/symbolic/task.h"
 
 namespace attache::symbolic::test {
@@ -84,6 +87,60 @@ inline bool replay_reaches_goal(const GroundTask& t, const std::vector<OperatorI
     if (s.atom(a)) return false;
   }
   return true;
+}
+
+/// Gripper (IPC 1998): FF's relaxed plan picks every ball with both grippers at once.
+inline const char* const kGripper = R"(
+(define (domain gripper)
+  (:requirements :strips :typing)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
+               (carry ?b - ball ?g - gripper))
+  (:action move :parameters (?from ?to - room)
+    :precondition (at-robby ?from)
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
+    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
+  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (carry ?b ?g) (at-robby ?r))
+    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
+)";
+
+/// `balls` balls from the first of `rooms` rooms (rooma, roomb, ...) to the last.
+inline std::string gripper_problem(int balls, int rooms = 2) {
+  std::string room_objs, objs, init, goal;
+  for (int r = 0; r < rooms; ++r) room_objs += std::string(" room") + static_cast<char>('a' + r);
+  const std::string last = std::string("room") + static_cast<char>('a' + rooms - 1);
+  for (int i = 1; i <= balls; ++i) {
+    const std::string b = "b" + std::to_string(i);
+    objs += " " + b;
+    init += " (at " + b + " rooma)";
+    goal += " (at " + b + " " + last + ")";
+  }
+  return "(define (problem g) (:domain gripper) (:objects" + room_objs + " - room" + objs +
+         " - ball left right - gripper) (:init (at-robby rooma) (free left) (free right)" + init +
+         ") (:goal (and" + goal + ")))";
+}
+
+/// One eager search with FF (`cost`) as its only heuristic and the other options of `o`.
+struct EagerRun {
+  SearchStatus status;
+  std::vector<OperatorId> plan;
+  SearchStatistics stats;
+};
+
+inline EagerRun run_eager_ff(const GroundTask& t, EagerSearchOptions o, HeuristicCost cost,
+                             ModuleOracle* modules = nullptr) {
+  const SuccessorGenerator gen(t);
+  FFHeuristic ff(t, cost, modules);
+  o.heuristics = {&ff};
+  EagerSearch e(t, gen, modules, {}, o);
+  EagerRun r;
+  r.status = e.run();
+  r.plan = e.plan();
+  r.stats = e.statistics();
+  return r;
 }
 
 }  // namespace attache::symbolic::test

@@ -24,38 +24,6 @@ namespace {
 using test::ground_text;
 using test::Grounded;
 
-// Gripper: FF's relaxed plan picks every ball with both grippers at once, so a lookahead applies
-// part of it and the search continues from there.
-const char* kGripper = R"(
-(define (domain gripper)
-  (:requirements :strips :typing)
-  (:types room ball gripper)
-  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
-               (carry ?b - ball ?g - gripper))
-  (:action move :parameters (?from ?to - room)
-    :precondition (at-robby ?from)
-    :effect (and (at-robby ?to) (not (at-robby ?from))))
-  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
-    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
-  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (carry ?b ?g) (at-robby ?r))
-    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
-)";
-
-std::string gripper_problem(int balls) {
-  std::string objs, init, goal;
-  for (int i = 1; i <= balls; ++i) {
-    const std::string b = "b" + std::to_string(i);
-    objs += " " + b;
-    init += " (at " + b + " rooma)";
-    goal += " (at " + b + " roomc)";
-  }
-  return "(define (problem g) (:domain gripper) (:objects rooma roomb roomc - room" + objs +
-         " - ball left right - gripper) (:init (at-robby rooma) (free left) (free right)" + init +
-         ") (:goal (and" + goal + ")))";
-}
-
 constexpr int kBalls = 8;
 
 ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& ops,
@@ -77,34 +45,20 @@ ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& 
   return PlanValidator(g.domain, g.problem, modules).validate(plan);
 }
 
-struct LookaheadRun {
-  SearchStatus status;
-  std::vector<OperatorId> plan;
-  SearchStatistics stats;
-};
-
-/// The plateau restart's configuration (deferred evaluation of every successor), with or
-/// without the lookahead.
-LookaheadRun run_deferred(const GroundTask& t, bool lookahead, ModuleOracle* modules = nullptr) {
-  const SuccessorGenerator gen(t);
-  FFHeuristic ff(t, HeuristicCost::One, modules);
+/// The plateau restart's configuration (deferred evaluation of every successor, unit-cost FF),
+/// with or without the lookahead.
+test::EagerRun run_deferred(const GroundTask& t, bool lookahead, ModuleOracle* modules = nullptr) {
   EagerSearchOptions o;
-  o.heuristics = {&ff};
   o.defer_non_preferred = true;
   o.defer_preferred = true;
   o.lookahead = lookahead;
-  EagerSearch e(t, gen, modules, {}, o);
-  LookaheadRun r;
-  r.status = e.run();
-  r.plan = e.plan();
-  r.stats = e.statistics();
-  return r;
+  return test::run_eager_ff(t, o, HeuristicCost::One, modules);
 }
 
 TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
-  const Grounded g = ground_text(kGripper, gripper_problem(kBalls));
-  const LookaheadRun plain = run_deferred(g.task, false);
-  const LookaheadRun ahead = run_deferred(g.task, true);
+  const Grounded g = ground_text(test::kGripper, test::gripper_problem(kBalls, 3));
+  const test::EagerRun plain = run_deferred(g.task, false);
+  const test::EagerRun ahead = run_deferred(g.task, true);
   ASSERT_EQ(plain.status, SearchStatus::Solved);
   ASSERT_EQ(ahead.status, SearchStatus::Solved);
   EXPECT_EQ(plain.stats.lookahead_states, 0);
@@ -119,7 +73,7 @@ TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
   const ValidationResult v = validate_ops(g, ahead.plan);
   EXPECT_TRUE(v.valid) << v.reason;
   // Deterministic.
-  const LookaheadRun again = run_deferred(g.task, true);
+  const test::EagerRun again = run_deferred(g.task, true);
   EXPECT_EQ(again.plan, ahead.plan);
   EXPECT_EQ(again.stats.lookahead_states, ahead.stats.lookahead_states);
 }
@@ -173,7 +127,7 @@ TEST(Lookahead, ChecksModuleConditionsAndDropsTheRefusedOperators) {
   ModuleRuntime runtime(g.domain, g.problem, path);
   runtime.init();
   MemoizingModuleOracle oracle(g.task, runtime, true);
-  const LookaheadRun ahead = run_deferred(g.task, true, &oracle);
+  const test::EagerRun ahead = run_deferred(g.task, true, &oracle);
   ASSERT_EQ(ahead.status, SearchStatus::Solved);
   EXPECT_GT(ahead.stats.lookahead_states, 0);
   // can_load refuses the second load (the relaxed plan's second pick-up, and the expansions'

@@ -282,25 +282,13 @@ TEST(StallLimit, PortfolioKeepsTheCallersStallLimit) {
   EXPECT_TRUE(v.valid) << v.reason;
 }
 
-struct EagerRun {
-  SearchStatus status;
-  std::vector<OperatorId> plan;
-  SearchStatistics stats;
-};
+using test::EagerRun;
 
 EagerRun run_eager(const GroundTask& t, bool defer_non_preferred) {
-  const SuccessorGenerator gen(t);
-  FFHeuristic ff(t, HeuristicCost::PlusOne, nullptr);
   EagerSearchOptions o;
-  o.heuristics = {&ff};
   o.preferred_operators = true;
   o.defer_non_preferred = defer_non_preferred;
-  EagerSearch e(t, gen, nullptr, {}, o);
-  EagerRun r;
-  r.status = e.run();
-  r.plan = e.plan();
-  r.stats = e.statistics();
-  return r;
+  return test::run_eager_ff(t, o, HeuristicCost::PlusOne);
 }
 
 TEST(EagerSearch, DeferringPreferredSuccessorsTooEvaluatesOnlyPoppedStates) {

@@ -16,38 +16,10 @@
 namespace attache::symbolic {
 namespace {
 
+using test::gripper_problem;
 using test::ground_text;
+using test::kGripper;
 using test::replay_reaches_goal;
-
-const char* kGripper = R"(
-(define (domain gripper)
-  (:requirements :strips :typing)
-  (:types room ball gripper)
-  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
-               (carry ?b - ball ?g - gripper))
-  (:action move :parameters (?from ?to - room)
-    :precondition (at-robby ?from)
-    :effect (and (at-robby ?to) (not (at-robby ?from))))
-  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
-    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
-  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (carry ?b ?g) (at-robby ?r))
-    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
-)";
-
-std::string gripper_problem(int balls) {
-  std::string objs, init, goal;
-  for (int i = 1; i <= balls; ++i) {
-    const std::string b = "b" + std::to_string(i);
-    objs += " " + b;
-    init += " (at " + b + " rooma)";
-    goal += " (at " + b + " roomb)";
-  }
-  return "(define (problem g) (:domain gripper) (:objects rooma roomb - room" + objs +
-         " - ball left right - gripper) (:init (at-robby rooma) (free left) (free right)" + init +
-         ") (:goal (and" + goal + ")))";
-}
 
 struct Config {
   const char* name;
