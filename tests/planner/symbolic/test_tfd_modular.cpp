@@ -202,6 +202,32 @@ TEST(TfdModularPortfolio, PlateauRestartAlternatesTheNoveltyList) {
   EXPECT_EQ(plain.result.algorithm.find("+deferred"), std::string::npos) << plain.result.algorithm;
 }
 
+TEST(TfdModularPortfolio, LookaheadRestartSolvesTransportP29) {
+  ATTACHE_REQUIRE_BENCHMARKS(dir);
+  // p29 was not solved in 30 s of CPU before the lookahead: the plateau restart alone needed
+  // ~100 000 expansions. With it the restart takes ~170 (docs/pddl.md); the first search is cut
+  // short here so that the test runs in about a second.
+  constexpr std::int64_t kShortFirstSearch = 50;
+  constexpr std::int64_t kExpansionBound = 2000;
+  PlannerOptions o = portfolio();
+  o.restart_after_expansions = kShortFirstSearch;
+  o.limits.node_limit = kExpansionBound;
+  const Instance p29{"transport-modules", "domain.pddl", "p29.pddl"};
+  const Solved s = solve_and_validate(dir, p29, o);
+  ASSERT_EQ(s.result.status, SearchStatus::Solved) << to_string(s.result.status);
+  EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_EQ(s.result.search.restarts, 1);
+  EXPECT_NE(s.result.algorithm.find("+deferred(all)+lookahead"), std::string::npos)
+      << s.result.algorithm;
+  EXPECT_GT(s.result.search.lookahead_states, 0);
+  RecordProperty("expanded", std::to_string(s.result.search.expanded));
+  // The same restart without the lookahead is still on FF's plateaus at the same bound.
+  o.plateau_lookahead = false;
+  const Solved without = solve_and_validate(dir, p29, o);
+  EXPECT_EQ(without.result.status, SearchStatus::NodeLimit) << to_string(without.result.status);
+  EXPECT_EQ(without.result.search.lookahead_states, 0);
+}
+
 TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   // Durations 1..1440 as costs make cost-sensitive FF prefer cheap actions into dead ends: with
