@@ -30,6 +30,20 @@ Scene tables() {
   return load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
 }
 
+bool has_grasped_object(const Scene& scene) {
+  return !scene.movables.empty() && !scene.movables.front().grasps.empty();
+}
+
+/// The scene's first movable held by the tool link in its first grasp (the held-object cases).
+/// Precondition: has_grasped_object(scene).
+Attachment first_object_in_first_grasp(const Scene& scene) {
+  Attachment a;
+  a.movable = 0;
+  a.link = scene.robot->tool_link();
+  a.X_LO = scene.movables.front().grasps.front().X_OG.inverse();
+  return a;
+}
+
 Eigen::VectorXd random_q(const RobotModel& robot, std::mt19937_64& rng) {
   Eigen::VectorXd q(robot.dof());
   for (int j = 0; j < robot.dof(); ++j) {
@@ -112,13 +126,9 @@ TEST(MotionBounds, PairBoundLimitsHowMuchTheirDistanceCanChange) {
 TEST(MotionBounds, HeldObjectAndRigidPairs) {
   const Scene scene = tables();
   const RobotModel& robot = *scene.robot;
-  ASSERT_FALSE(scene.movables.empty());
+  ASSERT_TRUE(has_grasped_object(scene));
   const MovableObject& object = scene.movables.front();
-  ASSERT_FALSE(object.grasps.empty());
-  Attachment a;
-  a.movable = 0;
-  a.link = robot.tool_link();
-  a.X_LO = object.grasps.front().X_OG.inverse();
+  const Attachment a = first_object_in_first_grasp(scene);
   const MotionBounds bounds(robot, a, &object.mesh_O);
   std::mt19937_64 rng(7);
   for (int s = 0; s < kSegments; ++s) {
@@ -223,13 +233,9 @@ Eigen::VectorXd body_lambdas(const RadiusTable& W, const Eigen::VectorXd& abs_dq
 TEST(MotionBounds, SegmentWeightsBoundEveryPointAtAUniformRate) {
   const Scene scene = tables();
   const RobotModel& robot = *scene.robot;
-  ASSERT_FALSE(scene.movables.empty());
+  ASSERT_TRUE(has_grasped_object(scene));
   const MovableObject& object = scene.movables.front();
-  ASSERT_FALSE(object.grasps.empty());
-  Attachment a;
-  a.movable = 0;
-  a.link = robot.tool_link();
-  a.X_LO = object.grasps.front().X_OG.inverse();
+  const Attachment a = first_object_in_first_grasp(scene);
   const MotionBounds bounds(robot, a, &object.mesh_O);
   const std::vector<BodyPoints> bodies = moving_bodies(robot, bounds, a, &object.mesh_O);
   std::mt19937_64 rng(11);
@@ -297,13 +303,9 @@ TEST(MotionBounds, BisectionHalvesBoundEveryPointAtAUniformRate) {
   constexpr int kBisectionDepth = 5;
   const Scene scene = tables();
   const RobotModel& robot = *scene.robot;
-  ASSERT_FALSE(scene.movables.empty());
+  ASSERT_TRUE(has_grasped_object(scene));
   const MovableObject& object = scene.movables.front();
-  ASSERT_FALSE(object.grasps.empty());
-  Attachment a;
-  a.movable = 0;
-  a.link = robot.tool_link();
-  a.X_LO = object.grasps.front().X_OG.inverse();
+  const Attachment a = first_object_in_first_grasp(scene);
   KinematicsData kin(robot);
   int halves = 0, speed_wins = 0;
   double worst_seen = 0;
