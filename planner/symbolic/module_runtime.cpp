@@ -69,83 +69,107 @@ bool lookup_args(const ModuleRuntime& rt, const modules::ParameterList& params, 
   return true;
 }
 
-bool predicate_callback(modules::PredicateList*& list) {
-  CallContext* c = t_call;
-  if (!c) return false;
-  const ModuleRuntime& rt = *c->runtime;
-  try {
-    if (!list) {
-      const auto& names = rt.api_names();
-      auto whole = std::make_unique<modules::PredicateList>();
-      whole->reserve(names.last_predicates);
-      c->state->for_each_true_atom([&](int predicate, const std::vector<int>& args) {
-        whole->push_back(names.predicates[predicate]);
-        modules::ParameterList& params = whole->back().parameters;
-        params.reserve(args.size());
-        for (int a : args) params.push_back(names.objects[a]);
-      });
-      names.last_predicates = whole->size();
-      c->reads->whole_predicates = true;
-      list = whole.release();  // TFD/M contract: the module owns and deletes it
-      return true;
-    }
-    std::vector<int> args;
-    for (modules::Predicate& p : *list) {
-      const int pred = rt.predicate_index(p.name);
-      if (pred < 0 ||
-          !lookup_args(rt, p.parameters, rt.domain().predicates[pred].params.size(), args)) {
-        // TFD/M answers "false" for atoms it does not know; the answer cannot depend on the state.
-        p.value = false;
-        continue;
-      }
-      p.value = c->state->predicate_value(pred, args);
-      record(*c->reads, StateRead{StateRead::Kind::Predicate, pred, args, p.value ? 1.0 : 0.0});
-    }
-    return true;
-  } catch (...) {
-    return false;  // never let a planner-side exception unwind through module code
-  }
+/// Answers a callback given a null list pointer: a new list of the whole state, filled by `fill`
+/// and reserved at `size_hint` (the previous such list's size, updated). TFD/M contract: the
+/// module owns the list and deletes it.
+/// Appends `prototype` (its name prepared once) with the objects `args` as its parameters.
+template <class List>
+typename List::value_type& append_entry(List& list, const typename List::value_type& prototype,
+                                        const std::vector<int>& args,
+                                        const std::vector<modules::Parameter>& objects) {
+  list.push_back(prototype);
+  modules::ParameterList& params = list.back().parameters;
+  params.reserve(args.size());
+  for (int a : args) params.push_back(objects[a]);
+  return list.back();
 }
 
-bool fluent_callback(modules::NumericalFluentList*& list) {
+template <class List, class Fill>
+void hand_over_whole_state(List*& list, std::size_t& size_hint, Fill&& fill) {
+  auto whole = std::make_unique<List>();
+  whole->reserve(size_hint);
+  fill(*whole);
+  size_hint = whole->size();
+  list = whole.release();
+}
+
+/// What both C callbacks do around their own part: false without a call in progress on this
+/// thread; a null list pointer gets the whole state (`whole`, which fills a new list reserved at
+/// `size_hint(names)`, the last such list's size); otherwise `requested` fills the entries the
+/// module asked for. No planner-side exception may unwind through module code: one answers false.
+template <class List, class Hint, class Whole, class Requested>
+bool answer_callback(List*& list, Hint&& size_hint, Whole&& whole, Requested&& requested) {
   CallContext* c = t_call;
   if (!c) return false;
-  const ModuleRuntime& rt = *c->runtime;
   try {
     if (!list) {
-      const auto& names = rt.api_names();
-      auto whole = std::make_unique<modules::NumericalFluentList>();
-      whole->reserve(names.last_fluents);
-      c->state->for_each_fluent([&](int function, const std::vector<int>& args, double value) {
-        whole->push_back(names.functions[function]);
-        modules::NumericalFluent& f = whole->back();
-        f.parameters.reserve(args.size());
-        for (int a : args) f.parameters.push_back(names.objects[a]);
-        f.value = value;
-      });
-      names.last_fluents = whole->size();
-      c->reads->whole_fluents = true;
-      list = whole.release();
+      const auto& names = c->runtime->api_names();
+      hand_over_whole_state(list, size_hint(names), [&](List& out) { whole(*c, names, out); });
       return true;
     }
-    bool all_known = true;
-    std::vector<int> args;
-    for (modules::NumericalFluent& f : *list) {
-      const int fn = rt.function_index(f.name);
-      if (fn < 0 || !lookup_args(rt, f.parameters, rt.domain().functions[fn].params.size(), args)) {
-        f.value = 0.0;
-        all_known = false;
-        continue;
-      }
-      double v = 0.0;
-      if (!c->state->fluent_value(fn, args, v)) v = 0.0;  // uninitialised reads 0 (TFD/M)
-      f.value = v;
-      record(*c->reads, StateRead{StateRead::Kind::Fluent, fn, args, v});
-    }
-    return all_known;
+    return requested(*c, *list);
   } catch (...) {
     return false;
   }
+}
+
+bool predicate_callback(modules::PredicateList*& list) {
+  return answer_callback(
+      list, [](const ModuleRuntime::ApiNames& n) -> std::size_t& { return n.last_predicates; },
+      [](CallContext& c, const ModuleRuntime::ApiNames& names, modules::PredicateList& whole) {
+        c.state->for_each_true_atom([&](int predicate, const std::vector<int>& args) {
+          append_entry(whole, names.predicates[predicate], args, names.objects);
+        });
+        c.reads->whole_predicates = true;
+      },
+      [](CallContext& c, modules::PredicateList& requested) {
+        const ModuleRuntime& rt = *c.runtime;
+        std::vector<int> args;
+        for (modules::Predicate& p : requested) {
+          const int pred = rt.predicate_index(p.name);
+          if (pred < 0 ||
+              !lookup_args(rt, p.parameters, rt.domain().predicates[pred].params.size(), args)) {
+            // TFD/M answers "false" for atoms it does not know; the answer cannot depend on the
+            // state.
+            p.value = false;
+            continue;
+          }
+          p.value = c.state->predicate_value(pred, args);
+          record(*c.reads, StateRead{StateRead::Kind::Predicate, pred, args, p.value ? 1.0 : 0.0});
+        }
+        return true;
+      });
+}
+
+bool fluent_callback(modules::NumericalFluentList*& list) {
+  return answer_callback(
+      list, [](const ModuleRuntime::ApiNames& n) -> std::size_t& { return n.last_fluents; },
+      [](CallContext& c, const ModuleRuntime::ApiNames& names,
+         modules::NumericalFluentList& whole) {
+        c.state->for_each_fluent([&](int function, const std::vector<int>& args, double value) {
+          append_entry(whole, names.functions[function], args, names.objects).value = value;
+        });
+        c.reads->whole_fluents = true;
+      },
+      [](CallContext& c, modules::NumericalFluentList& requested) {
+        const ModuleRuntime& rt = *c.runtime;
+        bool all_known = true;
+        std::vector<int> args;
+        for (modules::NumericalFluent& f : requested) {
+          const int fn = rt.function_index(f.name);
+          if (fn < 0 ||
+              !lookup_args(rt, f.parameters, rt.domain().functions[fn].params.size(), args)) {
+            f.value = 0.0;
+            all_known = false;
+            continue;
+          }
+          double v = 0.0;
+          if (!c.state->fluent_value(fn, args, v)) v = 0.0;  // uninitialised reads 0 (TFD/M)
+          f.value = v;
+          record(*c.reads, StateRead{StateRead::Kind::Fluent, fn, args, v});
+        }
+        return all_known;
+      });
 }
 
 std::string type_name(const std::type_info& t) {
