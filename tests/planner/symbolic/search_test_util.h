@@ -89,6 +89,18 @@ inline bool replay_reaches_goal(const GroundTask& t, const std::vector<OperatorI
   return true;
 }
 
+/// Driving between places along static roads; (visited ?p) records every place reached.
+inline const char* const kRoads = R"(
+(define (domain roads)
+  (:requirements :strips :typing)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place) (visited ?p - place))
+  (:action drive
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (visited ?b))))
+)";
+
 /// Gripper (IPC 1998): FF's relaxed plan picks every ball with both grippers at once.
 inline const char* const kGripper = R"(
 (define (domain gripper)

@@ -14,21 +14,11 @@ namespace {
 using test::find_atom;
 using test::find_operators;
 using test::ground_text;
-
-const char* kChain = R"(
-(define (domain chain)
-  (:requirements :strips :typing)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place) (visited ?p - place))
-  (:action drive
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (road ?a ?b))
-    :effect (and (not (at ?a)) (at ?b) (visited ?b))))
-)";
+using test::kRoads;
 
 // a -> b -> c -> d, plus a shortcut a -> c.
 const char* kChainProblem = R"(
-(define (problem p) (:domain chain)
+(define (problem p) (:domain roads)
   (:objects a b c d - place)
   (:init (at a) (road a b) (road b c) (road c d) (road a c))
   (:goal (and (visited b) (visited d))))
@@ -41,7 +31,7 @@ double h_of_initial(const GroundTask& t, FFHeuristic& h, std::vector<OperatorId>
 }
 
 TEST(FFHeuristic, UnitCostValuesAndPreferredOperators) {
-  const auto g = ground_text(kChain, kChainProblem);
+  const auto g = ground_text(kRoads, kChainProblem);
   FFHeuristic h(g.task, HeuristicCost::One, nullptr);
   std::vector<OperatorId> pref;
   // h_add: visited b = 1, visited d = 2 (a->c->d). Relaxed plan {a->b, a->c, c->d}: 3.
@@ -56,7 +46,7 @@ TEST(FFHeuristic, UnitCostValuesAndPreferredOperators) {
 }
 
 TEST(FFHeuristic, RelaxedPlanListsEachOperatorOnceWithTheCostOfItsAtom) {
-  const auto g = ground_text(kChain, kChainProblem);
+  const auto g = ground_text(kRoads, kChainProblem);
   FFHeuristic h(g.task, HeuristicCost::One, nullptr);
   ASSERT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 3.0);
   const std::vector<RelaxedPlanStep>* plan = h.relaxed_plan();
@@ -69,8 +59,8 @@ TEST(FFHeuristic, RelaxedPlanListsEachOperatorOnceWithTheCostOfItsAtom) {
       {"(drive a b)", 1.0}, {"(drive a c)", 1.0}, {"(drive c d)", 2.0}};
   EXPECT_EQ(got, expected);
   // A goal state has an empty relaxed plan (the previous one is not kept).
-  const auto done = ground_text(kChain, R"(
-(define (problem p) (:domain chain)
+  const auto done = ground_text(kRoads, R"(
+(define (problem p) (:domain roads)
   (:objects a b - place) (:init (at a) (visited b) (road a b)) (:goal (visited b))))");
   FFHeuristic hd(done.task, HeuristicCost::One, nullptr);
   h_of_initial(done.task, hd, nullptr);
@@ -78,7 +68,7 @@ TEST(FFHeuristic, RelaxedPlanListsEachOperatorOnceWithTheCostOfItsAtom) {
 }
 
 TEST(FFHeuristic, PlusOneCostsAndGoalStateIsZero) {
-  const auto g = ground_text(kChain, kChainProblem);
+  const auto g = ground_text(kRoads, kChainProblem);
   FFHeuristic h(g.task, HeuristicCost::PlusOne, nullptr);
   // Unit task costs 1, plus one: every operator costs 2.
   EXPECT_DOUBLE_EQ(h_of_initial(g.task, h, nullptr), 6.0);
@@ -90,8 +80,8 @@ TEST(FFHeuristic, PlusOneCostsAndGoalStateIsZero) {
 }
 
 TEST(FFHeuristic, UnreachableGoalIsDeadEnd) {
-  const auto g = ground_text(kChain, R"(
-(define (problem p) (:domain chain)
+  const auto g = ground_text(kRoads, R"(
+(define (problem p) (:domain roads)
   (:objects a b c - place)
   (:init (at b) (road a b) (road b c))
   (:goal (visited a)))

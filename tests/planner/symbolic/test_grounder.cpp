@@ -14,17 +14,7 @@ namespace {
 using test::find_atom;
 using test::find_operators;
 using test::ground_text;
-
-const char* kRoads = R"(
-(define (domain roads)
-  (:requirements :strips :typing)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place) (visited ?p - place))
-  (:action drive
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (road ?a ?b))
-    :effect (and (not (at ?a)) (at ?b) (visited ?b))))
-)";
+using test::kRoads;
 
 TEST(Grounder, ReachabilityPrunesUnreachablePlacesAndStaticRoads) {
   // d is connected to nothing reachable from a: no atom or operator mentions it.
