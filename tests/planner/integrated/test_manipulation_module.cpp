@@ -105,6 +105,40 @@ class ManipulationModule : public ::testing::Test {
     }
     return "";
   }
+  /// A pick-up of an object from its initial place with the first grasp whose check passes in
+  /// the current fake state (first_reachable_grasp; its failed tries are learnt as usual).
+  struct StartPick {
+    int object = -1;
+    std::string place, grasp;
+    modules::ParameterList call;
+  };
+  /// Fills `out` for `object`; fails the test (fatally, for ASSERT_NO_FATAL_FAILURE) if the
+  /// object is unknown or no grasp is reachable.
+  void pick_from_start(const std::string& object, StartPick& out) {
+    out.object = enc().find_movable(object);
+    ASSERT_GE(out.object, 0) << object;
+    out.place = start_place(out.object);
+    out.grasp = first_reachable_grasp(enc(), object, out.place);
+    ASSERT_FALSE(out.grasp.empty()) << "no grasp of " << object << " reachable";
+    out.call = call(object, out.place, out.grasp);
+  }
+  /// The name of movable `object`'s initial place.
+  std::string start_place(int object) const {
+    return enc().places()[enc().initial_place(object)].name;
+  }
+  /// Ends the session (the exit replay of an empty plan) and returns its report's statistics.
+  nlohmann::json exit_stats() {
+    lib.exit({}, 1, nullptr, testing::fake_predicates, testing::fake_fluents);
+    const auto report = nlohmann::json::parse(lib.report());
+    EXPECT_FALSE(report.contains("error")) << report.dump(2);
+    return report["stats"];
+  }
+  /// Writes X_WO as `object`'s pose fluents into the current fake state.
+  void set_pose(const std::string& object, const Isometry3& X_WO) {
+    const auto pose = manipulation::encode_pose(X_WO);
+    for (int k = 0; k < manipulation::kPoseFluents; ++k)
+      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+  }
   /// A scene, its encoding and its initial state, made the current fake state.
   struct World {
     explicit World(const std::string& scene_name)
@@ -244,11 +278,9 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
   for (std::size_t m = 0; m < enc().movables().size(); ++m) {
     const int mi = static_cast<int>(m);
     for (int g : enc().grasp_ids(mi))
-      EXPECT_EQ(
-          lib.check_transit(call(enc().movables()[m], enc().places()[enc().initial_place(mi)].name,
-                                 enc().grasps()[g]),
-                            fake_predicates, fake_fluents, 1),
-          0.0);
+      EXPECT_EQ(lib.check_transit(call(enc().movables()[m], start_place(mi), enc().grasps()[g]),
+                                  fake_predicates, fake_fluents, 1),
+                0.0);
   }
   // blue_box moved right beside red_box (1.5 cm gap): grasps whose fingers come down on that
   // side fail, the others still work. Which grasps fail depends on the IK samples the motion
@@ -259,16 +291,14 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
   const int blue = enc().find_movable("blue_box");
   ASSERT_GE(red, 0);
   ASSERT_GE(blue, 0);
-  const std::string place = enc().places()[enc().initial_place(red)].name;
+  const std::string place = start_place(red);
   std::vector<std::string> failed, worked;
   const double sides[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   for (const auto& side : sides) {
     Isometry3 X_WB = scene().movables[red].X_WO;
     X_WB.translation().x() += side[0] * kBesideOffset;
     X_WB.translation().y() += side[1] * kBesideOffset;
-    const auto blue_pose = manipulation::encode_pose(X_WB);
-    for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state().fluents["(p" + std::to_string(k) + " blue_box)"] = blue_pose[k];
+    set_pose("blue_box", X_WB);
     failed.clear();
     worked.clear();
     for (int g : enc().grasp_ids(red)) {
@@ -296,10 +326,9 @@ TEST_F(ManipulationModule, RelaxedChecksAvoidGraspsThatFailedWithKnowledge) {
   EXPECT_EQ(
       lib.check_transit(call(object, place, failed.front()), fake_predicates, fake_fluents, 0),
       modules::INFINITE_COST);
-  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-  const auto report = nlohmann::json::parse(lib.report());
-  EXPECT_GE(report["stats"]["learned_rejects"].get<long>(), 1);
-  EXPECT_GE(report["stats"]["relaxed_rejects"].get<long>(), static_cast<long>(failed.size()));
+  const auto st = exit_stats();
+  EXPECT_GE(st["learned_rejects"].get<long>(), 1);
+  EXPECT_GE(st["relaxed_rejects"].get<long>(), static_cast<long>(failed.size()));
 }
 
 TEST_F(ManipulationModule, RelaxedChecksPreferAGraspThatWorkedAtThePlace) {
@@ -309,11 +338,11 @@ TEST_F(ManipulationModule, RelaxedChecksPreferAGraspThatWorkedAtThePlace) {
     load("tables");
     using testing::fake_fluents;
     using testing::fake_predicates;
-    const int red = enc().find_movable("red_box");
-    ASSERT_GE(red, 0);
-    const std::string place = enc().places()[enc().initial_place(red)].name;
-    const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
-    ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
+    StartPick start;
+    ASSERT_NO_FATAL_FAILURE(pick_from_start("red_box", start));
+    const int red = start.object;
+    const std::string& place = start.place;
+    const std::string& grasp = start.grasp;
     // The grasps the helper tried before `grasp` failed (the relaxed check avoids them either
     // way); those after it were never tried: with prefer=1 they rank behind `grasp`.
     long untried = 0;
@@ -339,9 +368,8 @@ TEST_F(ManipulationModule, RelaxedChecksPreferAGraspThatWorkedAtThePlace) {
       EXPECT_EQ(lib.check_transit(call("red_box", "table2_p1", enc().grasps()[g]), fake_predicates,
                                   fake_fluents, 1),
                 0.0);
-    lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-    const auto report = nlohmann::json::parse(lib.report());
-    EXPECT_EQ(report["stats"]["preference_rejects"].get<long>(), prefer ? untried : 0);
+    const auto st = exit_stats();
+    EXPECT_EQ(st["preference_rejects"].get<long>(), prefer ? untried : 0);
   }
 }
 
@@ -352,14 +380,12 @@ TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
   using testing::fake_predicates;
   const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string place = enc().places()[enc().initial_place(red)].name;
+  const std::string place = start_place(red);
   const auto move = [&](const std::string& object, double dx, double dy) {
     Isometry3 X = scene().movables[enc().find_movable(object)].X_WO;
     X.translation().x() += dx;
     X.translation().y() += dy;
-    const auto pose = manipulation::encode_pose(X);
-    for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+    set_pose(object, X);
   };
   // red_box far out of the arm's reach: no grasp has an IK solution.
   constexpr double kOutOfReach = 4.0;  // [m] beyond the arm's ~1 m reach
@@ -384,9 +410,8 @@ TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
     reachable |= lib.check_transit(call("red_box", place, enc().grasps()[g]), fake_predicates,
                                    fake_fluents, 0) == 0.0;
   EXPECT_TRUE(reachable);
-  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-  const auto report = nlohmann::json::parse(lib.report());
-  EXPECT_EQ(report["stats"]["learned_rejects"].get<long>(), static_cast<long>(grasps.size()));
+  const auto st = exit_stats();
+  EXPECT_EQ(st["learned_rejects"].get<long>(), static_cast<long>(grasps.size()));
 }
 
 /// Distance a mid-path obstacle's origin keeps from the robot's mesh vertices at the path's ends
@@ -437,25 +462,18 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc().find_movable("red_box");
-  ASSERT_GE(red, 0);
-  const std::string place = enc().places()[enc().initial_place(red)].name;
-  const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
-  ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
-  const auto pick = call("red_box", place, grasp);
+  StartPick red;
+  ASSERT_NO_FATAL_FAILURE(pick_from_start("red_box", red));
+  const std::string& grasp = red.grasp;
+  const auto& pick = red.call;
   std::vector<double> first(19, 0.0);
   ASSERT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, first), 1);
-  const auto put = [&](const std::string& object, const Isometry3& X) {
-    const auto pose = manipulation::encode_pose(X);
-    for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
-  };
   // green_box (on table3, across the robot) nudged along its table: a new state() for the
   // search, the same pick — its trajectory is re-certified against green_box, not planned again.
   constexpr double kNudge = 0.05;  // [m]
   Isometry3 X_green = scene().movables[enc().find_movable("green_box")].X_WO;
   X_green.translation().x() += kNudge;
-  put("green_box", X_green);
+  set_pose("green_box", X_green);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0);
   std::vector<double> again(19, 0.0);
   ASSERT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, again), 1);
@@ -466,7 +484,7 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   forward_kinematics(*scene().robot, scene().X_WR, scene().q_initial, kin);
   const int elbow = scene().robot->link_index("link_4");
   ASSERT_GE(elbow, 0);
-  put("green_box", kin.X_WL[elbow]);
+  set_pose("green_box", kin.X_WL[elbow]);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
 
   // green_box where a robot link passes in the middle of the cached path, clear of the robot at
@@ -488,12 +506,10 @@ TEST_F(ManipulationModule, TrajectoriesAreReusedWhenOnlyOtherObjectsMovedAndRece
   const MidPathPose mid = pose_clear_of_the_ends(scene(), path);
   ASSERT_GT(mid.clearance, kClearOfTheEnds)
       << "no link pose in the middle of the path is clear of the robot at both ends";
-  put("green_box", mid.X_WB);
+  set_pose("green_box", mid.X_WB);
   // Not re-used: planned again — a fresh path around green_box, or a failure; either is right.
   const bool fresh = lib.check_transit(pick, fake_predicates, fake_fluents, 0) == 0.0;
-  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-  const auto report = nlohmann::json::parse(lib.report());
-  const auto& st = report["stats"];
+  const auto st = exit_stats();
   EXPECT_EQ(st["reused"].get<long>(), 1);
   EXPECT_EQ(st["reuse_rejects"].get<long>(), 2)
       << "a path blocked in its middle was re-used (fresh plan: " << fresh << ")";
@@ -507,18 +523,13 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   load("tables");
   using testing::fake_fluents;
   using testing::fake_predicates;
-  const int red = enc().find_movable("red_box");
-  ASSERT_GE(red, 0);
-  const std::string place = enc().places()[enc().initial_place(red)].name;
-  const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
-  ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
-  const auto pick = call("red_box", place, grasp);
+  StartPick red;
+  ASSERT_NO_FATAL_FAILURE(pick_from_start("red_box", red));
+  const auto& pick = red.call;
   const auto nudge_green = [&](double dx) {
     Isometry3 X = scene().movables[enc().find_movable("green_box")].X_WO;
     X.translation().x() += dx;
-    const auto pose = manipulation::encode_pose(X);
-    for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state().fluents["(p" + std::to_string(k) + " green_box)"] = pose[k];
+    set_pose("green_box", X);
   };
   // Cancelled: the re-certification stops before its first segment and proves nothing; the
   // call ends cancelled (the motion query sees the flag too).
@@ -532,9 +543,7 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   nudge_green(0.04);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0);
   set_cancel(nullptr);
-  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-  const auto report = nlohmann::json::parse(lib.report());
-  const auto& st = report["stats"];
+  const auto st = exit_stats();
   EXPECT_EQ(st["reuse_stops"].get<long>(), 1);
   EXPECT_EQ(st["reuse_rejects"].get<long>(), 0);
   EXPECT_EQ(st["reused"].get<long>(), 1);
@@ -548,22 +557,17 @@ TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) 
   using testing::fake_predicates;
   const int red = enc().find_movable("red_box");
   ASSERT_GE(red, 0);
-  const std::string place = enc().places()[enc().initial_place(red)].name;
+  const std::string place = start_place(red);
   const std::string grasp = enc().grasps()[enc().grasp_ids(red).front()];
   const auto pick = call("red_box", place, grasp);
-  const auto put = [&](const std::string& object, const Isometry3& X) {
-    const auto pose = manipulation::encode_pose(X);
-    for (int k = 0; k < manipulation::kPoseFluents; ++k)
-      state().fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
-  };
   // green_box hovering just above red_box: every top grasp's gripper is in it — a goal failure
   // caused by a movable, so it is refused only with green_box there.
   constexpr double kAbove = 0.15;  // [m] above red_box's origin: over its top, under the wrist
   Isometry3 X_green = scene().movables[red].X_WO;
   X_green.translation().z() += kAbove;
-  put("green_box", X_green);
+  set_pose("green_box", X_green);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
-  put("green_box", scene().movables[enc().find_movable("green_box")].X_WO);
+  set_pose("green_box", scene().movables[enc().find_movable("green_box")].X_WO);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), 0.0)
       << "a goal blocked by another movable must not be refused once it has gone";
   // red_box sunk into its table: no grasp configuration is clear of the table, whatever the
@@ -572,20 +576,18 @@ TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) 
       0.09;  // [m] of its 0.12: the fingertips (5 cm below its top) in the table
   Isometry3 X_red = scene().movables[red].X_WO;
   X_red.translation().z() -= kSunk;
-  put("red_box", X_red);
+  set_pose("red_box", X_red);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   Isometry3 X_blue = scene().movables[enc().find_movable("blue_box")].X_WO;
   X_blue.translation().y() += 0.05;
-  put("blue_box", X_blue);
+  set_pose("blue_box", X_blue);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   // From another arm start the goal stage examines other IK solutions (those nearest the start;
   // a put-down starts at the grasp configuration, which varies by state()): not refused from what
   // was learnt, asked again (and the static probe fails again).
   state().fluents["(q0)"] += 1e-3;
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
-  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-  const auto report = nlohmann::json::parse(lib.report());
-  const auto& st = report["stats"];
+  const auto st = exit_stats();
   EXPECT_EQ(st["static_probes"].get<long>(), 3);
   EXPECT_EQ(st["static_proofs"].get<long>(), 2);
   EXPECT_EQ(st["learned_rejects"].get<long>(), 1);
@@ -600,7 +602,7 @@ TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused)
   using testing::fake_predicates;
   const int rear = enc().find_movable("cube_rear1");
   ASSERT_GE(rear, 0);
-  const std::string place = enc().places()[enc().initial_place(rear)].name;
+  const std::string place = start_place(rear);
   const auto pick = call("cube_rear1", place, "side_0");
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
   // The same goal with the same object poses from another arm configuration: tried again (one
@@ -612,13 +614,9 @@ TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused)
   // Another object moved: a different world, the whole budget again.
   Isometry3 X = scene().movables[enc().find_movable("cube_front")].X_WO;
   X.translation().y() += 0.05;
-  const auto pose = manipulation::encode_pose(X);
-  for (int k = 0; k < manipulation::kPoseFluents; ++k)
-    state().fluents["(p" + std::to_string(k) + " cube_front)"] = pose[k];
+  set_pose("cube_front", X);
   EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
-  lib.exit({}, 1, nullptr, fake_predicates, fake_fluents);
-  const auto report = nlohmann::json::parse(lib.report());
-  const auto& st = report["stats"];
+  const auto st = exit_stats();
   EXPECT_EQ(st["transit_failures"].get<long>(), 3);
   EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
   EXPECT_EQ(st["relaxed_rejects"].get<long>(), 0);
