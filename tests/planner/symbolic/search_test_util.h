@@ -12,6 +12,9 @@
 #include "planner/symbolic/grounder.h"
 #include "planner/symbolic/operator_applier.h"
 #include "planner/symbolic/pddl_parser.h"
+#include "planner/symbolic/plan_reader.h"
+#include "planner/symbolic/plan_validator.h"
+#include "planner/symbolic/planner.h"
 #include "planner/symbolic/state.h"
 #include "planner/symbolic/successor_generator.h"
 #include "planner/symbolic/task.h"
@@ -153,6 +156,34 @@ inline EagerRun run_eager_ff(const GroundTask& t, EagerSearchOptions o, Heuristi
   r.plan = e.plan();
   r.stats = e.statistics();
   return r;
+}
+
+/// The validator's verdict on `r`'s steps after formatting them as an IPC plan and reading it
+/// back; `modules` (init() called) for domains with modules.
+inline ValidationResult validate_steps(const Grounded& g, const PlanResult& r,
+                                       ModuleRuntime* modules = nullptr) {
+  const Plan plan = read_plan(format_ipc_plan(r), "plan.txt", g.domain, g.problem);
+  return PlanValidator(g.domain, g.problem, modules).validate(plan);
+}
+
+/// The same for a bare operator sequence from a search engine, every step of duration
+/// kPlainActionDuration.
+inline ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& ops,
+                                     ModuleRuntime* modules = nullptr) {
+  PlanResult r;
+  double t = 0.0;
+  for (OperatorId o : ops) {
+    const GroundOperator& op = g.task.operators[o];
+    if (op.artificial) continue;
+    PlannedStep s;
+    s.op = o;
+    s.name = op.name;
+    s.start = t;
+    s.duration = kPlainActionDuration;
+    t += s.duration;
+    r.steps.push_back(s);
+  }
+  return validate_steps(g, r, modules);
 }
 
 }  // namespace attache::symbolic::test

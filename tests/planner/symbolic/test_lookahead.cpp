@@ -14,7 +14,7 @@
 #include "planner/symbolic/module_runtime.h"
 #include "planner/symbolic/plan_reader.h"
 #include "planner/symbolic/plan_validator.h"
-#include "planner/symbolic/planner.h"  // format_ipc_plan
+#include "planner/symbolic/planner.h"
 #include "planner/symbolic/successor_generator.h"
 #include "tests/planner/symbolic/search_test_util.h"
 
@@ -23,27 +23,9 @@ namespace {
 
 using test::ground_text;
 using test::Grounded;
+using test::validate_ops;
 
 constexpr int kBalls = 8;
-
-ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& ops,
-                              ModuleRuntime* modules = nullptr) {
-  PlanResult r;
-  double t = 0.0;
-  for (OperatorId o : ops) {
-    const GroundOperator& op = g.task.operators[o];
-    if (op.artificial) continue;
-    PlannedStep s;
-    s.op = o;
-    s.name = op.name;
-    s.start = t;
-    s.duration = 1.0;
-    t += s.duration;
-    r.steps.push_back(s);
-  }
-  const Plan plan = read_plan(format_ipc_plan(r), "plan.txt", g.domain, g.problem);
-  return PlanValidator(g.domain, g.problem, modules).validate(plan);
-}
 
 /// The plateau restart's configuration (deferred evaluation of every successor, unit-cost FF),
 /// with or without the lookahead.

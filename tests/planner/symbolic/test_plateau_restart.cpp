@@ -21,6 +21,8 @@ namespace {
 
 using test::ground_text;
 using test::Grounded;
+using test::validate_ops;
+using test::validate_steps;
 
 // Moving costs more than handling a ball: the costs differ, so the portfolio's first search uses
 // unit costs (distance_first) and its restart is eager.
@@ -61,30 +63,6 @@ constexpr int kBalls = 6;
 /// Far fewer expansions than any plan needs (6 balls: at least 6 picks, 6 drops, 5 moves), so
 /// the first search always runs out of its budget — a forced stall.
 constexpr std::int64_t kTinyRestartBudget = 3;
-
-/// The validator's verdict on `steps` after formatting them as an IPC plan and reading it back.
-ValidationResult validate_steps(const Grounded& g, const PlanResult& r) {
-  const Plan plan = read_plan(format_ipc_plan(r), "plan.txt", g.domain, g.problem);
-  return PlanValidator(g.domain, g.problem, nullptr).validate(plan);
-}
-
-/// The same for a bare operator sequence from a search engine.
-ValidationResult validate_ops(const Grounded& g, const std::vector<OperatorId>& ops) {
-  PlanResult r;
-  double t = 0.0;
-  for (OperatorId o : ops) {
-    const GroundOperator& op = g.task.operators[o];
-    if (op.artificial) continue;
-    PlannedStep s;
-    s.op = o;
-    s.name = op.name;
-    s.start = t;
-    s.duration = kPlainActionDuration;
-    t += s.duration;
-    r.steps.push_back(s);
-  }
-  return validate_steps(g, r);
-}
 
 PlannerOptions stalling_portfolio() {
   PlannerOptions o;
