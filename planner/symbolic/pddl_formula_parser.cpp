@@ -565,28 +565,64 @@ NumericExpr FormulaParser::expression(const SExpr& e, Scope& scope, const Formul
 
 // ---- durative actions -----------------------------------------------------------------------
 
+namespace {
+
+/// What timed conditions and timed effects share: an empty list, (and ...) and
+/// (forall (?x - type ...) body) around the timed parts, the forall's usage text `forall_usage`;
+/// `bind(vars, wrapper)` binds a forall's variables, `recurse(child)` walks a part. Returns
+/// false for anything else, which the caller parses.
+template <class Node, class Bind, class Recurse>
+bool timed_structure(const SExpr& e, Scope& scope, std::vector<Node>& wrappers,
+                     const char* forall_usage, const Bind& bind, const Recurse& recurse) {
+  if (e.is_list() && e.children.empty()) return true;
+  if (e.is_form("and")) {
+    for (std::size_t i = 1; i < e.children.size(); ++i) recurse(e.children[i]);
+    return true;
+  }
+  if (!e.is_form("forall")) return false;
+  expect_list_size(e, 3, forall_usage);
+  Node w;
+  w.kind = Node::Kind::Forall;
+  w.where = e.where;
+  bind(e.children[1], w);
+  const std::size_t bound = w.variables.size();
+  wrappers.push_back(std::move(w));
+  recurse(e.children[2]);
+  wrappers.pop_back();
+  scope.pop(bound);
+  return true;
+}
+
+/// Puts `node` (parsed from the timed part `e`) inside its enclosing wrappers, innermost last,
+/// and adds it to the conjunction of its time specifier in `out`.
+template <class Node>
+void add_timed(Node node, const std::vector<Node>& wrappers, TimeSpec when, const SExpr& e,
+               std::map<TimeSpec, Node>& out) {
+  for (auto it = wrappers.rbegin(); it != wrappers.rend(); ++it) {
+    Node w = *it;
+    w.children = {std::move(node)};
+    node = std::move(w);
+  }
+  Node& slot = out[when];
+  slot.kind = Node::Kind::And;
+  if (slot.children.empty()) slot.where = e.where;
+  slot.children.push_back(std::move(node));
+}
+
+}  // namespace
+
 void FormulaParser::collect_timed_conditions(const SExpr& e, Scope& scope,
                                              const FormulaContext& ctx,
                                              std::vector<Condition>& wrappers,
                                              std::map<TimeSpec, Condition>& out) {
-  if (e.is_list() && e.children.empty()) return;
-  if (e.is_form("and")) {
-    for (std::size_t i = 1; i < e.children.size(); ++i) {
-      collect_timed_conditions(e.children[i], scope, ctx, wrappers, out);
-    }
-    return;
-  }
-  if (e.is_form("forall")) {
-    expect_list_size(e, 3, "(forall (?x - type ...) timed-condition)");
-    Condition w;
-    w.kind = Condition::Kind::Forall;
-    w.where = e.where;
-    bind_variables(e.children[1], scope, w.variables, w.var_slots);
-    const std::size_t bound = w.variables.size();
-    wrappers.push_back(std::move(w));
-    collect_timed_conditions(e.children[2], scope, ctx, wrappers, out);
-    wrappers.pop_back();
-    scope.pop(bound);
+  const auto bind = [&](const SExpr& vars, Condition& w) {
+    bind_variables(vars, scope, w.variables, w.var_slots);
+  };
+  const auto recurse = [&](const SExpr& child) {
+    collect_timed_conditions(child, scope, ctx, wrappers, out);
+  };
+  if (timed_structure(e, scope, wrappers, "(forall (?x - type ...) timed-condition)", bind,
+                      recurse)) {
     return;
   }
   const TimeSpec when = time_spec_of(e);
@@ -596,16 +632,7 @@ void FormulaParser::collect_timed_conditions(const SExpr& e, Scope& scope,
                      "(at end ...), found " +
                          e.describe());
   }
-  Condition c = condition(e.children[2], scope, ctx);
-  for (auto it = wrappers.rbegin(); it != wrappers.rend(); ++it) {
-    Condition w = *it;
-    w.children = {std::move(c)};
-    c = std::move(w);
-  }
-  Condition& slot = out[when];
-  slot.kind = Condition::Kind::And;
-  if (slot.children.empty()) slot.where = e.where;
-  slot.children.push_back(std::move(c));
+  add_timed(condition(e.children[2], scope, ctx), wrappers, when, e, out);
 }
 
 std::vector<TimedCondition> FormulaParser::timed_conditions(const SExpr& e, Scope& scope,
@@ -621,24 +648,13 @@ std::vector<TimedCondition> FormulaParser::timed_conditions(const SExpr& e, Scop
 void FormulaParser::collect_timed_effects(const SExpr& e, Scope& scope, const FormulaContext& ctx,
                                           std::vector<Effect>& wrappers,
                                           std::map<TimeSpec, Effect>& out) {
-  if (e.is_list() && e.children.empty()) return;
-  if (e.is_form("and")) {
-    for (std::size_t i = 1; i < e.children.size(); ++i) {
-      collect_timed_effects(e.children[i], scope, ctx, wrappers, out);
-    }
-    return;
-  }
-  if (e.is_form("forall")) {
-    expect_list_size(e, 3, "(forall (?x - type ...) timed-effect)");
-    Effect w;
-    w.kind = Effect::Kind::Forall;
-    w.where = e.where;
-    bind_variables(e.children[1], scope, w.variables, w.var_slots);
-    const std::size_t bound = w.variables.size();
-    wrappers.push_back(std::move(w));
-    collect_timed_effects(e.children[2], scope, ctx, wrappers, out);
-    wrappers.pop_back();
-    scope.pop(bound);
+  const auto bind = [&](const SExpr& vars, Effect& w) {
+    bind_variables(vars, scope, w.variables, w.var_slots);
+  };
+  const auto recurse = [&](const SExpr& child) {
+    collect_timed_effects(child, scope, ctx, wrappers, out);
+  };
+  if (timed_structure(e, scope, wrappers, "(forall (?x - type ...) timed-effect)", bind, recurse)) {
     return;
   }
   if (e.is_form("when")) {
@@ -672,16 +688,7 @@ void FormulaParser::collect_timed_effects(const SExpr& e, Scope& scope, const Fo
     throw ParseError(
         e.where, "expected a timed effect (at start ...) or (at end ...), found " + e.describe());
   }
-  Effect f = effect(e.children[2], scope, ctx);
-  for (auto it = wrappers.rbegin(); it != wrappers.rend(); ++it) {
-    Effect w = *it;
-    w.children = {std::move(f)};
-    f = std::move(w);
-  }
-  Effect& slot = out[when];
-  slot.kind = Effect::Kind::And;
-  if (slot.children.empty()) slot.where = e.where;
-  slot.children.push_back(std::move(f));
+  add_timed(effect(e.children[2], scope, ctx), wrappers, when, e, out);
 }
 
 std::vector<TimedEffect> FormulaParser::timed_effects(const SExpr& e, Scope& scope,
