@@ -80,8 +80,11 @@ inline constexpr std::uint64_t kDefaultCallWork = 8000;
 
 /// Wall-clock safety limit of one geometric call when the problem sets none [s]. Only an outer
 /// limit: a call it cuts (timed_out) depends on the load, so it sits well above what
-/// kDefaultCallWork takes.
-inline constexpr double kDefaultCallBudget = 30.0;
+/// kDefaultCallWork takes — 120 s rather than 30: a full budget is 2–3 s of CPU, and a niced
+/// batch at load 7 on 2 cores got ~6 % of a core, so 30 s cut two dexterity-03 runs (timed out
+/// calls are cached as failures of that state, and the search took another, longer way).
+/// The run's own time limit (--time-limit) and cancellation still stop a call at any time.
+inline constexpr double kDefaultCallBudget = 120.0;
 
 /// Shares of a call's work budget per attempt, summing to 1: attempts = 1 -> {1}; n > 1 ->
 /// {2^-(n-1), 2^-(n-1), 2^-(n-2), ..., 1/2} (3 -> 1/4 1/4 1/2): each failure doubles the next
