@@ -16,38 +16,6 @@ std::string number(double v) {
   return buf;
 }
 
-const char* op_symbol(CompareOp op) {
-  switch (op) {
-    case CompareOp::Less:
-      return "<";
-    case CompareOp::LessEq:
-      return "<=";
-    case CompareOp::Equal:
-      return "=";
-    case CompareOp::GreaterEq:
-      return ">=";
-    case CompareOp::Greater:
-      return ">";
-  }
-  return "?";
-}
-
-bool compare(CompareOp op, double a, double b) {
-  switch (op) {
-    case CompareOp::Less:
-      return a < b;
-    case CompareOp::LessEq:
-      return a <= b;
-    case CompareOp::Equal:
-      return a == b;
-    case CompareOp::GreaterEq:
-      return a >= b;
-    case CompareOp::Greater:
-      return a > b;
-  }
-  return false;
-}
-
 void explain(Explanation* why, std::string reason, const SourceLocation& where) {
   if (why) *why = Explanation{std::move(reason), where};
 }
@@ -262,7 +230,7 @@ bool LiftedEvaluator::holds(const Condition& c, const LiftedState& s, Bindings& 
       }
       if (compare(c.op, l, r)) return true;
       explain(why,
-              std::string("numeric condition (") + op_symbol(c.op) + " " + number(l) + " " +
+              std::string("numeric condition (") + to_string(c.op) + " " + number(l) + " " +
                   number(r) + ") is false",
               c.where);
       return false;

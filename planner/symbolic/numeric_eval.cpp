@@ -11,22 +11,6 @@ namespace {
 constexpr int kMaxStackDepth = 64;
 }  // namespace
 
-bool compare(CompareOp op, double a, double b) {
-  switch (op) {
-    case CompareOp::Less:
-      return a < b;
-    case CompareOp::LessEq:
-      return a <= b;
-    case CompareOp::Equal:
-      return a == b;
-    case CompareOp::GreaterEq:
-      return a >= b;
-    case CompareOp::Greater:
-      return a > b;
-  }
-  return false;
-}
-
 double evaluate(const NumericExpression& e, const StateView& state, double duration,
                 ModuleOracle* modules) {
   using Op = NumericExpression::Op;

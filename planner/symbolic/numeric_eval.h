@@ -7,9 +7,6 @@
 
 namespace attache::symbolic {
 
-/// `a op b`; false whenever an operand is NaN.
-bool compare(CompareOp op, double a, double b);
-
 /// Value of `e` in `state`. `duration` replaces ?duration; module calls go to `modules` (must be
 /// non-null when the expression contains any). Division by zero yields NaN (the comparison using
 /// it is then false).

@@ -42,6 +42,22 @@ const char* to_string(CompareOp op) {
   return "?";
 }
 
+bool compare(CompareOp op, double a, double b) {
+  switch (op) {
+    case CompareOp::Less:
+      return a < b;
+    case CompareOp::LessEq:
+      return a <= b;
+    case CompareOp::Equal:
+      return a == b;
+    case CompareOp::GreaterEq:
+      return a >= b;
+    case CompareOp::Greater:
+      return a > b;
+  }
+  return false;
+}
+
 const char* to_string(TimeSpec t) {
   switch (t) {
     case TimeSpec::None:

@@ -148,6 +148,9 @@ struct NumericExpr {
 
 enum class CompareOp { Less, LessEq, Equal, GreaterEq, Greater };
 const char* to_string(CompareOp op);
+/// `a op b`; false whenever an operand is NaN. Shared by the search (ground conditions) and the
+/// validator (lifted conditions), which must agree on every comparison.
+bool compare(CompareOp op, double a, double b);
 
 /// A PDDL/M module from (:modules ...):
 ///   (name ?p1 - t1 ... [(fluent ?pi ...)...] conditionchecker|effect|cost function@library)
