@@ -127,11 +127,11 @@ bool EagerSearch::deletes_precondition_of_others(OperatorId o, std::size_t self)
   return false;
 }
 
-void EagerSearch::lookahead_from(StateId id) {
+bool EagerSearch::lookahead_from(StateId id, SearchStatus* why) {
   const std::size_t n = options_.heuristics.size();
   for (int chain = 0; chain < kMaxLookaheadChain; ++chain) {
     const std::vector<RelaxedPlanStep>* plan = options_.heuristics[0]->relaxed_plan();
-    if (plan == nullptr || plan->size() < kMinLookaheadSteps) return;
+    if (plan == nullptr || plan->size() < kMinLookaheadSteps) return false;
     lookahead_plan_.assign(plan->begin(), plan->end());
     std::stable_sort(
         lookahead_plan_.begin(), lookahead_plan_.end(),
@@ -144,6 +144,10 @@ void EagerSearch::lookahead_from(StateId id) {
     // that deletes a precondition of another applicable one of the plan waits while there is one
     // that does not (a truck loads what the plan loads here before it drives off).
     for (;;) {
+      // Polled before every application, as the main loop does before every expansion: an
+      // application may call modules, and a chain applies up to kMaxLookaheadChain relaxed plans.
+      // The unfinished lookahead state is dropped.
+      if (limit_reached(why)) return true;
       std::size_t pick = lookahead_plan_.size();
       std::size_t fallback = lookahead_plan_.size();
       candidates_.clear();
@@ -176,9 +180,9 @@ void EagerSearch::lookahead_from(StateId id) {
       applied.push_back(o);
       cost += step.cost;
     }
-    if (applied.size() < kMinLookaheadSteps) return;
+    if (applied.size() < kMinLookaheadSteps) return false;
     const auto [sid, is_new] = register_state(lookahead_state_.data());
-    if (!is_new) return;
+    if (!is_new) return false;
     parent_[sid] = id;
     creating_op_[sid] = applied.back();
     g_[sid] = g_[id] + cost;
@@ -189,14 +193,15 @@ void EagerSearch::lookahead_from(StateId id) {
     if (!evaluate(sid, registry_.view(sid))) {
       status_[sid] = NodeStatus::DeadEnd;
       ++stats_.dead_ends;
-      return;
+      return false;
     }
     status_[sid] = NodeStatus::Open;
     push(sid, true);
-    if (is_goal(registry_.view(sid))) return;  // popped first from the preferred lists
-    if (!(h_[std::size_t(sid) * n] < h_[std::size_t(id) * n])) return;
+    if (is_goal(registry_.view(sid))) return false;  // popped first from the preferred lists
+    if (!(h_[std::size_t(sid) * n] < h_[std::size_t(id) * n])) return false;
     id = sid;
   }
+  return false;
 }
 
 SearchStatus EagerSearch::search() {
@@ -209,9 +214,9 @@ SearchStatus EagerSearch::search() {
   stats_.initial_h = h_[0];
   status_[root] = NodeStatus::Open;
   push(root, false);
-  if (options_.lookahead && greedy_) lookahead_from(root);
-
   SearchStatus why;
+  if (options_.lookahead && greedy_ && lookahead_from(root, &why)) return why;
+
   while (!open_.empty()) {
     if (limit_reached(&why)) return why;
     const Entry e = open_.pop();
@@ -231,7 +236,7 @@ SearchStatus EagerSearch::search() {
       // with this state's h may count as novel for an atom it shares with it. Recording the
       // atoms under its own h too was not what transport p27 was measured with (docs/pddl.md).
       note_progress(e.id);
-      if (options_.lookahead && greedy_) lookahead_from(e.id);
+      if (options_.lookahead && greedy_ && lookahead_from(e.id, &why)) return why;
     }
     if (is_goal(s)) {
       set_solution(e.id);

@@ -63,8 +63,10 @@ class EagerSearch final : public SearchEngine {
   /// Records the best h values reached (progress for the search engine's reports) and, when the
   /// state improves one of them, boosts the preferred lists by options_.boost.
   void note_progress(StateId id);
-  /// Relaxed-plan lookahead from the evaluated state `id` (options_.lookahead).
-  void lookahead_from(StateId id);
+  /// Relaxed-plan lookahead from the evaluated state `id` (options_.lookahead). Polls
+  /// limit_reached() before every operator it applies; true (with `why` set) when a limit or the
+  /// cancellation stopped it, and the search then stops with `why`.
+  bool lookahead_from(StateId id, SearchStatus* why);
   /// Whether operator `o` (lookahead_plan_[self]) deletes, for good, a propositional
   /// precondition of another of the lookahead's applicable candidates_.
   bool deletes_precondition_of_others(OperatorId o, std::size_t self) const;

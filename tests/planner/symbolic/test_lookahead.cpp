@@ -60,6 +60,30 @@ TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
   EXPECT_EQ(again.stats.lookahead_states, ahead.stats.lookahead_states);
 }
 
+// The lookahead polls the search's limits between its steps like the main loop between
+// expansions: a run cancelled before it starts stops with Cancelled before the root's lookahead
+// applies a single operator (without the poll it carried out the root's relaxed plan first).
+TEST(Lookahead, StopsAtACancellationBeforeApplyingAnOperator) {
+  const Grounded g = ground_text(test::kGripper, test::gripper_problem(kBalls, 3));
+  const SuccessorGenerator gen(g.task);
+  FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
+  EagerSearchOptions o;
+  o.heuristics = {&ff};
+  o.defer_non_preferred = true;
+  o.defer_preferred = true;
+  o.lookahead = true;
+  CancellationToken cancel;
+  cancel.cancel();
+  SearchLimits limits;
+  limits.cancel = &cancel;
+  EagerSearch e(g.task, gen, nullptr, limits, o);
+  EXPECT_EQ(e.run(), SearchStatus::Cancelled);
+  EXPECT_EQ(e.statistics().lookahead_steps, 0);
+  EXPECT_EQ(e.statistics().lookahead_states, 0);
+  EXPECT_EQ(e.statistics().expanded, 0);
+  EXPECT_TRUE(e.plan().empty());
+}
+
 // Transport with the cube-packing check of TFD/M's transport-modules (libtransportModule.so):
 // a truck of capacity 75 holds one package of size 20 (the README's packing), so FF's relaxed
 // plan — which loads both packages at once — is only partly applicable.
