@@ -105,6 +105,17 @@ void EagerSearch::push(StateId id, bool preferred) {
   note_progress(id);
 }
 
+bool EagerSearch::evaluate_and_queue(StateId id, bool preferred) {
+  if (!evaluate(id, registry_.view(id))) {
+    status_[id] = NodeStatus::DeadEnd;
+    ++stats_.dead_ends;
+    return false;
+  }
+  status_[id] = NodeStatus::Open;
+  push(id, preferred);
+  return true;
+}
+
 bool EagerSearch::deletes_precondition_of_others(OperatorId o, std::size_t self) const {
   const GroundOperator& op = task_.operators[o];
   auto readded = [&op](AtomId a) {
@@ -190,13 +201,7 @@ bool EagerSearch::lookahead_from(StateId id, SearchStatus* why) {
     ++stats_.lookahead_states;
     stats_.lookahead_steps += static_cast<std::int64_t>(applied.size());
     macro_ops_.emplace(sid, std::move(applied));
-    if (!evaluate(sid, registry_.view(sid))) {
-      status_[sid] = NodeStatus::DeadEnd;
-      ++stats_.dead_ends;
-      return false;
-    }
-    status_[sid] = NodeStatus::Open;
-    push(sid, true);
+    if (!evaluate_and_queue(sid, true)) return false;
     if (is_goal(registry_.view(sid))) return false;  // popped first from the preferred lists
     if (!(h_[std::size_t(sid) * n] < h_[std::size_t(id) * n])) return false;
     id = sid;
@@ -279,13 +284,7 @@ SearchStatus EagerSearch::search() {
           push(sid, pref);
           continue;
         }
-        if (!evaluate(sid, registry_.view(sid))) {
-          status_[sid] = NodeStatus::DeadEnd;
-          ++stats_.dead_ends;
-          continue;
-        }
-        status_[sid] = NodeStatus::Open;
-        push(sid, pref);
+        evaluate_and_queue(sid, pref);
       } else if (!greedy_ && status_[sid] != NodeStatus::DeadEnd && g < g_[sid]) {
         if (status_[sid] == NodeStatus::Closed) ++stats_.reopened;
         parent_[sid] = e.id;

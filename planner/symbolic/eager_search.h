@@ -60,6 +60,9 @@ class EagerSearch final : public SearchEngine {
   /// records its preferred operators; false for a dead end.
   bool evaluate(StateId id, const StateView& state);
   void push(StateId id, bool preferred);
+  /// Evaluates the new state `id` and queues it (Open) or marks it a dead end; false for a dead
+  /// end.
+  bool evaluate_and_queue(StateId id, bool preferred);
   /// Records the best h values reached (progress for the search engine's reports) and, when the
   /// state improves one of them, boosts the preferred lists by options_.boost.
   void note_progress(StateId id);
