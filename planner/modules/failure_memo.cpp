@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <utility>
 
 namespace attache::manipulation {
 namespace {
@@ -10,6 +12,8 @@ constexpr char kTransit = static_cast<char>(CallKind::Transit);
 constexpr char kTransfer = static_cast<char>(CallKind::Transfer);
 /// failed_goals_ flags: which proofs a goal failed with somewhere.
 constexpr int kProvedNoIk = 1, kProvedInWorld = 2;
+/// Bits per word of a reachability row.
+constexpr std::size_t kWordBits = std::numeric_limits<std::uint64_t>::digits;
 
 std::string goal_key(const GoalId& g) {
   std::string key(1, g.kind);
@@ -55,14 +59,14 @@ std::string static_key(const GoalId& g, const GeometricSnapshot& state) {
 /// The target's part of the relaxed task as a graph: nodes 0..np-1 are (on target place),
 /// np..np+ng-1 are (holding target grasp); pick[i * ng + j] is an edge place i -> grasp j,
 /// put[i * ng + j] an edge grasp j -> place i. Row v of the result: the nodes reachable from v
-/// (v included), as 64-bit words (Warshall on bit rows; graphs have a few dozen nodes).
+/// (v included), as kWordBits-bit words (Warshall on bit rows; graphs have a few dozen nodes).
 std::vector<std::uint64_t> reachability(std::size_t np, std::size_t ng,
                                         const std::vector<char>& pick,
                                         const std::vector<char>& put) {
-  const std::size_t n = np + ng, words = (n + 63) / 64;
+  const std::size_t n = np + ng, words = (n + kWordBits - 1) / kWordBits;
   std::vector<std::uint64_t> r(n * words, 0);
   const auto set = [&](std::size_t from, std::size_t to) {
-    r[from * words + to / 64] |= std::uint64_t{1} << (to % 64);
+    r[from * words + to / kWordBits] |= std::uint64_t{1} << (to % kWordBits);
   };
   for (std::size_t v = 0; v < n; ++v) set(v, v);
   for (std::size_t i = 0; i < np; ++i) {
@@ -73,7 +77,7 @@ std::vector<std::uint64_t> reachability(std::size_t np, std::size_t ng,
   }
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t v = 0; v < n; ++v)
-      if ((r[v * words + k / 64] >> (k % 64)) & 1U)
+      if ((r[v * words + k / kWordBits] >> (k % kWordBits)) & 1U)
         for (std::size_t x = 0; x < words; ++x) r[v * words + x] |= r[k * words + x];
   return r;
 }
@@ -137,6 +141,19 @@ bool FailureMemo::succeeded_somewhere(const GoalId& goal) const {
   return succeeded_goals_.count(goal_key(goal)) > 0;
 }
 
+void FailureMemo::set_freeable_places(std::vector<bool> freeable) {
+  ++version_;
+  freeable_ = std::move(freeable);
+}
+
+std::vector<bool> FailureMemo::freeable_places(std::vector<bool> initially_free,
+                                               const std::vector<int>& initial_places) {
+  for (int p : initial_places)
+    if (p >= 0 && static_cast<std::size_t>(p) < initially_free.size())
+      initially_free[static_cast<std::size_t>(p)] = true;
+  return initially_free;
+}
+
 bool FailureMemo::steers_away(const GoalId& goal, const std::vector<int>& grasps) const {
   if (!failed_somewhere(goal)) return false;
   for (int g : grasps)
@@ -173,11 +190,18 @@ const FailureMemo::Refusals& FailureMemo::refusals(int target, const std::vector
     r.at.push_back(start_place);
   const std::size_t np = r.at.size(), ng = grasps.size();
   // Without knowledge every pick-up is possible, and every put-down onto a place that is not
-  // only a start place; the other preconditions (hand empty, free, ...) are the same either way.
+  // only a start place and whose (free ?p) can become true (set_freeable_places: with the
+  // informed domain a place under another object's footprint never does, so a way through it is
+  // no way); the other preconditions (hand empty, ...) are the same either way.
   // A NoIkSolution proof holds in every world (the tool pose alone decides it, and fail_fast
   // refuses the call in every state from then on): the relaxed check refuses it as well.
   std::vector<char> pick(np * ng, 1), put(np * ng, 0);
-  std::fill(put.begin(), put.begin() + static_cast<long>(places.size() * ng), 1);
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    const auto p = static_cast<std::size_t>(places[i]);
+    if (freeable_.empty() || (places[i] >= 0 && p < freeable_.size() && freeable_[p]))
+      std::fill(put.begin() + static_cast<long>(i * ng),
+                put.begin() + static_cast<long>((i + 1) * ng), 1);
+  }
   r.pick.assign(np * ng, RelaxedRefusal::None);
   r.put.assign(np * ng, RelaxedRefusal::None);
   const auto proofs = [&](char kind, std::size_t i, std::size_t j) {

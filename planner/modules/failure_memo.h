@@ -99,15 +99,31 @@ class FailureMemo {
   /// another one has, that one without a proven failure there and with fewer than
   /// kPreferenceBudgetFailures budget failures). Each is applied, in that order, only if the
   /// target's part of the relaxed task (a graph of its picks and put-downs, from every start: on
-  /// any place or held in any grasp) still reaches every (on target place) and (holding target
-  /// grasp) it reaches without any of them. A GoalInCollision proves a call impossible for one
-  /// world only (the other objects' poses), while the relaxed check answers for every state: so
-  /// what was learnt never makes the heuristic call a state a dead end that the exact checks'
-  /// proofs do not. Cached per target until the memo learns something (or is asked with other
-  /// grasps, places or start).
+  /// any place or held in any grasp; put-downs only onto places set_freeable_places() allows) still
+  /// reaches every (on target place) and (holding target grasp) it reaches without any of them. A
+  /// GoalInCollision proves a call impossible for one world only (the other objects' poses), while
+  /// the relaxed check answers for every state: so what was learnt never makes the heuristic call a
+  /// state a dead end that the exact checks' proofs do not. Cached per target until the memo learns
+  /// something (or is asked with other grasps, places or start).
   RelaxedRefusal relaxed_refusal(const GoalId& goal, const std::vector<int>& grasps,
                                  const std::vector<int>& places, int start_place,
                                  bool prefer_known);
+
+  /// The places a put-down can use in the relaxed task, per encoded place (index = place id): with
+  /// the informed domain (manipulation_informed.pddl) a put-down onto p needs (free p), and only
+  /// a pick-up from p adds it, so p is usable iff it is free initially or some object's initial
+  /// place (freeable_places()); a place under another object's footprint elsewhere never
+  /// becomes free. Empty (the default): every place, as in the plain domain. relaxed_refusal()'s
+  /// graph has no put-down edge onto a place marked false, so a way through such a place never
+  /// counts as keeping another place reachable. Whoever builds the memo for the informed domain
+  /// sets it (ManipulationSession does not yet: it does not know the domain).
+  void set_freeable_places(std::vector<bool> freeable);
+
+  /// Per encoded place: initially free (`initially_free`, the (free p) facts the problem is
+  /// generated with, planner/integrated/occupancy.h) or the initial place of some object
+  /// (`initial_places`, one per object; negative ones are ignored).
+  static std::vector<bool> freeable_places(std::vector<bool> initially_free,
+                                           const std::vector<int>& initial_places);
 
   /// True if relaxed_refusal(pick-up of `grasp`, prefer_known = true) is Preference.
   bool prefers_other_grasp(int target, int place, int grasp, const std::vector<int>& grasps,
@@ -128,6 +144,7 @@ class FailureMemo {
   std::unordered_map<std::string, int> failed_goals_;
   std::unordered_set<std::string> succeeded_goals_;             ///< goal key
   std::unordered_map<std::string, int> budget_failure_counts_;  ///< goal key → NoPath count
+  std::vector<bool> freeable_;  ///< set_freeable_places(); empty: every place
   /// Whether the preference refuses `grasp` (prefers_other_grasp without the safety check).
   bool ranks_behind_known(int target, int place, int grasp, const std::vector<int>& grasps) const;
   /// One target's refusals, as relaxed_refusal() applies them.

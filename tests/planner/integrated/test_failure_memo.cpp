@@ -191,6 +191,37 @@ TEST(FailureMemo, AGoalFailureInOneWorldNeverMakesAnotherWorldADeadEnd) {
                refused(memo, kTransit, kS, 1, places, kS));
 }
 
+// Only grasp 0 picks the target at S (no IK for 1 and 2), and its put-down at G found no clear
+// goal beside another object. A regrasp at P (S -> 0 -> P -> 1 -> G) would keep G reachable, so
+// steering 0 away from G would look safe; but with the informed domain a put-down needs
+// (free P), and P lies under another object's footprint and is nobody's initial place: it never
+// becomes free. The only way to G is 0's put-down there, so it stays possible — else G is
+// unreachable and every state a heuristic dead end, also those where the other object has moved.
+TEST(FailureMemo, AWayThroughAPlaceThatNeverBecomesFreeKeepsNoOtherPlaceReachable) {
+  constexpr int kS = 1, kP = 2, kG = 3;
+  const std::vector<int> places = {kP, kG};
+  FailureMemo memo;
+  const GeometricSnapshot blocked = state_with_target_at(0.5);
+  for (int g : {1, 2})
+    memo.record(GoalId{kTransit, kTarget, kS, g}, blocked, motion::PlanStatus::NoIkSolution, 0);
+  memo.record(GoalId{kTransfer, kTarget, kG, 0}, blocked, motion::PlanStatus::GoalInCollision, 0);
+  // Every place usable (the plain domain): the regrasp at P keeps G reachable, 0 is steered away.
+  ASSERT_TRUE(refused(memo, kTransfer, kG, 0, places, kS));
+  ASSERT_EQ(reachable_places(memo, kS, places), (std::vector<int>{kS, kP, kG}));
+  // Place ids 0..3: P is neither free initially nor anyone's initial place (S is the target's).
+  const std::vector<bool> initially_free = {true, false, false, true};
+  const std::vector<bool> freeable = FailureMemo::freeable_places(initially_free, {kS});
+  EXPECT_EQ(freeable, (std::vector<bool>{true, true, false, true}));
+  memo.set_freeable_places(freeable);
+  EXPECT_FALSE(refused(memo, kTransfer, kG, 0, places, kS));
+  // The proofs that hold in every world stay: S is left with grasp 0 only.
+  EXPECT_TRUE(refused(memo, kTransit, kS, 1, places, kS));
+  EXPECT_TRUE(refused(memo, kTransit, kS, 2, places, kS));
+  // Every place usable again: the steering is back.
+  memo.set_freeable_places({});
+  EXPECT_TRUE(refused(memo, kTransfer, kG, 0, places, kS));
+}
+
 TEST(FailureMemo, APreferredGraspThatKeepsRunningOutOfWorkThereReleasesTheOthers) {
   FailureMemo memo;
   memo.record_success(GoalId{kTransit, kTarget, kStart, 0});
