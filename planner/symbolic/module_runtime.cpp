@@ -69,9 +69,6 @@ bool lookup_args(const ModuleRuntime& rt, const modules::ParameterList& params, 
   return true;
 }
 
-/// Answers a callback given a null list pointer: a new list of the whole state, filled by `fill`
-/// and reserved at `size_hint` (the previous such list's size, updated). TFD/M contract: the
-/// module owns the list and deletes it.
 /// Appends `prototype` (its name prepared once) with the objects `args` as its parameters.
 template <class List>
 typename List::value_type& append_entry(List& list, const typename List::value_type& prototype,
@@ -84,6 +81,9 @@ typename List::value_type& append_entry(List& list, const typename List::value_t
   return list.back();
 }
 
+/// Answers a callback given a null list pointer: a new list of the whole state, filled by `fill`
+/// and reserved at `size_hint` (the previous such list's size, updated). TFD/M contract: the
+/// module owns the list and deletes it.
 template <class List, class Fill>
 void hand_over_whole_state(List*& list, std::size_t& size_hint, Fill&& fill) {
   auto whole = std::make_unique<List>();
