@@ -3,13 +3,18 @@
 // search keeps stepping into the same obstacle — RRT steps out of a tight goal pocket, ~97 % of
 // which end in collision, almost always of one pair (the rear cubes' top grasps in the dexterity
 // scene: one static pair in 1 175 of 1 201 rejected tree steps, 2026-12-17) — the full validity
-// check in pair order evaluates ~80 pairs before it reaches the failing one. Asking that pair
-// first rejects such a configuration with one query.
+// check in pair order goes through dozens of pairs before it reaches the failing one (rejected
+// configurations of PairHint.SameVerdicts…: first failing pair at position 15–115, median 33).
+// Asking that pair first rejects such a configuration with one query.
 //
-// A hint changes only which pairs are asked first, never a verdict: a configuration is rejected
-// early only when a hinted pair is proven closer than the safety distance (then the full check
-// rejects it too), and one that passes the hint still gets the full check, whose bounds are what
-// segments are certified with.
+// A hint never changes a verdict or a configuration count: a configuration is rejected early
+// only when a hinted pair is proven closer than the safety distance (then the full check rejects
+// it too), and one that passes the hint still gets the full check, whose bounds are what
+// segments are certified with. The probe does not touch the warm start the full check uses, so
+// with the same warm start the full check returns the same η. It is not the same warm-start
+// history, though: a configuration the hint rejects skips the full check, whose warm start would
+// have moved. Later η can then differ slightly (still certified lower bounds), and so can the
+// searches, trees and paths built on them.
 
 #include <Eigen/Core>
 #include <array>
@@ -48,9 +53,10 @@ class PairHint {
 /// First pair of `hint` proven closer than the certifier's safety distance at q
 /// (ClearanceQuery::closer_than: one bounded query per pair, no refinement), or -1. Such a q is
 /// one the full check rejects as well (its bounds are at most the true distance), so hints
-/// change the cost of a check, never its verdict. Counts one configuration evaluation only when
-/// it rejects q: a caller that goes on to a full check of the same q counts it there, so work
-/// budgets count exactly the same configurations with or without hints.
+/// never change a verdict (η may change through the warm-start history, see above). Counts one
+/// configuration evaluation only when it rejects q: a caller that goes on to a full check of the
+/// same q counts it there, so each check counts the same one configuration with or without a
+/// hint.
 int first_unclear(const EdgeCertifier& certifier, ClearanceQuery& query, const Eigen::VectorXd& q,
                   const PairHint& hint, CertifierStats& stats);
 

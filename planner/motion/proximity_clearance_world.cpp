@@ -168,9 +168,12 @@ class ProximityQuery : public ClearanceQuery {
     const BodyGeometry& a = model_.a(i);
     const BodyGeometry& b = model_.b(i);
     if (!a.mesh || !b.mesh || sphere_bound(i) >= d) return false;
-    const px::DistanceResult r =
-        px::mesh_distance(*a.mesh, X_WA_[i], *b.mesh, X_WB_[i], px::QueryRequest::bounded(d),
-                          scratch_, &coherence_[i]);
+    // The probe runs on a copy of the pair's warm start: the full check that follows a probe
+    // which proves nothing must see the warm start it would have seen without the probe, so it
+    // returns the same bounds (pair_hint.h).
+    probe_ = coherence_[i];
+    const px::DistanceResult r = px::mesh_distance(*a.mesh, X_WA_[i], *b.mesh, X_WB_[i],
+                                                   px::QueryRequest::bounded(d), scratch_, &probe_);
     // Bounded "no": r.distance is the length of a real connecting segment, shorter than d.
     if (!r.at_least_threshold || r.intersecting) return true;
     return contained(i);
@@ -219,6 +222,7 @@ class ProximityQuery : public ClearanceQuery {
   KinematicsData kin_;
   std::vector<Isometry3> X_WA_, X_WB_;
   std::vector<px::PairCoherence> coherence_;
+  px::PairCoherence probe_;  ///< closer_than()'s warm start, copied from coherence_ per call
   px::MeshDistanceScratch scratch_;
 };
 

@@ -1,10 +1,12 @@
 // Quick rejection by recently failing pairs (planner/motion/pair_hint.h): the proximity
 // adapter's closer_than() proves what it says (checked against FCL's exact distance), and a
-// validity check with a hint gives exactly the verdicts and work counts of the full check while
-// asking far fewer pairs where configurations keep failing on the same pair.
+// validity check with a hint gives exactly the verdicts and work counts of the full check (and,
+// with warm starts reset per configuration, its η) while asking far fewer pairs where
+// configurations keep failing on the same pair.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/scene_loader.h"
@@ -109,7 +111,9 @@ TEST(PairHint, SameVerdictsAndWorkAsTheFullCheckWithFewerPairQueries) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> jitter(0.0, 0.02);
   const Eigen::VectorXd step = Eigen::VectorXd::Constant(scene.robot->dof(), 0.1);
-  int invalid = 0, valid = 0;
+  int invalid = 0, valid = 0, eta_differs = 0;
+  // η of the hinted and the plain check may differ only by rounding.
+  constexpr double kSameBound = 1e-12;
   std::vector<double> eta_hinted, eta_plain;
   // Clusters of nearby configurations, as tree steps into one obstacle produce them.
   for (int cluster = 0; cluster < 30; ++cluster) {
@@ -128,9 +132,16 @@ TEST(PairHint, SameVerdictsAndWorkAsTheFullCheckWithFewerPairQueries) {
       if (b) {
         ++valid;
         ASSERT_EQ(eta_hinted.size(), eta_plain.size());
+        // With warm starts reset per configuration the hint's probes must leave the full
+        // check's bounds untouched: the same η as without a hint.
+        bool differs = false;
         for (std::size_t p = 0; p < eta_plain.size(); ++p) {
           EXPECT_GT(eta_hinted[p], certifier.safety_distance());
+          differs = differs || std::abs(eta_hinted[p] - eta_plain[p]) > kSameBound;
+          EXPECT_NEAR(eta_hinted[p], eta_plain[p], kSameBound)
+              << "cluster " << cluster << " member " << k << " pair " << p;
         }
+        if (differs) ++eta_differs;
       } else {
         ++invalid;
       }
@@ -140,6 +151,7 @@ TEST(PairHint, SameVerdictsAndWorkAsTheFullCheckWithFewerPairQueries) {
   }
   EXPECT_GT(invalid, 30);
   EXPECT_GT(valid, 5);
+  EXPECT_EQ(eta_differs, 0) << "of " << valid << " valid configurations";
   // The hint must actually have rejected configurations early.
   EXPECT_LT(with_hint.pair_queries, without.pair_queries);
 }
