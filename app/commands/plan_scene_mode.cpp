@@ -67,6 +67,10 @@ void print_summary(const integrated::IntegratedResult& r, bool validated, std::o
       << s.trajectory_cache_misses << " misses; module calls " << s.module_calls << " ("
       << s.relaxed_calls << " relaxed heuristic questions, " << s.planner_cache_hits
       << " answered from the planner's memo)\n";
+  if (s.timed_out_calls > 0)
+    err << "warning: " << s.timed_out_calls
+        << " geometric call(s) cut by the per-call CPU-time limit (module option budget=); "
+           "this run may differ from another with the same seed\n";
   err << "search: " << s.expanded << " expanded, " << s.generated << " generated; roadmap "
       << s.roadmap_nodes << " nodes, " << s.roadmap_edges << " edges; peak memory "
       << fixed(double(s.peak_memory_bytes) / kBytesPerMegabyte, 1) << " MB ("

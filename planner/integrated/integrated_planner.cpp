@@ -316,6 +316,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     st.roadmap_cpu_seconds = ms.value("prepare_cpu_seconds", 0.0);
     st.geometry_cpu_seconds = ms.value("geometry_cpu_seconds", 0.0);
     st.relaxed_calls = ms.value("relaxed_calls", 0L);
+    st.timed_out_calls = ms.value("timed_out_calls", 0L);
   }
   st.search_peak_memory_bytes = symbolic::peak_memory_bytes();
 

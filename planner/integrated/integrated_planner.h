@@ -85,6 +85,9 @@ struct IntegratedStats {
   long failed_checks = 0;          ///< ... that found no motion
   long trajectory_cache_hits = 0;  ///< applicator/replay calls served from the checker cache
   long trajectory_cache_misses = 0;
+  /// Geometric calls cut by the per-call CPU-time safety limit (module option budget=): their
+  /// failure does not come from the work budget, so the run may not repeat for its seed.
+  long timed_out_calls = 0;
   int roadmap_nodes = 0, roadmap_edges = 0;
   std::size_t peak_memory_bytes = 0;         ///< process high-water mark
   std::size_t search_peak_memory_bytes = 0;  ///< ... when the search ended (before validation)

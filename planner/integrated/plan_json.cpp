@@ -104,6 +104,7 @@ std::string plan_json(const IntegratedResult& r, int indent, bool geometry) {
                 {"planner_cache_hits", s.planner_cache_hits},
                 {"geometric_checks", s.geometric_checks},
                 {"failed_checks", s.failed_checks},
+                {"timed_out_calls", s.timed_out_calls},
                 {"trajectory_cache_hits", s.trajectory_cache_hits},
                 {"trajectory_cache_misses", s.trajectory_cache_misses},
                 {"roadmap_nodes", s.roadmap_nodes},

@@ -210,6 +210,7 @@ json stats_json(const ManipulationSession& s) {
           {"static_proofs", st.static_proofs},
           {"reuse_rejects", st.reuse_rejects},
           {"reuse_stops", st.reuse_stops},
+          {"timed_out_calls", st.timed_out_calls},
           {"occupancy_seconds", s.knowledge_stats().seconds},
           {"occupancy_checks", s.knowledge_stats().occupancy_checks},
           {"motion_seconds", st.motion_seconds},

@@ -202,9 +202,10 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   motion::QueryOptions q;
   q.seed = call_seed(options_.seed, key);
   // The work budget bounds the call deterministically (same seed, same result under any load);
-  // the wall clock is only an outer safety limit, shared by the call's attempts.
+  // the process CPU time (not the wall clock, which load stretches) is only an outer safety
+  // limit, shared by the call's attempts.
   q.work_budget = options_.call_work > 0 ? options_.call_work : kDefaultCallWork;
-  q.control = motion::PlanControl{}.with_budget(
+  q.control = motion::PlanControl{}.with_cpu_budget(
       options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget);
   q.time_budget = 0;
   q.control.cancel = cancel_;
@@ -243,6 +244,9 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
         took, mr.stats.roadmap_nodes, mr.stats.nodes_added,
         static_cast<unsigned long long>(mr.stats.work), mr.message.c_str());
   }
+  // Only the call's CPU-time safety limit gives TimedOut here (no wall deadline is set; the
+  // run's limit arrives as cancellation): a cut call depends on the load, so count it.
+  if (mr.status == motion::PlanStatus::TimedOut) ++stats_.timed_out_calls;
   r.ok = mr.ok();
   r.status = mr.status;
   r.message = mr.message;
@@ -336,8 +340,8 @@ bool ManipulationSession::reuse(CallKind kind, const GeometricSnapshot& state, i
     world.held = target;
     world.held_grasp = scene_->movables[target].grasps[encoding_->grasp_of(target, grasp)].name;
   }
-  // Cancellation and the call's wall-clock limit stop a re-certification as they stop a query.
-  motion::PlanControl control = motion::PlanControl{}.with_budget(
+  // Cancellation and the call's CPU-time limit stop a re-certification as they stop a query.
+  motion::PlanControl control = motion::PlanControl{}.with_cpu_budget(
       options_.call_budget_seconds > 0 ? options_.call_budget_seconds : kDefaultCallBudget);
   control.cancel = cancel_;
   // Newest first: the latest state is usually the closest to this one.

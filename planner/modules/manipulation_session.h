@@ -69,7 +69,10 @@ struct SessionStats {
   long reused = 0;              ///< calls answered by an earlier state's re-certified trajectory
   long reuse_rejects = 0;       ///< earlier trajectories the re-certification refused
   long reuse_stops =
-      0;  ///< re-certifications stopped (cancel, wall clock, work limit): not re-used
+      0;  ///< re-certifications stopped (cancel, CPU-time limit, work limit): not re-used
+  /// Calls that ended TimedOut: cut by the per-call CPU-time safety limit (budget=,
+  /// kDefaultCallBudget), not by their work budget. Non-zero: the run may depend on the load.
+  long timed_out_calls = 0;
   double motion_seconds = 0;
   double prepare_seconds = 0;  ///< initial roadmap
   /// Process CPU time [s]: the initial roadmap (built by prepare(), at init), and every

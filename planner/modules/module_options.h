@@ -2,6 +2,7 @@
 // The manipulation module library's init options, as a problem's (:moduleoptions) writes them:
 //   (initManipulation@libattache_manipulation.so scene=scenes/tables.yaml seed=7 safety=0.01
 //                                                budget=30 work=8000 nodes=600 knowledge=1)
+//   budget=S: per-call safety limit in CPU seconds of the process (kDefaultCallBudget).
 //   nodes=0 grow=100: no roadmap before the first query; the first query that the direct segment
 //   does not connect grows it by 100 nodes (problems whose moves are all direct never build one).
 
@@ -29,7 +30,7 @@ struct ModuleOptions {
   std::string scene;                      ///< scene file as written (required)
   std::uint64_t seed = 1;                 ///< roadmap and per-call seeds derive from it
   std::optional<double> safety_distance;  ///< [m]; unset: the scene's own
-  double call_budget_seconds = 0;         ///< per geometric call; <= 0: kDefaultCallBudget
+  double call_budget_seconds = 0;         ///< per call, process CPU [s]; <= 0: kDefaultCallBudget
   /// Deterministic per-call limit (work=N): configuration evaluations (motion::QueryOptions::
   /// work_budget); 0: kDefaultCallWork.
   std::uint64_t call_work = 0;
@@ -78,12 +79,15 @@ inline constexpr int kDefaultInitialNodes = 20;
 /// picks and places measured 300–5100 (docs/motion.md); a cut shortcut keeps its certified path.
 inline constexpr std::uint64_t kDefaultCallWork = 8000;
 
-/// Wall-clock safety limit of one geometric call when the problem sets none [s]. Only an outer
-/// limit: a call it cuts (timed_out) depends on the load, so it sits well above what
-/// kDefaultCallWork takes — 120 s rather than 30: a full budget is 2–3 s of CPU, and a niced
-/// batch at load 7 on 2 cores got ~6 % of a core, so 30 s cut two dexterity-03 runs (timed out
-/// calls are cached as failures of that state, and the search took another, longer way).
-/// The run's own time limit (--time-limit) and cancellation still stop a call at any time.
+/// Safety limit of one geometric call when the problem sets none (budget=), in CPU seconds of
+/// the process (CLOCK_PROCESS_CPUTIME_ID, all threads; motion::PlanControl::with_cpu_budget).
+/// Only an outer limit, well above what kDefaultCallWork takes (a full budget is 2–3 s of CPU).
+/// It was wall clock until 2026-12-17: a niced batch at load 7 on 2 cores got ~6 % of a core,
+/// so a 30 s (later 120 s) wall limit cut dexterity-03 board calls (timed out calls are cached
+/// as failures of that state, and seeds 8 and 10 took 8-step plans instead of 4). CPU time does
+/// not advance while the process waits for a core, so load no longer reaches it; a call it cuts
+/// is counted in ManipulationStats::timed_out_calls. The run's own time limit (--time-limit,
+/// wall clock) and cancellation still stop a call at any time.
 inline constexpr double kDefaultCallBudget = 120.0;
 
 /// Shares of a call's work budget per attempt, summing to 1: attempts = 1 -> {1}; n > 1 ->

@@ -1,9 +1,12 @@
 #pragma once
 // Cancellation, deadline and progress reporting for long motion-planning calls.
 
+#include <time.h>
+
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <string_view>
 
 namespace attache::motion {
@@ -16,8 +19,15 @@ struct PlanControl {
 
   /// Set to true from any thread to cancel; the call returns Cancelled soon after.
   const std::atomic<bool>* cancel = nullptr;
-  /// Wall-clock limit; the call returns TimedOut when it passes.
+  /// Wall-clock limit; the call returns TimedOut when it passes. Load-dependent: meant for a
+  /// run's own time limit (--time-limit), not for a per-call safety limit.
   Clock::time_point deadline = Clock::time_point::max();
+  /// Process CPU-time limit [s of CLOCK_PROCESS_CPUTIME_ID, i.e. the CPU time of all of the
+  /// process's threads since it started]; the call returns TimedOut when the process has used
+  /// that much. Unlike the wall clock it does not advance while the process waits for a core,
+  /// so machine load does not bring it closer (worker threads of the same process do: it counts
+  /// their CPU too). Infinity (default): none. Set it with with_cpu_budget().
+  double cpu_deadline = std::numeric_limits<double>::infinity();
   /// phase: short name ("roadmap", "search", ...); fraction in [0, 1] of that phase, or < 0 when
   /// the amount of work is not known in advance.
   std::function<void(std::string_view phase, double fraction)> progress;
@@ -27,7 +37,14 @@ struct PlanControl {
   std::function<bool()> out_of_work;
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
-  bool expired() const { return deadline != Clock::time_point::max() && Clock::now() >= deadline; }
+  /// True once the wall deadline or the CPU deadline has passed. Reads each clock that is set
+  /// once per call (the CPU clock is a clock_gettime system call, ~0.1-1 us), so callers poll it
+  /// between units of work as before, not in inner loops.
+  bool expired() const {
+    if (deadline != Clock::time_point::max() && Clock::now() >= deadline) return true;
+    return cpu_deadline != std::numeric_limits<double>::infinity() &&
+           process_cpu_seconds() >= cpu_deadline;
+  }
   bool work_exhausted() const { return out_of_work && out_of_work(); }
   bool should_stop() const { return cancelled() || work_exhausted() || expired(); }
   void report(std::string_view phase, double fraction) const {
@@ -42,6 +59,23 @@ struct PlanControl {
       if (d < c.deadline) c.deadline = d;
     }
     return c;
+  }
+  /// A copy whose CPU deadline is the earlier of this one's and the process's CPU time now +
+  /// seconds (seconds <= 0: unchanged). The limit a per-call safety bound should use: a call cut
+  /// by it used that much CPU, whatever the load.
+  PlanControl with_cpu_budget(double seconds) const {
+    PlanControl c = *this;
+    if (seconds > 0) {
+      const double d = process_cpu_seconds() + seconds;
+      if (d < c.cpu_deadline) c.cpu_deadline = d;
+    }
+    return c;
+  }
+  /// CPU time used by this process so far [s] (CLOCK_PROCESS_CPUTIME_ID; 0 if unavailable).
+  static double process_cpu_seconds() {
+    timespec ts{};
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return 0.0;
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   }
 };
 

@@ -550,6 +550,29 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
   EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
 }
 
+TEST_F(ManipulationModule, CallsCutByTheCpuTimeLimitEndTimedOutAndAreCounted) {
+  load("tables");
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc().find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = start_place(red);
+  // With the default limit some grasp of red_box is reachable and no call is cut.
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=0"});
+  const std::string grasp = first_reachable_grasp(enc(), "red_box", place);
+  ASSERT_FALSE(grasp.empty()) << "no grasp of red_box reachable";
+  EXPECT_EQ(exit_stats()["timed_out_calls"].get<long>(), 0);
+  // budget= is CPU seconds of the process: a microsecond is used up before the call's first
+  // poll, so the same pick ends timed_out (a failure), and the stats count it.
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=0", "budget=0.000001"});
+  EXPECT_EQ(lib.check_transit(call("red_box", place, grasp), fake_predicates, fake_fluents, 0),
+            modules::INFINITE_COST);
+  const auto st = exit_stats();
+  EXPECT_EQ(st["timed_out_calls"].get<long>(), 1);
+  EXPECT_EQ(st["transit_calls"].get<long>(), 1);
+  EXPECT_EQ(st["transit_failures"].get<long>(), 1);
+}
+
 TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
   load("tables");
