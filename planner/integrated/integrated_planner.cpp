@@ -3,10 +3,12 @@
 #include <dlfcn.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "core/scene_loader.h"
@@ -150,8 +152,9 @@ symbolic::ModuleOption& prepare_module_options(symbolic::Problem& problem,
                                    : manipulation::resolve_data_path(o.scene_override);
       args.push_back("scene=" + fs::absolute(file).string());
     } else if ((key == "seed" && o.seed) || (key == "budget" && o.call_budget_seconds) ||
-               (key == "threads" && o.threads) || (key == "safety" && o.safety_distance)) {
-      continue;  // replaced below
+               (key == "threads" && o.threads) || (key == "safety" && o.safety_distance) ||
+               key == "informed") {
+      continue;  // replaced below (informed= follows the domain this run uses)
     } else {
       if (key == "seed") seed_out = std::strtoull(value.c_str(), nullptr, 10);
       args.push_back(a);
@@ -169,7 +172,12 @@ symbolic::ModuleOption& prepare_module_options(symbolic::Problem& problem,
   if (o.safety_distance) args.push_back("safety=" + number(*o.safety_distance));
   // Geometric knowledge in the heuristic: occupancy as (free ?p) facts (add_free_facts) and the
   // modules' relaxed answers from the grasps that failed (docs/integration.md).
-  if (o.informed) args.push_back("knowledge=1");
+  // informed=1: the modules know a put-down needs (free ?p), so the relaxed check's ways to a
+  // place avoid places that never become free (FailureMemo::set_freeable_places).
+  if (o.informed) {
+    args.push_back("knowledge=1");
+    args.push_back("informed=1");
+  }
   init->args = std::move(args);
   return *init;
 }
@@ -228,8 +236,11 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
   std::uint64_t seed = 1;
   const symbolic::ModuleOption& init = prepare_module_options(problem, o, seed);
   out.seed = seed;
-  for (const std::string& a : init.args)
+  std::optional<double> module_safety;  // the safety= the modules run with, if any
+  for (const std::string& a : init.args) {
     if (a.rfind("scene=", 0) == 0) out.scene_file = a.substr(6);
+    if (a.rfind("safety=", 0) == 0) module_safety = std::strtod(a.c_str() + 7, nullptr);
+  }
   // Read once for the occupancy facts and again only if the modules planned in another file
   // (a scene load with its meshes is ~0.1 s of CPU, a tenth of a class I run).
   std::shared_ptr<Scene> scene_file;
@@ -242,7 +253,18 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     }
     return scene_file;
   };
-  if (o.informed) add_free_facts(problem, domain, *scene_at(out.scene_file));
+  if (o.informed) {
+    // The facts with the safety distance the modules use, so that the modules' never-free places
+    // (informed=1, computed from the same scene) are exactly the facts' never-free ones.
+    const std::shared_ptr<Scene> facts_scene = scene_at(out.scene_file);
+    if (module_safety && *module_safety != facts_scene->options.safety_distance) {
+      Scene with_safety = *facts_scene;
+      with_safety.options.safety_distance = *module_safety;
+      add_free_facts(problem, domain, with_safety);
+    } else {
+      add_free_facts(problem, domain, *facts_scene);
+    }
+  }
 
   symbolic::PlannerOptions po;
   symbolic::parse_search_algorithm(o.search, po);
@@ -317,6 +339,7 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     st.geometry_cpu_seconds = ms.value("geometry_cpu_seconds", 0.0);
     st.relaxed_calls = ms.value("relaxed_calls", 0L);
     st.timed_out_calls = ms.value("timed_out_calls", 0L);
+    st.never_free_places = ms.value("never_free_places", 0);
   }
   st.search_peak_memory_bytes = symbolic::peak_memory_bytes();
 

@@ -88,6 +88,9 @@ struct IntegratedStats {
   /// Geometric calls cut by the per-call CPU-time safety limit (module option budget=): their
   /// failure does not come from the work budget, so the run may not repeat for its seed.
   long timed_out_calls = 0;
+  /// Places the modules' relaxed check never routes a put-down through (informed runs: neither
+  /// free initially nor any object's initial place; module option informed=1).
+  int never_free_places = 0;
   int roadmap_nodes = 0, roadmap_edges = 0;
   std::size_t peak_memory_bytes = 0;         ///< process high-water mark
   std::size_t search_peak_memory_bytes = 0;  ///< ... when the search ended (before validation)

@@ -105,6 +105,7 @@ std::string plan_json(const IntegratedResult& r, int indent, bool geometry) {
                 {"geometric_checks", s.geometric_checks},
                 {"failed_checks", s.failed_checks},
                 {"timed_out_calls", s.timed_out_calls},
+                {"never_free_places", s.never_free_places},
                 {"trajectory_cache_hits", s.trajectory_cache_hits},
                 {"trajectory_cache_misses", s.trajectory_cache_misses},
                 {"roadmap_nodes", s.roadmap_nodes},

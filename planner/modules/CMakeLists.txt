@@ -1,10 +1,12 @@
 # planner/modules: the manipulation module library (the paper's libTraj.so) and the scene ↔ PDDL
 # encoding it shares with the problem generator.
 
-# Scene → PDDL objects and fluents. Static so the generator and the module library agree on it.
+# Scene → PDDL objects and fluents, and the places' initial occupancy. Static so the generator
+# and the module library agree on them.
 attache_library(attache_manipulation_domain
   SOURCES domain_encoding.cpp
           data_paths.cpp
+          place_occupancy.cpp
   PUBLIC_DEPS attache_core)
 
 # The module library the domain names (checkTransit@libattache_manipulation.so, ...). It sees the

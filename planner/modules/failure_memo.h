@@ -115,12 +115,12 @@ class FailureMemo {
   /// place (freeable_places()); a place under another object's footprint elsewhere never
   /// becomes free. Empty (the default): every place, as in the plain domain. relaxed_refusal()'s
   /// graph has no put-down edge onto a place marked false, so a way through such a place never
-  /// counts as keeping another place reachable. Whoever builds the memo for the informed domain
-  /// sets it (ManipulationSession does not yet: it does not know the domain).
+  /// counts as keeping another place reachable. ManipulationSession sets it with informed=1
+  /// (ModuleOptions::informed), from planner/modules/place_occupancy.h.
   void set_freeable_places(std::vector<bool> freeable);
 
   /// Per encoded place: initially free (`initially_free`, the (free p) facts the problem is
-  /// generated with, planner/integrated/occupancy.h) or the initial place of some object
+  /// generated with, planner/modules/place_occupancy.h) or the initial place of some object
   /// (`initial_places`, one per object; negative ones are ignored).
   static std::vector<bool> freeable_places(std::vector<bool> initially_free,
                                            const std::vector<int>& initial_places);

@@ -219,7 +219,8 @@ json stats_json(const ManipulationSession& s) {
           {"geometry_cpu_seconds", st.geometry_cpu_seconds},
           {"roadmap_nodes", s.roadmap_nodes()},
           {"roadmap_edges", s.roadmap_edges()},
-          {"cached_results", s.cached_results()}};
+          {"cached_results", s.cached_results()},
+          {"never_free_places", s.never_free_places()}};
 }
 
 }  // namespace

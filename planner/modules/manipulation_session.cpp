@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/scene_loader.h"
 #include "planner/modules/data_paths.h"
+#include "planner/modules/place_occupancy.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/proximity_clearance_world.h"
 
@@ -134,6 +135,19 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   planner_ = std::make_unique<motion::MotionPlanner>(scene, world_, po);
   knowledge_ = std::make_unique<GeometricKnowledge>(scene, world_);
   recertifier_ = std::make_unique<PathRecertifier>(scene, world_);
+  if (options.informed) {
+    // The informed domain's put-down needs (free ?p), which only a pick-up from p adds: a place
+    // the problem does not start free (the same occupancy the generator writes, from this scene
+    // and its safety distance) and that is nobody's initial place is never usable, so the
+    // relaxed check's way to a place must not run through it (FailureMemo::relaxed_refusal).
+    std::vector<int> initial;
+    for (int m = 0; m < static_cast<int>(scene_->movables.size()); ++m)
+      initial.push_back(encoding_->initial_place(m));
+    const std::vector<bool> freeable =
+        FailureMemo::freeable_places(free_places(*scene_, *encoding_), initial);
+    never_free_places_ = static_cast<int>(std::count(freeable.begin(), freeable.end(), false));
+    memo_.set_freeable_places(freeable);
+  }
 }
 
 ManipulationSession::~ManipulationSession() = default;

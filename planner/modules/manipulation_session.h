@@ -142,6 +142,9 @@ class ManipulationSession {
   double tree_work_fraction() const;
   int max_goal_candidates() const;
   std::size_t cached_results() const { return cache_.size(); }
+  /// Places the relaxed check treats as never usable for a put-down (ModuleOptions::informed:
+  /// neither free initially nor anybody's initial place); 0 without informed=1.
+  int never_free_places() const { return never_free_places_; }
 
   /// The snapshot after a successful result of `kind` on `target` with `grasp`.
   GeometricSnapshot successor(const GeometricSnapshot& state, CallKind kind, int target, int grasp,
@@ -184,6 +187,7 @@ class ManipulationSession {
   std::unique_ptr<GeometricKnowledge> knowledge_;
   FailureMemo memo_;
   std::vector<int> scene_places_;  ///< encoded places that are scene places (relaxed_check)
+  int never_free_places_ = 0;
   long grown_nodes_ = 0;  ///< roadmap nodes added by growth in all calls (FailureMemo's clock)
   std::unordered_map<std::string, GeometricResult> cache_;
   /// Successful results by the call without the other movables' poses (reuse_key()), oldest

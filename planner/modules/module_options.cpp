@@ -93,20 +93,22 @@ ModuleOptions parse_module_options(const std::vector<std::string>& args) {
         throw std::invalid_argument("module option trees=" + value +
                                     ": expected a share of the work budget in (0, 1]");
       o.tree_work_fraction = f;
-    } else if (key == "knowledge" || key == "home" || key == "reuse" || key == "prefer") {
+    } else if (key == "knowledge" || key == "home" || key == "reuse" || key == "prefer" ||
+               key == "informed") {
       if (value != "0" && value != "1")
         throw std::invalid_argument("module option " + key + "=" + value + ": expected 0 or 1");
-      (key == "home"     ? o.home
-       : key == "reuse"  ? o.reuse
-       : key == "prefer" ? o.prefer_known
-                         : o.knowledge) = value == "1";
+      (key == "home"       ? o.home
+       : key == "reuse"    ? o.reuse
+       : key == "prefer"   ? o.prefer_known
+       : key == "informed" ? o.informed
+                           : o.knowledge) = value == "1";
     } else if (key == "dir") {
       o.base_dir = value;
     } else {
       throw std::invalid_argument(
           "module option '" + key +
           "' is unknown (known: scene, seed, safety, budget, work, threads, "
-          "nodes, grow, attempts, goals, trees, knowledge, prefer, home, reuse, dir)");
+          "nodes, grow, attempts, goals, trees, knowledge, informed, prefer, home, reuse, dir)");
     }
   }
   if (o.scene.empty()) throw std::invalid_argument("module options name no scene (scene=FILE)");

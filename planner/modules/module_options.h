@@ -47,6 +47,14 @@ struct ModuleOptions {
   /// Geometric knowledge in the heuristic (knowledge=1): relaxed checks answer "no" for poses
   /// learnt statically unreachable. Off: they always answer "yes", as in the paper.
   bool knowledge = false;
+  /// The problem runs against the informed domain (informed=1; manipulation_informed.pddl, whose
+  /// (free ?p) facts planner/integrated/occupancy.h computes from this scene's geometry): a
+  /// put-down needs a free place, so a place under another object's footprint that is nobody's
+  /// initial place never becomes usable, and the relaxed check's reachability graph leaves it out
+  /// (FailureMemo::set_freeable_places). The integrated planner sets it with --informed. Set it
+  /// only where the problem's (free ...) facts are the scene's (place_occupancy.h): a place a
+  /// hand-written problem calls free while the scene's geometry does not would be left out too.
+  bool informed = false;
   /// With knowledge=1: a pick-up grasp that has worked at a place is preferred there over the
   /// grasps not yet tried at it (prefer=1, default; ManipulationSession::relaxed_check). prefer=0:
   /// only failed grasps are avoided.

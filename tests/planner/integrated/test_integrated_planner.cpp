@@ -142,7 +142,7 @@ TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
   // Nine objects on twelve places: exactly the three empty ones are free.
   const Scene scene = load_scene(kRoot + "/scenes/tables.yaml");
   const manipulation::DomainEncoding enc(scene);
-  const std::vector<bool> free = free_places(scene, enc);
+  const std::vector<bool> free = manipulation::free_places(scene, enc);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < free.size(); ++i)
     if (free[i]) names.push_back(enc.places()[i].name);
@@ -150,7 +150,24 @@ TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
   // Moving blue_box off table2_p2 frees it.
   Scene moved = scene;
   moved.find_movable("blue_box")->X_WO.translation().z() += 1.0;
-  EXPECT_TRUE(free_places(moved, enc)[enc.find_place("table2_p2")]);
+  EXPECT_TRUE(manipulation::free_places(moved, enc)[enc.find_place("table2_p2")]);
+}
+
+// --informed hands the modules informed=1, with the (free ...) facts' occupancy: the test scene's
+// covered_place (under a cover standing at an explicit pose, nobody's initial place) is the one
+// place the relaxed check never routes a put-down through; without it every place is usable.
+TEST(Occupancy, InformedRunsTellTheModulesWhichPlacesNeverBecomeFree) {
+  const std::string scene = kRoot + "/tests/planner/integrated/scenes/never_free_place.yaml";
+  for (const bool informed : {true, false}) {
+    IntegratedOptions o = fast_options();
+    o.informed = informed;
+    const IntegratedResult r = plan_scene_goal(scene, "(on target goal_place)", o);
+    ASSERT_TRUE(r.solved) << symbolic::to_string(r.status);
+    EXPECT_TRUE(r.valid) << r.invalid_reason;
+    EXPECT_EQ(r.stats.never_free_places, informed ? 1 : 0);
+    EXPECT_EQ(nlohmann::json::parse(plan_json(r))["stats"]["never_free_places"].get<int>(),
+              informed ? 1 : 0);
+  }
 }
 
 TEST(IntegratedPlanner, CancelledBeforeStartStops) {

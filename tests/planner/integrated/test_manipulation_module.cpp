@@ -648,5 +648,84 @@ TEST_F(ManipulationModule, BudgetFailuresAreRetriedWithAShortBudgetNeverRefused)
   EXPECT_EQ(st["restarts"].get<long>(), 2);
 }
 
+namespace never_free {
+
+/// tests/planner/integrated/scenes/never_free_place.yaml: target, cover and blocker start at
+/// explicit poses; goal_place is free, covered_place lies under the cover.
+const std::string kScene =
+    std::string(ATTACHE_SOURCE_DIR) + "/tests/planner/integrated/scenes/never_free_place.yaml";
+/// Where the blocker hovers over goal_place: over a put-down box's top, in the way of the
+/// gripper of every top grasp (as in GoalFailuresOfTheStaticsAloneAreRefusedInEveryState).
+constexpr double kAbove = 0.15;      // [m]
+constexpr double kOutOfReach = 4.0;  // [m] beyond the arm's ~1 m reach
+
+}  // namespace never_free
+
+// The reviewer's case of FailureMemo::set_freeable_places, end to end through the entry points.
+// Only top_0 can pick the target from its start (no IK for the other grasps there), and top_0's
+// put-down at goal_place found no clear goal configuration with the blocker over it — a proof for
+// that world only. A regrasp at covered_place (put down with top_0, picked with another grasp,
+// put down at goal_place with that one) would keep goal_place reachable in the relaxed task, so
+// steering top_0 away from goal_place looks safe; but covered_place lies under the cover, which
+// never moves off it, and is nobody's initial place: with the informed domain (free
+// covered_place) never holds. Refusing top_0 at goal_place would then leave the target no way to
+// goal_place at all, and every state a dead end for the heuristic, also once the blocker is gone.
+TEST_F(ManipulationModule, TheRelaxedCheckRoutesNoWayThroughAPlaceThatNeverBecomesFree) {
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const Scene scene = load_scene(never_free::kScene);
+  const manipulation::DomainEncoding enc(scene);
+  for (const bool informed : {false, true}) {
+    SCOPED_TRACE(informed ? "informed=1" : "informed=0");
+    init({"scene=" + never_free::kScene, "seed=3", "nodes=20", "knowledge=1",
+          informed ? "informed=1" : "informed=0"});
+    FakeState state = initial_state(scene, enc);
+    current_state() = &state;
+    const auto set = [&](const std::string& object, const Isometry3& X_WO) {
+      const auto pose = manipulation::encode_pose(X_WO);
+      for (int k = 0; k < manipulation::kPoseFluents; ++k)
+        state.fluents["(p" + std::to_string(k) + " " + object + ")"] = pose[k];
+    };
+    const int target = enc.find_movable("target");
+    ASSERT_GE(target, 0);
+    const Isometry3 X_target = scene.movables[target].X_WO;
+    const std::string start = enc.places()[enc.initial_place(target)].name;
+    // The target out of reach: no IK for top_1..top_3 at its start (a proof in every world).
+    Isometry3 X_far = X_target;
+    X_far.translation().x() += never_free::kOutOfReach;
+    set("target", X_far);
+    for (const char* g : {"top_1", "top_2", "top_3"})
+      EXPECT_EQ(lib.check_transit(call("target", start, g), fake_predicates, fake_fluents, 0),
+                modules::INFINITE_COST)
+          << g;
+    set("target", X_target);
+    // Held with top_0 (from the initial arm configuration), the blocker over goal_place.
+    state.atoms["(on target " + start + ")"] = false;
+    state.atoms["(handempty)"] = false;
+    state.atoms["(holding target top_0)"] = true;
+    Isometry3 X_over = enc.places()[enc.find_place("goal_place")].X_WP;
+    X_over.translation().z() += never_free::kAbove;
+    set("blocker", X_over);
+    const auto put = call("target", "goal_place", "top_0");
+    EXPECT_EQ(lib.check_transfer(put, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+    // The heuristic: top_0 at goal_place is the target's only way there once covered_place is
+    // left out; with every place usable (the plain domain) the regrasp there keeps another.
+    EXPECT_EQ(lib.check_transfer(put, fake_predicates, fake_fluents, 1),
+              informed ? 0.0 : modules::INFINITE_COST);
+    EXPECT_EQ(
+        lib.check_transfer(call("target", "goal_place", "top_1"), fake_predicates, fake_fluents, 1),
+        0.0);
+    const auto st = exit_stats();
+    // The put-down failed at its goal because of the blocker (a movable), not by occupancy.
+    EXPECT_EQ(st["transfer_failures"].get<long>(), 1);
+    EXPECT_EQ(st["occupancy_rejects"].get<long>(), 0);
+    EXPECT_EQ(st["static_probes"].get<long>(), 1);
+    EXPECT_EQ(st["static_proofs"].get<long>(), 0);
+    EXPECT_EQ(st["transit_failures"].get<long>(), 3);
+    EXPECT_EQ(st["never_free_places"].get<int>(), informed ? 1 : 0);
+    EXPECT_EQ(st["relaxed_rejects"].get<long>(), informed ? 0 : 1);
+  }
+}
+
 }  // namespace
 }  // namespace attache
