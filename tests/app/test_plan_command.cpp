@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "tests/app/cli_runner.h"
+#include "tests/test_data.h"
 
 namespace attache {
 namespace {
@@ -20,22 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::CliResult;
 using test::run_cli;
-
-const char* const kGripper = R"((define (domain gripper)
-  (:requirements :strips :typing)
-  (:types room ball gripper)
-  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
-               (carry ?b - ball ?g - gripper))
-  (:action move :parameters (?from ?to - room)
-    :precondition (at-robby ?from)
-    :effect (and (at-robby ?to) (not (at-robby ?from))))
-  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
-    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
-  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (carry ?b ?g) (at-robby ?r))
-    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
-)";
 
 std::string gripper_problem(int balls, const std::string& goal_override = "") {
   std::string objs, init, goal;
@@ -77,7 +62,7 @@ class PlanCommand : public ::testing::Test {
   void SetUp() override {
     std::string pattern = (fs::temp_directory_path() / "attache-plan-XXXXXX").string();
     dir_ = mkdtemp(pattern.data());
-    domain_ = write("domain.pddl", kGripper);
+    domain_ = write("domain.pddl", test::gripper_domain());
     problem_ = write("problem.pddl", gripper_problem(4));
   }
   void TearDown() override {

@@ -11,7 +11,8 @@ foreach(name pddl_lexer pddl_parser pddl_benchmarks module_runtime plan_reader p
                  LABELS planner symbolic TIMEOUT 120)
     target_compile_definitions(test_symbolic_${name} PRIVATE
       ATTACHE_TEST_MODULE_DIR="${ATTACHE_TEST_MODULE_DIR}"
-      ATTACHE_BENCHMARK_DIR="${ATTACHE_SOURCE_ROOT}/../shared/benchmarks")
+      ATTACHE_BENCHMARK_DIR="${ATTACHE_SOURCE_ROOT}/../shared/benchmarks"
+      ATTACHE_TEST_DATA_DIR="${ATTACHE_SOURCE_ROOT}/tests/data")
     add_dependencies(test_symbolic_${name} attache_test_modules)
   endif()
 endforeach()

@@ -18,6 +18,7 @@
 #include "planner/symbolic/state.h"
 #include "planner/symbolic/successor_generator.h"
 #include "planner/symbolic/task.h"
+#include "tests/test_data.h"
 
 namespace attache::symbolic::test {
 
@@ -104,23 +105,8 @@ inline const char* const kRoads = R"(
     :effect (and (not (at ?a)) (at ?b) (visited ?b))))
 )";
 
-/// Gripper (IPC 1998): FF's relaxed plan picks every ball with both grippers at once.
-inline const char* const kGripper = R"(
-(define (domain gripper)
-  (:requirements :strips :typing)
-  (:types room ball gripper)
-  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
-               (carry ?b - ball ?g - gripper))
-  (:action move :parameters (?from ?to - room)
-    :precondition (at-robby ?from)
-    :effect (and (at-robby ?to) (not (at-robby ?from))))
-  (:action pick :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
-    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
-  (:action drop :parameters (?b - ball ?r - room ?g - gripper)
-    :precondition (and (carry ?b ?g) (at-robby ?r))
-    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
-)";
+/// Gripper (IPC 1998), read from tests/data/pddl/gripper.pddl (the CLI tests plan on it too).
+using attache::test::gripper_domain;
 
 /// `balls` balls from the first of `rooms` rooms (rooma, roomb, ...) to the last.
 inline std::string gripper_problem(int balls, int rooms = 2) {

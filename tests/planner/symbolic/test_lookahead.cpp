@@ -38,7 +38,7 @@ test::EagerRun run_deferred(const GroundTask& t, bool lookahead, ModuleOracle* m
 }
 
 TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
-  const Grounded g = ground_text(test::kGripper, test::gripper_problem(kBalls, 3));
+  const Grounded g = ground_text(test::gripper_domain(), test::gripper_problem(kBalls, 3));
   const test::EagerRun plain = run_deferred(g.task, false);
   const test::EagerRun ahead = run_deferred(g.task, true);
   ASSERT_EQ(plain.status, SearchStatus::Solved);
@@ -64,7 +64,7 @@ TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
 // expansions: a run cancelled before it starts stops with Cancelled before the root's lookahead
 // applies a single operator (without the poll it carried out the root's relaxed plan first).
 TEST(Lookahead, StopsAtACancellationBeforeApplyingAnOperator) {
-  const Grounded g = ground_text(test::kGripper, test::gripper_problem(kBalls, 3));
+  const Grounded g = ground_text(test::gripper_domain(), test::gripper_problem(kBalls, 3));
   const SuccessorGenerator gen(g.task);
   FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
   EagerSearchOptions o;

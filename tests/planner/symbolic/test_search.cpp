@@ -16,9 +16,9 @@
 namespace attache::symbolic {
 namespace {
 
+using test::gripper_domain;
 using test::gripper_problem;
 using test::ground_text;
-using test::kGripper;
 using test::replay_reaches_goal;
 
 struct Config {
@@ -50,7 +50,7 @@ std::vector<OperatorId> solve(const GroundTask& t, const Config& c, const Search
 class EveryEngine : public ::testing::TestWithParam<Config> {};
 
 TEST_P(EveryEngine, SolvesGripperWithValidDeterministicPlan) {
-  const auto g = ground_text(kGripper, gripper_problem(4));
+  const auto g = ground_text(gripper_domain(), gripper_problem(4));
   SearchStatus s1, s2;
   const auto p1 = solve(g.task, GetParam(), {}, &s1);
   const auto p2 = solve(g.task, GetParam(), {}, &s2);
@@ -62,7 +62,7 @@ TEST_P(EveryEngine, SolvesGripperWithValidDeterministicPlan) {
 
 TEST_P(EveryEngine, ProvesUnsolvable) {
   // The only gripper is never free, so nothing can be picked up.
-  const auto g = ground_text(kGripper, R"(
+  const auto g = ground_text(gripper_domain(), R"(
 (define (problem g) (:domain gripper)
   (:objects rooma roomb - room b1 b2 - ball left - gripper)
   (:init (at-robby rooma) (at b1 rooma) (at b2 rooma))
@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(Search, EveryEngine,
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Search, WeightedAStarWithWeightOneIsOptimalOnGripper) {
-  const auto g = ground_text(kGripper, gripper_problem(2));
+  const auto g = ground_text(gripper_domain(), gripper_problem(2));
   SearchStatus s;
   const auto plan = solve(g.task, {"astar", SearchAlgorithm::WeightedAStar, 1.0}, {}, &s);
   ASSERT_EQ(s, SearchStatus::Solved);
@@ -90,7 +90,7 @@ TEST(Search, WeightedAStarWithWeightOneIsOptimalOnGripper) {
 }
 
 TEST(Search, NodeLimitCancellationAndProgress) {
-  const auto g = ground_text(kGripper, gripper_problem(12));
+  const auto g = ground_text(gripper_domain(), gripper_problem(12));
   SearchLimits limits;
   limits.node_limit = 5;
   SearchStatus s;
@@ -127,7 +127,7 @@ TEST(Search, TimeLimitStopsALargeUnsolvableSearch) {
   std::string p = gripper_problem(12);
   const std::size_t goal = p.find("(:goal");
   p = p.substr(0, goal) + "(:goal (and (carry b1 left) (carry b1 right))))";
-  const auto g = ground_text(kGripper, p);
+  const auto g = ground_text(gripper_domain(), p);
   SearchLimits limits;
   limits.time_limit_seconds = 0.2;
   SearchStatus s;
@@ -199,7 +199,7 @@ TEST(Planner, PortfolioIsTheDefaultAndExplicitSearchesDoNotRestart) {
 }
 
 TEST(NoveltyTable, NovelIffAnAtomIsNewWithinTheSameHeuristicValue) {
-  const auto g = ground_text(kGripper, gripper_problem(2));
+  const auto g = ground_text(gripper_domain(), gripper_problem(2));
   StateLayout layout(g.task);
   const StateBuffer init = make_initial_state(g.task, &layout);
   StateBuffer other = init;
@@ -239,7 +239,7 @@ TEST(Planner, NoveltyListTakesPartInEagerSearch) {
   EXPECT_FALSE(o.plateau_restart);
   EXPECT_FALSE(PlannerOptions{}.plateau_restart);  // the integrated planner keeps one search
 
-  const auto g = ground_text(kGripper, gripper_problem(8));
+  const auto g = ground_text(gripper_domain(), gripper_problem(8));
   PlannerOptions with;
   parse_search_algorithm("gbfs(ff,novelty)", with);
   PlannerOptions without;
@@ -262,7 +262,7 @@ TEST(Planner, NoveltyListTakesPartInEagerSearch) {
 }
 
 TEST(Planner, PortfolioRestartsWithoutPreferredOperatorsAndStillSolves) {
-  const auto g = ground_text(kGripper, gripper_problem(4));
+  const auto g = ground_text(gripper_domain(), gripper_problem(4));
   PlannerOptions o;
   o.restart_after_expansions = 3;  // far fewer than the plan needs
   const PlanResult r = plan_ground(g.domain, g.problem, g.task, o);
