@@ -215,6 +215,10 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
   }
   motion::QueryOptions q;
   q.seed = call_seed(options_.seed, key);
+  // A retry of a call the CPU-time limit cut gets a seed of its own: the same seed on the same
+  // roadmap would repeat the same work up to the same limit.
+  const auto cut = timed_out_.find(key);
+  for (int i = 0; cut != timed_out_.end() && i < cut->second; ++i) q.seed = call_seed(q.seed, key);
   // The work budget bounds the call deterministically (same seed, same result under any load);
   // the process CPU time (not the wall clock, which load stretches) is only an outer safety
   // limit, shared by the call's attempts.
@@ -546,17 +550,30 @@ bool ManipulationSession::relaxed_check(CallKind kind, int target, int place, in
   return true;
 }
 
+const GeometricResult& ManipulationSession::keep(const std::string& key, GeometricResult r) {
+  // A call cut by the CPU-time safety limit (or cancelled) proves nothing about the geometry: it
+  // answers "no" now, but is not this state's answer — the next call of it in the same state
+  // plans again (with its own seed, plan()), up to kMaxTimedOutTries cuts; after those the cut
+  // result is kept, so one state's call never costs more than that many limits.
+  const bool cut = r.status == motion::PlanStatus::TimedOut;
+  if (cut || r.status == motion::PlanStatus::Cancelled) {
+    if (!cut || ++timed_out_[key] < kMaxTimedOutTries) {
+      uncached_ = std::move(r);
+      return uncached_;
+    }
+  }
+  return cache_.insert_or_assign(key, std::move(r)).first->second;
+}
+
 const GeometricResult& ManipulationSession::check(CallKind kind, const GeometricSnapshot& state,
                                                   int target, int place, int grasp) {
   const std::string key = state.key(static_cast<char>(kind), target, place, grasp);
   (kind == CallKind::Transit ? stats_.transit_calls : stats_.transfer_calls)++;
-  auto it = cache_.find(key);
-  if (it == cache_.end()) {
-    it = cache_.emplace(key, plan(kind, state, target, place, grasp, key)).first;
-  }
-  if (!it->second.ok)
-    (kind == CallKind::Transit ? stats_.transit_failures : stats_.transfer_failures)++;
-  return it->second;
+  const auto it = cache_.find(key);
+  const GeometricResult& r =
+      it != cache_.end() ? it->second : keep(key, plan(kind, state, target, place, grasp, key));
+  if (!r.ok) (kind == CallKind::Transit ? stats_.transit_failures : stats_.transfer_failures)++;
+  return r;
 }
 
 const GeometricResult& ManipulationSession::apply(CallKind kind, const GeometricSnapshot& state,
@@ -569,7 +586,7 @@ const GeometricResult& ManipulationSession::apply(CallKind kind, const Geometric
     return it->second;
   }
   ++stats_.cache_misses;
-  return cache_.emplace(key, plan(kind, state, target, place, grasp, key)).first->second;
+  return keep(key, plan(kind, state, target, place, grasp, key));
 }
 
 GeometricSnapshot ManipulationSession::successor(const GeometricSnapshot& state, CallKind kind,

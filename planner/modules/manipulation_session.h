@@ -103,6 +103,10 @@ class ManipulationSession {
   const ModuleOptions& options() const { return options_; }
 
   /// Condition checker: plans (or finds in the cache) the motion. `grasp` indexes grasps().
+  /// A call that ends TimedOut (the CPU-time safety limit, budget=) or Cancelled is a "no" for
+  /// this call only, not cached: the same call in the same state plans again (a TimedOut one
+  /// with another seed) until it has been cut kMaxTimedOutTries times; only then is the cut
+  /// result the state's answer. The reference stays valid until the next check/apply.
   const GeometricResult& check(CallKind kind, const GeometricSnapshot& state, int target, int place,
                                int grasp);
   /// The heuristic's relaxed question (TFD/M relaxed = 1): could the call succeed in some state
@@ -189,7 +193,11 @@ class ManipulationSession {
   std::vector<int> scene_places_;  ///< encoded places that are scene places (relaxed_check)
   int never_free_places_ = 0;
   long grown_nodes_ = 0;  ///< roadmap nodes added by growth in all calls (FailureMemo's clock)
+  /// Keeps a planned result as the answer of `key` (cache_) unless it proves nothing (check()).
+  const GeometricResult& keep(const std::string& key, GeometricResult r);
   std::unordered_map<std::string, GeometricResult> cache_;
+  std::unordered_map<std::string, int> timed_out_;  ///< call key -> times the CPU limit cut it
+  GeometricResult uncached_;                        ///< the last result keep() did not cache
   /// Successful results by the call without the other movables' poses (reuse_key()), oldest
   /// first, with the poses they were planned with.
   struct Reusable {

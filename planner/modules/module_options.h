@@ -91,12 +91,19 @@ inline constexpr std::uint64_t kDefaultCallWork = 8000;
 /// the process (CLOCK_PROCESS_CPUTIME_ID, all threads; motion::PlanControl::with_cpu_budget).
 /// Only an outer limit, well above what kDefaultCallWork takes (a full budget is 2–3 s of CPU).
 /// It was wall clock until 2026-12-17: a niced batch at load 7 on 2 cores got ~6 % of a core,
-/// so a 30 s (later 120 s) wall limit cut dexterity-03 board calls (timed out calls are cached
-/// as failures of that state, and seeds 8 and 10 took 8-step plans instead of 4). CPU time does
-/// not advance while the process waits for a core, so load no longer reaches it; a call it cuts
-/// is counted in ManipulationStats::timed_out_calls. The run's own time limit (--time-limit,
+/// so a 30 s (later 120 s) wall limit cut dexterity-03 board calls (timed out calls were then
+/// cached as failures of that state, and seeds 8 and 10 took 8-step plans instead of 4). CPU
+/// time does not advance while the process waits for a core, so load no longer reaches it; a
+/// call it cuts is counted in SessionStats::timed_out_calls and is not that state's answer (the
+/// same call is planned again, up to kMaxTimedOutTries cuts; ManipulationSession::check). The
+/// run's own time limit (--time-limit,
 /// wall clock) and cancellation still stop a call at any time.
 inline constexpr double kDefaultCallBudget = 120.0;
+
+/// Times the CPU-time safety limit may cut one call in one state before the cut is kept as that
+/// state's answer (ManipulationSession::check): a retry may succeed (another seed, a grown
+/// roadmap), and the cap bounds what one state's call costs at kMaxTimedOutTries limits.
+inline constexpr int kMaxTimedOutTries = 2;
 
 /// Shares of a call's work budget per attempt, summing to 1: attempts = 1 -> {1}; n > 1 ->
 /// {2^-(n-1), 2^-(n-1), 2^-(n-2), ..., 1/2} (3 -> 1/4 1/4 1/2): each failure doubles the next

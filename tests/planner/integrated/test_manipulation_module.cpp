@@ -18,6 +18,7 @@
 #include "core/scene_loader.h"
 #include "planner/modules/domain_encoding.h"
 #include "planner/modules/manipulation_report.h"
+#include "planner/modules/module_options.h"
 #include "tests/planner/integrated/fake_state.h"
 
 namespace attache {
@@ -571,6 +572,32 @@ TEST_F(ManipulationModule, CallsCutByTheCpuTimeLimitEndTimedOutAndAreCounted) {
   EXPECT_EQ(st["timed_out_calls"].get<long>(), 1);
   EXPECT_EQ(st["transit_calls"].get<long>(), 1);
   EXPECT_EQ(st["transit_failures"].get<long>(), 1);
+}
+
+// A cut call proves nothing about the geometry: it is "no" for that call, not the state's cached
+// answer. The same call in the same state plans again (and is cut again here) until the limit
+// has cut it kMaxTimedOutTries times; then the cut result is kept, so a state's call costs at
+// most that many limits. A call the limit does not cut is cached as before.
+TEST_F(ManipulationModule, ACallCutByTheCpuTimeLimitIsPlannedAgainInTheSameState) {
+  load("tables");
+  using testing::fake_fluents;
+  using testing::fake_predicates;
+  const int red = enc().find_movable("red_box");
+  ASSERT_GE(red, 0);
+  const std::string place = start_place(red);
+  const auto pick = call("red_box", place, enc().grasps()[enc().grasp_ids(red).front()]);
+  init({"scene=scenes/tables.yaml", "seed=3", "nodes=0", "budget=0.000001"});
+  for (int i = 0; i < manipulation::kMaxTimedOutTries + 2; ++i)
+    EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  // The applicator of the same call in the same state gets the kept result (no plan again).
+  std::vector<double> written(19, 0.0);
+  EXPECT_EQ(lib.apply_transit(pick, fake_predicates, fake_fluents, 0, written), 0);
+  auto st = exit_stats();
+  EXPECT_EQ(st["timed_out_calls"].get<long>(), manipulation::kMaxTimedOutTries);
+  EXPECT_EQ(st["transit_calls"].get<long>(), manipulation::kMaxTimedOutTries + 2);
+  EXPECT_EQ(st["transit_failures"].get<long>(), manipulation::kMaxTimedOutTries + 2);
+  EXPECT_EQ(st["cache_hits"].get<long>(), 1);
+  EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
 }
 
 TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) {
