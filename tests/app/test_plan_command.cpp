@@ -169,6 +169,29 @@ TEST_F(PlanCommand, RestartAfterRunsTheSecondSearch) {
   EXPECT_NE(text.err.find(", 1 restart"), std::string::npos) << text.err;
 }
 
+// `plan` without --search is the documented default (docs/pddl.md, "portfolio (default)"): on a
+// task whose first search stalls on a plateau (tests/data/pddl/plateau-trap) it restarts, after
+// --restart-stall's default, with the plateau restart — every successor deferred, the relaxed-
+// plan lookahead — and the plan validates (tests/planner/symbolic/test_plateau_restart.cpp checks
+// the same run in the planner, and where the plateau restart does not run).
+TEST_F(PlanCommand, DefaultSearchRestartsAPlateauStallWithTheLookahead) {
+  const std::string dir = std::string(ATTACHE_TEST_DATA_DIR) + "/pddl/plateau-trap/";
+  const std::string domain = dir + "domain.pddl";
+  const std::string problem = dir + "problem.pddl";
+  const CliResult r = run_cli({"plan", domain, problem, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("algorithm"),
+            "lazy-gbfs(ff-unit,goalcount) then gbfs(ff-unit,goalcount)+novelty+deferred(all)+"
+            "lookahead");
+  const nlohmann::json& stats = j.at("statistics");
+  EXPECT_EQ(stats.at("restarts"), 1);
+  EXPECT_GT(stats.at("deferred").get<long>(), 0) << stats.dump();
+  EXPECT_GT(stats.at("lookahead_states").get<long>(), 0) << stats.dump();
+  const CliResult v = run_cli({"validate", domain, problem, write("plan.txt", j.at("plan_text"))});
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+}
+
 TEST_F(PlanCommand, RestartStallSetsTheStallRestart) {
   // With an expansion budget far above the search, only a stall restarts it: FF plateaus on
   // gripper, so one expansion without a better value restarts, and 0 switches the stall off.

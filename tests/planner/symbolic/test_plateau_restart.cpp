@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "planner/symbolic/eager_search.h"
 #include "planner/symbolic/ff_heuristic.h"
@@ -181,6 +182,90 @@ TEST(PlateauRestart, PortfolioThatDoesNotStallDefersNothing) {
   ASSERT_EQ(r.status, SearchStatus::Solved);
   EXPECT_EQ(r.search.restarts, 0);
   EXPECT_EQ(r.search.deferred, 0);
+  EXPECT_EQ(r.search.lookahead_states, 0);
+  EXPECT_EQ(r.algorithm.find("+lookahead"), std::string::npos) << r.algorithm;
+}
+
+// The default configuration as documented (docs/pddl.md, "portfolio (default)"; `attache-cli
+// plan` runs it, tests/app/test_plan_command.cpp checks that end): the plateau restart — eager,
+// every successor deferred, the novelty list and the relaxed-plan lookahead — runs only once the
+// lazy first search has stalled for --restart-stall expansions, and only where the docs say: on a
+// task whose actions cost different amounts whose first search kept the goal count. Nothing here
+// overrides a budget; tests/data/pddl/plateau-trap/domain.pddl explains the task, on which the
+// first search stalls after about 12 000 cheap expansions (~0.1 s).
+constexpr std::int64_t kDocumentedRestartStall = 12000;  // --restart-stall's default
+constexpr std::int64_t kDocumentedRestartAfter = 20000;  // --restart-after's default
+/// The first search's stall plus room for the restart: bounds the runs that do not solve.
+constexpr std::int64_t kStallAndRestartBudget = kDocumentedRestartStall + 2000;
+
+Grounded plateau_trap(const std::string& problem_file) {
+  const std::string dir = "pddl/plateau-trap/";
+  return ground_text(attache::test::read_test_data(dir + "domain.pddl"),
+                     attache::test::read_test_data(dir + problem_file), "plateau-trap.pddl");
+}
+
+PlannerOptions default_portfolio() {
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);
+  return o;
+}
+
+/// The configuration's name before and after " then " (the first search, the restart).
+std::pair<std::string, std::string> first_and_restart(const std::string& algorithm) {
+  const std::size_t then = algorithm.find(" then ");
+  if (then == std::string::npos) return {algorithm, ""};
+  return {algorithm.substr(0, then), algorithm.substr(then + 6)};
+}
+
+TEST(DefaultPortfolio, PlateauRestartWithLookaheadRunsOnceTheFirstSearchHasStalled) {
+  const Grounded g = plateau_trap("problem.pddl");
+  const PlanResult r = plan_ground(g.domain, g.problem, g.task, default_portfolio());
+  ASSERT_EQ(r.status, SearchStatus::Solved) << to_string(r.status) << ": " << r.algorithm;
+  const ValidationResult v = validate_steps(g, r);
+  EXPECT_TRUE(v.valid) << v.reason << "\n" << format_ipc_plan(r);
+  // One restart, and no improvement search after it (a restart's plan is kept as it is), so
+  // the expansions split into the first search's and the restart's.
+  EXPECT_EQ(r.search.restarts, 1);
+  EXPECT_EQ(r.search.retired_heuristics, 0);  // no dead ends FF sees: a plateau stall
+  EXPECT_EQ(r.improvement_node_limit, 0);
+  const std::int64_t first_search = r.search.expanded - r.solving_expanded;
+  RecordProperty("first_search_expanded", std::to_string(first_search));
+  RecordProperty("restart_expanded", std::to_string(r.solving_expanded));
+  // Deferred until the stall: the first search ran its documented stall limit beyond the
+  // expansion of its best FF value, and stopped before the expansion budget.
+  EXPECT_GT(first_search, kDocumentedRestartStall);
+  EXPECT_LT(first_search, kDocumentedRestartAfter);
+  // The first search is the plain lazy one; the lookahead and the deferral are the restart's.
+  const auto [first, restart] = first_and_restart(r.algorithm);
+  EXPECT_EQ(first, "lazy-gbfs(ff-unit,goalcount)") << r.algorithm;
+  EXPECT_EQ(restart, "gbfs(ff-unit,goalcount)+novelty+deferred(all)+lookahead") << r.algorithm;
+  EXPECT_GT(r.search.deferred, 0);
+  EXPECT_GT(r.search.lookahead_states, 0);
+}
+
+TEST(DefaultPortfolio, NoPlateauRestartWhereTheDocumentedConfigurationHasNone) {
+  // The same stall with unit costs: the restart is lazy GBFS without the preferred-operator
+  // queues (the IPC configuration), nothing deferred, no lookahead.
+  PlannerOptions bounded = default_portfolio();
+  bounded.limits.node_limit = kStallAndRestartBudget;
+  const Grounded unit = plateau_trap("problem-unit-cost.pddl");
+  const PlanResult u = plan_ground(unit.domain, unit.problem, unit.task, bounded);
+  EXPECT_EQ(u.search.restarts, 1) << u.algorithm;
+  EXPECT_EQ(first_and_restart(u.algorithm).second, "lazy-gbfs(ff,goalcount,no-preferred)")
+      << u.algorithm;
+  EXPECT_EQ(u.search.deferred, 0);
+  EXPECT_EQ(u.search.lookahead_states, 0);
+  // PlannerOptions' own defaults (the integrated planner's: one kind of search, no portfolio
+  // extras) restart lazily on the task with costs too.
+  PlannerOptions plain;
+  plain.limits.node_limit = kStallAndRestartBudget;
+  const Grounded costs = plateau_trap("problem.pddl");
+  const PlanResult p = plan_ground(costs.domain, costs.problem, costs.task, plain);
+  EXPECT_EQ(p.search.restarts, 1) << p.algorithm;
+  EXPECT_EQ(p.algorithm.find("+deferred"), std::string::npos) << p.algorithm;
+  EXPECT_EQ(p.algorithm.find("+lookahead"), std::string::npos) << p.algorithm;
+  EXPECT_EQ(p.search.deferred, 0);
+  EXPECT_EQ(p.search.lookahead_states, 0);
 }
 
 TEST(StallLimit, LazySearchStopsAfterThatManyExpansionsWithoutABetterValue) {
