@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <vector>
 
 #include "core/kinematics.h"
@@ -25,6 +26,8 @@ namespace attache {
 namespace {
 
 using testing::current_state;
+using testing::fake_fluents;
+using testing::fake_predicates;
 using testing::FakeState;
 
 struct Library {
@@ -122,6 +125,13 @@ class ManipulationModule : public ::testing::Test {
     out.grasp = first_reachable_grasp(enc(), object, out.place);
     ASSERT_FALSE(out.grasp.empty()) << "no grasp of " << object << " reachable";
     out.call = call(object, out.place, out.grasp);
+  }
+  /// Index of movable `object`; throws std::invalid_argument when the scene has none (the test
+  /// then fails with that message).
+  int movable(const std::string& object) const {
+    const int index = enc().find_movable(object);
+    if (index < 0) throw std::invalid_argument("no movable '" + object + "' in the scene");
+    return index;
   }
   /// The name of movable `object`'s initial place.
   std::string start_place(int object) const {
@@ -377,10 +387,7 @@ TEST_F(ManipulationModule, RelaxedChecksPreferAGraspThatWorkedAtThePlace) {
 TEST_F(ManipulationModule, IkFailuresAreLearntWhateverTheOtherObjectsPoses) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
   load("tables");
-  using testing::fake_fluents;
-  using testing::fake_predicates;
-  const int red = enc().find_movable("red_box");
-  ASSERT_GE(red, 0);
+  const int red = movable("red_box");
   const std::string place = start_place(red);
   const auto move = [&](const std::string& object, double dx, double dy) {
     Isometry3 X = scene().movables[enc().find_movable(object)].X_WO;
@@ -553,10 +560,7 @@ TEST_F(ManipulationModule, AStoppedRecertificationIsNotARefusal) {
 
 TEST_F(ManipulationModule, CallsCutByTheCpuTimeLimitEndTimedOutAndAreCounted) {
   load("tables");
-  using testing::fake_fluents;
-  using testing::fake_predicates;
-  const int red = enc().find_movable("red_box");
-  ASSERT_GE(red, 0);
+  const int red = movable("red_box");
   const std::string place = start_place(red);
   // With the default limit some grasp of red_box is reachable and no call is cut.
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=0"});
@@ -580,10 +584,7 @@ TEST_F(ManipulationModule, CallsCutByTheCpuTimeLimitEndTimedOutAndAreCounted) {
 // most that many limits. A call the limit does not cut is cached as before.
 TEST_F(ManipulationModule, ACallCutByTheCpuTimeLimitIsPlannedAgainInTheSameState) {
   load("tables");
-  using testing::fake_fluents;
-  using testing::fake_predicates;
-  const int red = enc().find_movable("red_box");
-  ASSERT_GE(red, 0);
+  const int red = movable("red_box");
   const std::string place = start_place(red);
   const auto pick = call("red_box", place, enc().grasps()[enc().grasp_ids(red).front()]);
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=0", "budget=0.000001"});
@@ -603,10 +604,7 @@ TEST_F(ManipulationModule, ACallCutByTheCpuTimeLimitIsPlannedAgainInTheSameState
 TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) {
   init({"scene=scenes/tables.yaml", "seed=3", "nodes=20", "knowledge=1"});
   load("tables");
-  using testing::fake_fluents;
-  using testing::fake_predicates;
-  const int red = enc().find_movable("red_box");
-  ASSERT_GE(red, 0);
+  const int red = movable("red_box");
   const std::string place = start_place(red);
   const std::string grasp = enc().grasps()[enc().grasp_ids(red).front()];
   const auto pick = call("red_box", place, grasp);
