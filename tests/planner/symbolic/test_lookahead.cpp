@@ -5,8 +5,12 @@
 // refuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planner/symbolic/eager_search.h"
 #include "planner/symbolic/ff_heuristic.h"
@@ -24,6 +28,7 @@ namespace {
 using test::ground_text;
 using test::Grounded;
 using test::validate_ops;
+using test::validate_steps;
 
 constexpr int kBalls = 8;
 
@@ -147,6 +152,115 @@ TEST(Lookahead, ChecksModuleConditionsAndDropsTheRefusedOperators) {
   int pick_ups = 0;
   for (OperatorId o : ahead.plan) pick_ups += g.task.operators[o].name.rfind("(pick-up", 0) == 0;
   EXPECT_EQ(pick_ups, 2);
+}
+
+/// kTransport on a `side` x `side` grid of two-way roads, `trucks` trucks (capacity 75: one
+/// package of size 20 each, by can_load's packing) and `packages` packages from one random place
+/// to another; road lengths 10-49 and all places from a fixed linear congruential sequence. Several
+/// trucks share FF's relaxed drives, so, as on TFD/M's transport p24-p30, FF rises at many steps of
+/// a plan (docs/pddl.md) — but the task is small enough for the restart without the lookahead to
+/// finish.
+std::string transport_grid_problem(int side, int trucks, int packages, std::uint32_t seed) {
+  // glibc's rand() constants, taken modulo 2^31, bits 8 and up: the same task on every platform.
+  constexpr std::uint64_t kMultiplier = 1103515245;
+  constexpr std::uint64_t kIncrement = 12345;
+  constexpr std::uint64_t kModulus = std::uint64_t{1} << 31;
+  constexpr int kLowBitsDropped = 8;
+  constexpr int kMinRoadLength = 10;
+  constexpr int kRoadLengthRange = 40;
+  std::uint64_t x = seed;
+  const auto next = [&](int n) {
+    x = (x * kMultiplier + kIncrement) % kModulus;
+    return static_cast<int>((x >> kLowBitsDropped) % static_cast<std::uint64_t>(n));
+  };
+  std::vector<std::string> places;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j)
+      places.push_back("l" + std::to_string(i) + "-" + std::to_string(j));
+  std::string objects, init, goal;
+  for (const std::string& p : places) objects += " " + p;
+  objects += " - location";
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      for (const auto& [di, dj] : {std::pair{0, 1}, std::pair{1, 0}}) {
+        if (i + di >= side || j + dj >= side) continue;
+        const std::string& a = places[i * side + j];
+        const std::string& b = places[(i + di) * side + j + dj];
+        const std::string length = std::to_string(kMinRoadLength + next(kRoadLengthRange));
+        init += " (road " + a + " " + b + ") (road " + b + " " + a + ") (= (road-length " + a +
+                " " + b + ") " + length + ") (= (road-length " + b + " " + a + ") " + length + ")";
+      }
+    }
+  }
+  const int n = static_cast<int>(places.size());
+  for (int t = 0; t < trucks; ++t) {
+    const std::string truck = "t" + std::to_string(t);
+    objects += " " + truck;
+    init += " (at " + truck + " " + places[next(n)] + ") (ready-loading " + truck +
+            ") (= (capacity " + truck + ") 75)";
+  }
+  objects += " - vehicle";
+  for (int p = 0; p < packages; ++p) {
+    const std::string package = "p" + std::to_string(p);
+    const int from = next(n);
+    int to = next(n);
+    while (to == from) to = next(n);
+    objects += " " + package;
+    init += " (at " + package + " " + places[from] + ") (= (package-size " + package + ") 20)";
+    goal += " (at " + package + " " + places[to] + ")";
+  }
+  return "(define (problem transport-grid) (:domain transport) (:objects" + objects +
+         " - package) (:init" + init + ") (:goal (and" + goal +
+         ")) (:metric minimize (total-time)))";
+}
+
+// The repository's own instance of what the lookahead is for (TFD/M's transport p29, which needs
+// ../shared, is in test_tfd_modular.cpp): the portfolio's plateau restart with the lookahead
+// crosses FF's plateaus in a handful of expansions; the same restart without it searches them.
+// Expansions are deterministic; the first search is cut short so that both runs restart at once.
+TEST(Lookahead, PlateauRestartCrossesTransportsPlateausInFarFewerExpansions) {
+  constexpr int kSide = 5;
+  constexpr int kTrucks = 3;
+  constexpr int kPackages = 10;
+  constexpr std::uint32_t kSeed = 1;
+  constexpr std::int64_t kShortFirstSearch = 50;
+  /// Far above what the restart without the lookahead needs here (7 496 expansions).
+  constexpr std::int64_t kExpansionBound = 100000;
+  /// "Far fewer": measured 2 against 7 496.
+  constexpr std::int64_t kAtLeastTimesFewer = 10;
+  const Grounded g =
+      ground_text(kTransport, transport_grid_problem(kSide, kTrucks, kPackages, kSeed));
+  PlannerOptions o;
+  parse_search_algorithm("portfolio", o);
+  o.restart_after_expansions = kShortFirstSearch;
+  o.limits.node_limit = kExpansionBound;
+  o.module_path = ModuleSearchPath{{ATTACHE_TEST_MODULE_DIR}, false};
+  const ModuleSearchPath& path = o.module_path;
+  const PlanResult ahead = plan_ground(g.domain, g.problem, g.task, o);
+  o.plateau_lookahead = false;
+  const PlanResult plain = plan_ground(g.domain, g.problem, g.task, o);
+  for (const PlanResult* r : {&ahead, &plain}) {
+    SCOPED_TRACE(r->algorithm);
+    ASSERT_EQ(r->status, SearchStatus::Solved) << to_string(r->status);
+    EXPECT_EQ(r->search.restarts, 1);
+    EXPECT_EQ(r->search.expanded - r->solving_expanded, kShortFirstSearch);
+    ModuleRuntime check(g.domain, g.problem, path);
+    check.init();
+    const ValidationResult v = validate_steps(g, *r, &check);
+    EXPECT_TRUE(v.valid) << v.reason << "\n" << format_ipc_plan(*r);
+  }
+  EXPECT_NE(ahead.algorithm.find("then gbfs(ff-unit,goalcount)+novelty+deferred(all)+lookahead"),
+            std::string::npos)
+      << ahead.algorithm;
+  EXPECT_GT(ahead.search.lookahead_states, 0);
+  EXPECT_EQ(plain.algorithm.find("+lookahead"), std::string::npos) << plain.algorithm;
+  EXPECT_EQ(plain.search.lookahead_states, 0);
+  RecordProperty("restart_expanded_lookahead", std::to_string(ahead.solving_expanded));
+  RecordProperty("restart_expanded_plain", std::to_string(plain.solving_expanded));
+  EXPECT_GE(plain.solving_expanded,
+            kAtLeastTimesFewer * std::max<std::int64_t>(ahead.solving_expanded, 1))
+      << "the lookahead's restart took " << ahead.solving_expanded << " expansions, the plain "
+      << "restart " << plain.solving_expanded << ": the task no longer shows the plateau";
 }
 
 }  // namespace

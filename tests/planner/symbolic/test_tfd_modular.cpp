@@ -205,8 +205,12 @@ TEST(TfdModularPortfolio, PlateauRestartAlternatesTheNoveltyList) {
 TEST(TfdModularPortfolio, LookaheadRestartSolvesTransportP29) {
   ATTACHE_REQUIRE_BENCHMARKS(dir);
   // p29 was not solved in 30 s of CPU before the lookahead: the plateau restart alone needed
-  // ~100 000 expansions. With it the restart takes ~170 (docs/pddl.md); the first search is cut
-  // short here so that the test runs in about a second.
+  // ~100 000 expansions (docs/pddl.md). With it the restart takes ~170, so a node limit far below
+  // that is what this test holds the restart to; the first search is cut short so that the test
+  // runs in about a second. How the lookahead compares with the same restart without it is
+  // checked in the repository's own tests, on a generated transport task where the restart
+  // without it still finishes (test_lookahead.cpp, Lookahead.PlateauRestart...); whether the
+  // restart without the lookahead fails p29 at some bound is not what this test is about.
   constexpr std::int64_t kShortFirstSearch = 50;
   constexpr std::int64_t kExpansionBound = 2000;
   PlannerOptions o = portfolio();
@@ -214,18 +218,17 @@ TEST(TfdModularPortfolio, LookaheadRestartSolvesTransportP29) {
   o.limits.node_limit = kExpansionBound;
   const Instance p29{"transport-modules", "domain.pddl", "p29.pddl"};
   const Solved s = solve_and_validate(dir, p29, o);
-  ASSERT_EQ(s.result.status, SearchStatus::Solved) << to_string(s.result.status);
+  ASSERT_EQ(s.result.status, SearchStatus::Solved)
+      << to_string(s.result.status) << " within " << kExpansionBound << " expansions";
   EXPECT_TRUE(s.validation.valid) << s.validation.reason;
+  EXPECT_EQ(s.validation.steps_applied, s.result.steps.size());
   EXPECT_EQ(s.result.search.restarts, 1);
-  EXPECT_NE(s.result.algorithm.find("+deferred(all)+lookahead"), std::string::npos)
+  EXPECT_EQ(s.result.search.expanded - s.result.solving_expanded, kShortFirstSearch);
+  EXPECT_NE(s.result.algorithm.find("then gbfs(ff-unit,goalcount)+novelty+deferred(all)+lookahead"),
+            std::string::npos)
       << s.result.algorithm;
   EXPECT_GT(s.result.search.lookahead_states, 0);
-  RecordProperty("expanded", std::to_string(s.result.search.expanded));
-  // The same restart without the lookahead is still on FF's plateaus at the same bound.
-  o.plateau_lookahead = false;
-  const Solved without = solve_and_validate(dir, p29, o);
-  EXPECT_EQ(without.result.status, SearchStatus::NodeLimit) << to_string(without.result.status);
-  EXPECT_EQ(without.result.search.lookahead_states, 0);
+  RecordProperty("restart_expanded", std::to_string(s.result.solving_expanded));
 }
 
 TEST(TfdModularPortfolio, UnitCostSearchFirstSolvesCrewPlanningTheCostSearchDoesNot) {
