@@ -132,11 +132,11 @@ struct EagerRun {
 };
 
 inline EagerRun run_eager_ff(const GroundTask& t, EagerSearchOptions o, HeuristicCost cost,
-                             ModuleOracle* modules = nullptr) {
+                             ModuleOracle* modules = nullptr, const SearchLimits& limits = {}) {
   const SuccessorGenerator gen(t);
   FFHeuristic ff(t, cost, modules);
   o.heuristics = {&ff};
-  EagerSearch e(t, gen, modules, {}, o);
+  EagerSearch e(t, gen, modules, limits, o);
   EagerRun r;
   r.status = e.run();
   r.plan = e.plan();

@@ -28,18 +28,18 @@ namespace {
 using test::ground_text;
 using test::Grounded;
 using test::validate_ops;
-using test::validate_steps;
 
 constexpr int kBalls = 8;
 
 /// The plateau restart's configuration (deferred evaluation of every successor, unit-cost FF),
 /// with or without the lookahead.
-test::EagerRun run_deferred(const GroundTask& t, bool lookahead, ModuleOracle* modules = nullptr) {
+test::EagerRun run_deferred(const GroundTask& t, bool lookahead, ModuleOracle* modules = nullptr,
+                            const SearchLimits& limits = {}) {
   EagerSearchOptions o;
   o.defer_non_preferred = true;
   o.defer_preferred = true;
   o.lookahead = lookahead;
-  return test::run_eager_ff(t, o, HeuristicCost::One, modules);
+  return test::run_eager_ff(t, o, HeuristicCost::One, modules, limits);
 }
 
 TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
@@ -70,23 +70,16 @@ TEST(Lookahead, ReachesTheGoalWithFewerExpansionsAndAValidPlan) {
 // applies a single operator (without the poll it carried out the root's relaxed plan first).
 TEST(Lookahead, StopsAtACancellationBeforeApplyingAnOperator) {
   const Grounded g = ground_text(test::gripper_domain(), test::gripper_problem(kBalls, 3));
-  const SuccessorGenerator gen(g.task);
-  FFHeuristic ff(g.task, HeuristicCost::One, nullptr);
-  EagerSearchOptions o;
-  o.heuristics = {&ff};
-  o.defer_non_preferred = true;
-  o.defer_preferred = true;
-  o.lookahead = true;
   CancellationToken cancel;
   cancel.cancel();
   SearchLimits limits;
   limits.cancel = &cancel;
-  EagerSearch e(g.task, gen, nullptr, limits, o);
-  EXPECT_EQ(e.run(), SearchStatus::Cancelled);
-  EXPECT_EQ(e.statistics().lookahead_steps, 0);
-  EXPECT_EQ(e.statistics().lookahead_states, 0);
-  EXPECT_EQ(e.statistics().expanded, 0);
-  EXPECT_TRUE(e.plan().empty());
+  const test::EagerRun r = run_deferred(g.task, true, nullptr, limits);
+  EXPECT_EQ(r.status, SearchStatus::Cancelled);
+  EXPECT_EQ(r.stats.lookahead_steps, 0);
+  EXPECT_EQ(r.stats.lookahead_states, 0);
+  EXPECT_EQ(r.stats.expanded, 0);
+  EXPECT_TRUE(r.plan.empty());
 }
 
 // Transport with the cube-packing check of TFD/M's transport-modules (libtransportModule.so):
@@ -246,7 +239,7 @@ TEST(Lookahead, PlateauRestartCrossesTransportsPlateausInFarFewerExpansions) {
     EXPECT_EQ(r->search.expanded - r->solving_expanded, kShortFirstSearch);
     ModuleRuntime check(g.domain, g.problem, path);
     check.init();
-    const ValidationResult v = validate_steps(g, *r, &check);
+    const ValidationResult v = test::validate_steps(g, *r, &check);
     EXPECT_TRUE(v.valid) << v.reason << "\n" << format_ipc_plan(*r);
   }
   EXPECT_NE(ahead.algorithm.find("then gbfs(ff-unit,goalcount)+novelty+deferred(all)+lookahead"),

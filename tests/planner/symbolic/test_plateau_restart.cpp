@@ -356,15 +356,12 @@ EagerRun run_eager(const GroundTask& t, bool defer_non_preferred) {
 
 TEST(EagerSearch, DeferringPreferredSuccessorsTooEvaluatesOnlyPoppedStates) {
   const Grounded g = ground_text(kCostGripper, cost_gripper_problem(4));
-  const SuccessorGenerator gen(g.task);
-  FFHeuristic ff(g.task, HeuristicCost::PlusOne, nullptr);
   EagerSearchOptions o;
-  o.heuristics = {&ff};
   o.defer_non_preferred = true;
   o.defer_preferred = true;
-  EagerSearch e(g.task, gen, nullptr, {}, o);
-  ASSERT_EQ(e.run(), SearchStatus::Solved);
-  const SearchStatistics& s = e.statistics();
+  const EagerRun all = test::run_eager_ff(g.task, o, HeuristicCost::PlusOne);
+  ASSERT_EQ(all.status, SearchStatus::Solved);
+  const SearchStatistics& s = all.stats;
   // Every evaluated state was popped: expanded, a dead end, or the goal (which is not counted
   // as expanded). Evaluating the preferred successors first evaluates more than that.
   EXPECT_LE(s.evaluated, s.expanded + s.dead_ends + 1);
@@ -372,7 +369,7 @@ TEST(EagerSearch, DeferringPreferredSuccessorsTooEvaluatesOnlyPoppedStates) {
   const EagerRun preferred_first = run_eager(g.task, true);
   EXPECT_GT(preferred_first.stats.evaluated,
             preferred_first.stats.expanded + preferred_first.stats.dead_ends + 1);
-  const ValidationResult v = validate_ops(g, e.plan());
+  const ValidationResult v = validate_ops(g, all.plan);
   EXPECT_TRUE(v.valid) << v.reason;
 }
 
@@ -404,16 +401,13 @@ TEST(EagerSearch, DeferringNonPreferredSuccessorsEvaluatesFewerStates) {
 TEST(EagerSearch, DeferralNeedsPreferredOperators) {
   // Without preferred operators nothing is "non-preferred": the option changes nothing.
   const Grounded g = ground_text(kCostGripper, cost_gripper_problem(3));
-  const SuccessorGenerator gen(g.task);
-  FFHeuristic ff(g.task, HeuristicCost::PlusOne, nullptr);
   EagerSearchOptions o;
-  o.heuristics = {&ff};
   o.preferred_operators = false;
   o.defer_non_preferred = true;
-  EagerSearch e(g.task, gen, nullptr, {}, o);
-  ASSERT_EQ(e.run(), SearchStatus::Solved);
-  EXPECT_EQ(e.statistics().deferred, 0);
-  EXPECT_TRUE(validate_ops(g, e.plan()).valid);
+  const EagerRun r = test::run_eager_ff(g.task, o, HeuristicCost::PlusOne);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.stats.deferred, 0);
+  EXPECT_TRUE(validate_ops(g, r.plan).valid);
 }
 
 }  // namespace
