@@ -306,6 +306,14 @@ std::vector<int> Roadmap::add_certified_path(const std::vector<Eigen::VectorXd>&
 EdgeState Roadmap::certify_edge(int id) {
   RoadmapEdge& e = edges_[id];
   if (e.state != EdgeState::Unknown) return e.state;
+  if (options_.probe_before_resolving && (!nodes_[e.a].resolved || !nodes_[e.b].resolved) &&
+      probe_blocked(e)) {
+    ++stats_.edges_certified;
+    ++stats_.edges_blocked;
+    ++stats_.edges_probed_blocked;
+    e.state = EdgeState::Blocked;
+    return e.state;
+  }
   resolved_eta(e.a);
   resolved_eta(e.b);
   const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
@@ -314,6 +322,25 @@ EdgeState Roadmap::certify_edge(int id) {
   e.state = s == EdgeStatus::Free ? EdgeState::Free : EdgeState::Blocked;
   if (e.state == EdgeState::Blocked) ++stats_.edges_blocked;
   return e.state;
+}
+
+bool Roadmap::probe_blocked(const RoadmapEdge& e) {
+  // Where the certifier's breadth-first bisection would look first: the midpoint, then the
+  // quarter toward the end with the smaller bounds (blocked lazy-search edges, dexterity rear
+  // top grasps, 2026-12-17: 36 % blocked at the midpoint, 31 % at the quarter toward the end
+  // with the smaller bounds, 21 % at the other one).
+  const auto min_eta = [this](int n) {
+    return *std::min_element(nodes_[n].eta.begin(), nodes_[n].eta.end());
+  };
+  const double toward = min_eta(e.b) < min_eta(e.a) ? 0.75 : 0.25;
+  const Eigen::VectorXd& q_a = nodes_[e.a].q;
+  const Eigen::VectorXd dq = nodes_[e.b].q - q_a;
+  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(dof_);
+  std::vector<double> eta;
+  for (const double t : {0.5, toward, 1.0 - toward}) {
+    if (!static_clearance_for_motion(q_a + t * dq, eta, validity_only)) return true;
+  }
+  return false;
 }
 
 bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {

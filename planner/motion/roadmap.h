@@ -40,6 +40,11 @@ struct RoadmapOptions {
   /// their bounds resolved to the margin the first time an edge of theirs is certified: lazy
   /// searches use few of a roadmap's nodes, so most are never resolved.
   bool lazy_node_bounds = true;
+  /// Before an edge with an end whose bounds are not resolved yet is certified, its midpoint and
+  /// quarter points are checked valid (every pair > s, failing pairs first): a point that is
+  /// not proves the edge blocked without resolving its ends (3.4 ms each near the dexterity
+  /// scene's rear cubes) or bisecting it. Free edges pay three validity checks.
+  bool probe_before_resolving = true;
 };
 
 enum class EdgeState : std::uint8_t { Unknown, Free, Blocked };
@@ -68,6 +73,8 @@ struct RoadmapStats {
   std::uint64_t valid_samples = 0;  ///< candidates kept as nodes
   std::uint64_t edges_certified = 0;
   std::uint64_t edges_blocked = 0;
+  /// Of edges_blocked: proven blocked by a validity probe (RoadmapOptions::probe_before_resolving)
+  std::uint64_t edges_probed_blocked = 0;
   double build_seconds = 0;
 };
 
@@ -144,6 +151,9 @@ class Roadmap {
   ClearanceQuery& query(unsigned worker);
   int insert_node(Eigen::VectorXd q, std::vector<double> eta);
   void connect(int node, int k);
+  /// A validity probe of e's midpoint or quarter points fails
+  /// (RoadmapOptions::probe_before_resolving).
+  bool probe_blocked(const RoadmapEdge& e);
   /// Validates `candidates` on all cores and inserts the valid ones in order, up to `count`;
   /// only the prefix finished before a stop counts. Returns the number added.
   int add_samples(std::vector<Eigen::VectorXd>& candidates, int count, const PlanControl& control);

@@ -18,9 +18,50 @@ int edge_between(const Roadmap& roadmap, int a, int b) {
   return -1;
 }
 
+/// Edges at `node` known blocked statically or in one of the factors.
+int known_blocked_at(const Roadmap& roadmap, const std::vector<DynamicFactor*>& factors, int node) {
+  int count = 0;
+  for (const auto& [m, e] : roadmap.node(node).adjacent) {
+    const bool blocked =
+        roadmap.edge(e).state == EdgeState::Blocked ||
+        std::any_of(factors.begin(), factors.end(),
+                    [e = e](const DynamicFactor* f) { return f->edge_known_blocked(e); });
+    count += blocked ? 1 : 0;
+  }
+  return count;
+}
+
+}  // namespace
+
+std::vector<int> validation_order(const Roadmap& roadmap,
+                                  const std::vector<DynamicFactor*>& factors,
+                                  const std::vector<int>& path_edges) {
+  std::vector<int> order;
+  for (std::size_t lo = 0, hi = path_edges.size(); lo < hi;) {
+    order.push_back(path_edges[lo++]);
+    if (lo < hi) order.push_back(path_edges[--hi]);
+  }
+  std::vector<int> score(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const RoadmapEdge& e = roadmap.edge(order[i]);
+    score[i] =
+        std::max(known_blocked_at(roadmap, factors, e.a), known_blocked_at(roadmap, factors, e.b));
+  }
+  std::vector<std::size_t> rank(order.size());
+  std::iota(rank.begin(), rank.end(), std::size_t{0});
+  std::stable_sort(rank.begin(), rank.end(),
+                   [&score](std::size_t x, std::size_t y) { return score[x] > score[y]; });
+  std::vector<int> sorted;
+  sorted.reserve(order.size());
+  for (std::size_t i : rank) sorted.push_back(order[i]);
+  return sorted;
+}
+
+namespace {
+
 /// Checks the candidate path's nodes and edges in every group, cheapest and most decisive first:
-/// nodes (cached per factor), then edges alternately from both ends (blocked edges cluster near
-/// the objects at the start and the goal). Returns false at the first failure, which is cached.
+/// nodes (cached per factor), then edges in validation_order(). Returns false at the first
+/// failure, which is cached.
 bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
               const std::vector<int>& nodes) {
   std::vector<int> edges;
@@ -36,11 +77,7 @@ bool validate(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
       if (!f->node_valid(roadmap, nodes[i])) return false;
     }
   }
-  std::vector<int> order;
-  for (std::size_t lo = 0, hi = edges.size(); lo < hi;) {
-    order.push_back(edges[lo++]);
-    if (lo < hi) order.push_back(edges[--hi]);
-  }
+  const std::vector<int> order = validation_order(roadmap, factors, edges);
   for (int e : order) {
     if (roadmap.certify_edge(e) != EdgeState::Free) return false;
   }

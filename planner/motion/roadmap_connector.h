@@ -58,6 +58,17 @@ struct ConnectResult {
   std::string message;
 };
 
+/// The order in which a candidate path's edges are certified: alternately from both ends
+/// (blocked edges cluster near the objects at the start and the goal), and before all of them,
+/// stably, the edges at nodes with more edges already known blocked (statically or in a
+/// factor). A goal in a pocket (a rear cube's top grasp in the dexterity scene) makes the lazy
+/// search reject dozens of candidates there; each one used to certify free edges on the start
+/// side first (856 -> 744 edges certified, 290 -> 190 of them free, bench_motion dexterity
+/// transit, 3 seeds, 2026-12-17). Thread-safe for a const roadmap.
+std::vector<int> validation_order(const Roadmap& roadmap,
+                                  const std::vector<DynamicFactor*>& factors,
+                                  const std::vector<int>& path_edges);
+
 /// Not thread-safe; borrows the roadmap and factors for the call. `factors` are the dynamic
 /// groups every configuration and edge of the path must satisfy.
 ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
