@@ -382,6 +382,38 @@ MotionResult MotionPlanner::plan_to(const WorldState& state, const Eigen::Vector
   return end(ctx);
 }
 
+std::vector<MotionPlanner::GoalCandidate> MotionPlanner::goal_candidates(
+    QueryContext& ctx, const std::vector<Eigen::VectorXd>& solutions, PathChecker& goal_checker,
+    const std::function<CandidateVerdict(const Eigen::VectorXd&, GoalCandidate&)>& motions,
+    CandidateCounts& counts) {
+  std::vector<GoalCandidate> candidates;
+  GroupClearance c;
+  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(scene_->robot->dof());
+  for (const Eigen::VectorXd& q : solutions) {
+    // Solutions come nearest to the start first: a few usable ones are enough to connect.
+    if (static_cast<int>(candidates.size()) >= ctx.options.max_goal_candidates) break;
+    if (ctx.control.should_stop()) break;
+    if (!goal_checker.clearance(q, c, validity_only)) {
+      ++counts.not_clear;
+      continue;
+    }
+    GoalCandidate cand;
+    switch (motions(q, cand)) {
+      case CandidateVerdict::Usable:
+        candidates.push_back(std::move(cand));
+        break;
+      case CandidateVerdict::NoStraightMotion:
+        ++counts.no_straight;
+        break;
+      case CandidateVerdict::Blocked:
+        ++counts.blocked;
+        break;
+    }
+  }
+  ctx.result.stats.goal_candidates = static_cast<int>(candidates.size());
+  return candidates;
+}
+
 MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::string& object,
                                          const std::string& grasp_name,
                                          const QueryOptions& options) {
@@ -443,32 +475,20 @@ MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::str
     return end(ctx);
   }
   PathChecker contact_checker(*roadmap_, contact);
-  std::vector<GoalCandidate> candidates;
-  int in_collision = 0, no_straight = 0, blocked = 0;
-  GroupClearance c;
-  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(robot.dof());
-  for (const Eigen::VectorXd& q_grasp : solutions) {
-    // Solutions come nearest to the start first: a few usable ones are enough to connect.
-    if (static_cast<int>(candidates.size()) >= options.max_goal_candidates) break;
-    if (ctx.control.should_stop()) break;
-    if (!contact_checker.clearance(q_grasp, c, validity_only)) {
-      ++in_collision;
-      continue;
-    }
-    const auto back = cartesian_path(robot, scene_->X_WR, q_grasp, X_WG_pre, options_.cartesian);
-    if (!back) {
-      ++no_straight;
-      continue;
-    }
-    const std::vector<Eigen::VectorXd> approach = reversed(*back);  // pre-grasp .. grasp
-    if (!contact_checker.certify_path(approach)) {
-      ++blocked;
-      continue;
-    }
-    candidates.push_back({approach.front(), {approach.begin() + 1, approach.end()}, q_grasp});
-  }
+  CandidateCounts counts;
+  const std::vector<GoalCandidate> candidates = goal_candidates(
+      ctx, solutions, contact_checker,
+      [&](const Eigen::VectorXd& q_grasp, GoalCandidate& cand) {
+        const auto back =
+            cartesian_path(robot, scene_->X_WR, q_grasp, X_WG_pre, options_.cartesian);
+        if (!back) return CandidateVerdict::NoStraightMotion;
+        const std::vector<Eigen::VectorXd> approach = reversed(*back);  // pre-grasp .. grasp
+        if (!contact_checker.certify_path(approach)) return CandidateVerdict::Blocked;
+        cand = {approach.front(), {approach.begin() + 1, approach.end()}, q_grasp};
+        return CandidateVerdict::Usable;
+      },
+      counts);
   ctx.result.stats.ik_seconds = seconds_since(t_ik);
-  ctx.result.stats.goal_candidates = static_cast<int>(candidates.size());
   if (ctx.control.should_stop()) {
     ctx.result.status = stop_status(ctx.control);
     ctx.result.message = "stopped while computing grasp configurations";
@@ -478,10 +498,10 @@ MotionResult MotionPlanner::plan_transit(const WorldState& state, const std::str
     ctx.result.status = PlanStatus::GoalInCollision;
     ctx.result.message = "none of " + std::to_string(solutions.size()) +
                          " arm configurations for grasp '" + grasp_name + "' of '" + object +
-                         "' is usable: " + std::to_string(in_collision) + " not clear, " +
-                         std::to_string(no_straight) + " without a straight approach, " +
-                         std::to_string(blocked) + " with a blocked approach";
-    if (in_collision == static_cast<int>(solutions.size())) {
+                         "' is usable: " + std::to_string(counts.not_clear) + " not clear, " +
+                         std::to_string(counts.no_straight) + " without a straight approach, " +
+                         std::to_string(counts.blocked) + " with a blocked approach";
+    if (counts.not_clear == static_cast<int>(solutions.size())) {
       ctx.result.message += "; closest: " + closest_pair(solutions.front(), contact, std::nullopt);
     }
     return end(ctx);
@@ -611,39 +631,30 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
   PathChecker place_checker(*roadmap_, place_factors);
   PathChecker retreat_checker(*roadmap_, retreat_factors);
   PathChecker after_checker(*roadmap_, after_factors);
-  std::vector<GoalCandidate> candidates;
-  int in_collision = 0, no_straight = 0, blocked = 0;
+  CandidateCounts counts;
   GroupClearance c;
   const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(robot.dof());
-  for (const Eigen::VectorXd& q_place : solutions) {
-    if (static_cast<int>(candidates.size()) >= options.max_goal_candidates) break;
-    if (ctx.control.should_stop()) break;
-    if (!place_checker.clearance(q_place, c, validity_only)) {
-      ++in_collision;
-      continue;
-    }
-    const auto up = cartesian_path(robot, scene_->X_WR, q_place, X_WG_above, options_.cartesian);
-    const auto away =
-        cartesian_path(robot, scene_->X_WR, q_place, X_WG_retreat, options_.cartesian);
-    if (!up || !away) {
-      ++no_straight;
-      continue;
-    }
-    const std::vector<Eigen::VectorXd> lower = reversed(*up);  // above .. place
-    if (!place_checker.certify_path(lower) || !retreat_checker.certify_path(*away) ||
-        !after_checker.clearance(away->back(), c, validity_only)) {
-      ++blocked;
-      continue;
-    }
-    GoalCandidate cand;
-    cand.q_connect = lower.front();
-    cand.tail.assign(lower.begin() + 1, lower.end());
-    cand.tail.insert(cand.tail.end(), away->begin() + 1, away->end());
-    cand.q_goal = q_place;
-    candidates.push_back(std::move(cand));
-  }
+  const std::vector<GoalCandidate> candidates = goal_candidates(
+      ctx, solutions, place_checker,
+      [&](const Eigen::VectorXd& q_place, GoalCandidate& cand) {
+        const auto up =
+            cartesian_path(robot, scene_->X_WR, q_place, X_WG_above, options_.cartesian);
+        const auto away =
+            cartesian_path(robot, scene_->X_WR, q_place, X_WG_retreat, options_.cartesian);
+        if (!up || !away) return CandidateVerdict::NoStraightMotion;
+        const std::vector<Eigen::VectorXd> lower = reversed(*up);  // above .. place
+        if (!place_checker.certify_path(lower) || !retreat_checker.certify_path(*away) ||
+            !after_checker.clearance(away->back(), c, validity_only)) {
+          return CandidateVerdict::Blocked;
+        }
+        cand.q_connect = lower.front();
+        cand.tail.assign(lower.begin() + 1, lower.end());
+        cand.tail.insert(cand.tail.end(), away->begin() + 1, away->end());
+        cand.q_goal = q_place;
+        return CandidateVerdict::Usable;
+      },
+      counts);
   ctx.result.stats.ik_seconds = seconds_since(t_ik);
-  ctx.result.stats.goal_candidates = static_cast<int>(candidates.size());
   if (ctx.control.should_stop()) {
     ctx.result.status = stop_status(ctx.control);
     ctx.result.message = "stopped while computing placing configurations";
@@ -653,11 +664,11 @@ MotionResult MotionPlanner::plan_transfer(const WorldState& state, const std::st
     ctx.result.status = PlanStatus::GoalInCollision;
     ctx.result.message = "none of " + std::to_string(solutions.size()) +
                          " arm configurations placing '" + scene_->movables[h].name + "' at '" +
-                         place_name + "' is usable: " + std::to_string(in_collision) +
-                         " not clear, " + std::to_string(no_straight) +
-                         " without straight lowering/retreat, " + std::to_string(blocked) +
+                         place_name + "' is usable: " + std::to_string(counts.not_clear) +
+                         " not clear, " + std::to_string(counts.no_straight) +
+                         " without straight lowering/retreat, " + std::to_string(counts.blocked) +
                          " with lowering or retreat blocked";
-    if (in_collision == static_cast<int>(solutions.size())) {
+    if (counts.not_clear == static_cast<int>(solutions.size())) {
       ctx.result.message += "; closest: " + closest_pair(solutions.front(), place_factors, att);
     }
     return end(ctx);

@@ -17,6 +17,7 @@
 // Only the lift/lower motions may touch the supports, only the retreat the fingers; the object
 // keeps the safety distance to everything else all the way.
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -33,6 +34,7 @@ namespace attache::motion {
 
 class FactorCache;
 class DynamicFactor;
+class PathChecker;
 
 struct PlannerOptions {
   RoadmapOptions roadmap;
@@ -85,6 +87,20 @@ class MotionPlanner {
  private:
   struct QueryContext;
   struct GoalCandidate;
+  /// Why an IK solution is not a goal candidate (or that it is one).
+  enum class CandidateVerdict { Usable, NoStraightMotion, Blocked };
+  struct CandidateCounts {
+    int not_clear = 0, no_straight = 0, blocked = 0;
+  };
+  /// The usable goal candidates among `solutions` (nearest to the start first), at most
+  /// QueryOptions::max_goal_candidates: each clear (validity) in goal_checker's groups, then
+  /// `motions` builds and certifies its straight approach / lowering and retreat and fills the
+  /// candidate. Stops early when ctx.control stops (the caller reports it); sets the
+  /// goal_candidates statistic; `counts` receives why the others are not usable.
+  std::vector<GoalCandidate> goal_candidates(
+      QueryContext& ctx, const std::vector<Eigen::VectorXd>& solutions, PathChecker& goal_checker,
+      const std::function<CandidateVerdict(const Eigen::VectorXd&, GoalCandidate&)>& motions,
+      CandidateCounts& counts);
   void check_state(const WorldState& state) const;
   /// Prepares the roadmap within the query's control; false (status set) if stopped.
   bool begin(QueryContext& ctx);

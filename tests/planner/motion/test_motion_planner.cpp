@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include "core/error.h"
@@ -106,7 +107,8 @@ TEST(MotionPlanner, PicksAndPlacesInTheDexterityBoardScene) {
   pick_and_place(planner, "cube_front", "front_top2");
 }
 
-TEST(MotionPlanner, EnclosedObjectFailsQuicklyWithoutTimeOut) {
+/// The tables scene with the red box enclosed in a closed crate (a static).
+std::shared_ptr<const Scene> crated_red_box() {
   Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/tables.yaml");
   MovableObject& box = *scene.find_movable("red_box");
   // A closed hollow crate around the box: outer shell plus inward-facing inner shell, 2 cm
@@ -118,13 +120,17 @@ TEST(MotionPlanner, EnclosedObjectFailsQuicklyWithoutTimeOut) {
   std::vector<Triangle> flipped;
   for (Triangle t : inner.triangles()) flipped.push_back({t[0], t[2], t[1]});
   crate.append(TriangleMesh(inner.vertices(), flipped));
-  ASSERT_TRUE(crate.is_closed());
+  EXPECT_TRUE(crate.is_closed());  // (ASSERT_* cannot return a value)
   SceneObject cage;
   cage.name = "crate";
   cage.mesh_O = crate;
   cage.X_WO = box.X_WO * Eigen::Translation3d(b.center());
   scene.statics.push_back(cage);
-  const auto shared = std::make_shared<const Scene>(std::move(scene));
+  return std::make_shared<const Scene>(std::move(scene));
+}
+
+TEST(MotionPlanner, EnclosedObjectFailsQuicklyWithoutTimeOut) {
+  const auto shared = crated_red_box();
   MotionPlanner planner(shared, make_proximity_clearance_world(shared), test_options());
   ASSERT_TRUE(planner.prepare());
   QueryOptions q;
@@ -136,6 +142,51 @@ TEST(MotionPlanner, EnclosedObjectFailsQuicklyWithoutTimeOut) {
         << g.name << ": " << to_string(r.status) << " " << r.message;
     EXPECT_LT(r.stats.seconds, kQuickFailure) << g.name;
   }
+}
+
+/// Goal candidates (IK solution, clear, with a certified straight approach): at most
+/// max_goal_candidates of them are kept, and when none is usable the message accounts for every
+/// IK solution.
+TEST(MotionPlanner, GoalCandidatesAreCappedAndUnusableSolutionsAccountedFor) {
+  const auto scene = load("tables");
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
+  QueryOptions q;
+  q.time_budget = 120;
+  for (const int cap : {1, 3}) {
+    q.max_goal_candidates = cap;
+    MotionResult r;
+    for (const Grasp& g : scene->find_movable("red_box")->grasps) {
+      r = planner.plan_transit(planner.initial_state(), "red_box", g.name, q);
+      if (r.ok()) break;
+    }
+    ASSERT_TRUE(r.ok()) << cap << ": " << r.message;
+    EXPECT_GE(r.stats.goal_candidates, 1);
+    EXPECT_LE(r.stats.goal_candidates, cap);
+    if (cap == 1) EXPECT_EQ(r.stats.goal_candidates, 1);
+  }
+
+  const auto crated = crated_red_box();
+  MotionPlanner enclosed(crated, make_proximity_clearance_world(crated), test_options());
+  int checked = 0;
+  for (const Grasp& g : crated->find_movable("red_box")->grasps) {
+    const MotionResult r = enclosed.plan_transit(enclosed.initial_state(), "red_box", g.name, q);
+    if (r.status != PlanStatus::GoalInCollision) continue;
+    EXPECT_EQ(r.stats.goal_candidates, 0);
+    int solutions = -1, not_clear = -1, no_straight = -1, blocked = -1;
+    const std::size_t at = r.message.find("usable: ");
+    ASSERT_NE(at, std::string::npos) << r.message;
+    ASSERT_EQ(std::sscanf(r.message.c_str(), "none of %d", &solutions), 1) << r.message;
+    ASSERT_EQ(std::sscanf(r.message.c_str() + at,
+                          "usable: %d not clear, %d without a straight "
+                          "approach, %d with a blocked approach",
+                          &not_clear, &no_straight, &blocked),
+              3)
+        << r.message;
+    EXPECT_EQ(solutions, r.stats.ik_solutions);
+    EXPECT_EQ(not_clear + no_straight + blocked, solutions) << r.message;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0) << "no grasp of the crated box ended with GoalInCollision";
 }
 
 TEST(MotionPlanner, SameSeedSamePath) {
