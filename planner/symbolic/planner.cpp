@@ -214,11 +214,8 @@ SearchRun run_configuration(const GroundTask& task, const SuccessorGenerator& ge
     SearchLimits second = base;
     second.time_limit_seconds = remaining(seconds_since(t0));
     if (second.node_limit > 0) second.node_limit -= run.stats.expanded;
-    // The plateau restart is eager on unit-cost tasks too: the lazy restart without preferred
-    // operators needed 53 149 expansions in all on depot p05 (2.9x the reference's CPU time) and
-    // did not solve p09 in 100 s; the plateau restart solves them in 25 009 and 20 715.
     const SearchRun again =
-        eager_restart || dead_end_heavy || plateau
+        eager_restart || dead_end_heavy
             ? run_search(task, generator, oracle, second, SearchAlgorithm::EagerGreedy,
                          options.weight, true, options.goal_count, cost_type,
                          options.pair_dead_end_check, novelty, plateau,

@@ -92,9 +92,7 @@ struct PlannerOptions {
   /// eager expansions) and spends its time evaluating ~25 successors per expansion. On
   /// dead-end-heavy tasks novel states are mostly dead boards and evaluating before queueing is
   /// what keeps dead ends out (peg solitaire p29), so that restart stays plain eager with FF and
-  /// the goal count. It is eager on unit-cost tasks too, where the restart is otherwise lazy
-  /// without preferred operators (depot p05: 25 009 expansions instead of 53 149; p09 solved in
-  /// 20 715, not in 100 s lazily). Off by default like distance_first; "portfolio" turns it on.
+  /// the goal count. Off by default like distance_first; "portfolio" turns it on.
   bool plateau_restart = false;
   /// The plateau restart defers the preferred successors too (EagerSearchOptions::
   /// defer_preferred): one FF evaluation per expansion instead of one per preferred successor.

@@ -157,27 +157,14 @@ TEST_F(PlanCommand, EverySearchConfigurationSolvesAndValidates) {
 }
 
 TEST_F(PlanCommand, RestartAfterRunsTheSecondSearch) {
-  // The portfolio's restart after a plateau stop is the eager plateau restart, on this unit-cost
-  // task too (docs/pddl.md, "portfolio (default)"); here its lookahead reaches the goal.
   const CliResult r = run_cli({"plan", domain_, problem_, "--restart-after", "2", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("algorithm"),
-            "lazy-gbfs(ff,goalcount) then gbfs(ff,goalcount)+novelty+deferred(all)+lookahead");
+  EXPECT_EQ(j.at("algorithm"), "lazy-gbfs(ff,goalcount) then lazy-gbfs(ff,goalcount,no-preferred)");
   EXPECT_EQ(j.at("statistics").at("restarts"), 1);
-  EXPECT_GT(j.at("statistics").at("lookahead_states").get<long>(), 0);
+  // Only the plateau restart of tasks with action costs defers evaluations; this one has none.
+  EXPECT_EQ(j.at("statistics").at("deferred"), 0);
   EXPECT_EQ(validate(j.at("plan_text")).code, 0);
-  // A lazy-gbfs search given --restart-after restarts lazily, without the preferred operators:
-  // nothing deferred, no lookahead.
-  const CliResult lazy = run_cli({"plan", domain_, problem_, "--search", "lazy-gbfs(ff,goalcount)",
-                                  "--restart-after", "2", "--json"});
-  ASSERT_EQ(lazy.code, 0) << lazy.err;
-  const nlohmann::json l = nlohmann::json::parse(lazy.out);
-  EXPECT_EQ(l.at("algorithm"), "lazy-gbfs(ff,goalcount) then lazy-gbfs(ff,goalcount,no-preferred)");
-  EXPECT_EQ(l.at("statistics").at("restarts"), 1);
-  EXPECT_EQ(l.at("statistics").at("deferred"), 0);
-  EXPECT_EQ(l.at("statistics").at("lookahead_states"), 0);
-  EXPECT_EQ(validate(l.at("plan_text")).code, 0);
   const CliResult text = run_cli({"plan", domain_, problem_, "--restart-after", "2"});
   EXPECT_NE(text.err.find(", 1 restart"), std::string::npos) << text.err;
 }

@@ -190,7 +190,7 @@ TEST(PlateauRestart, PortfolioThatDoesNotStallDefersNothing) {
 // plan` runs it, tests/app/test_plan_command.cpp checks that end): the plateau restart — eager,
 // every successor deferred, the novelty list and the relaxed-plan lookahead — runs only once the
 // lazy first search has stalled for --restart-stall expansions, and only where the docs say: on a
-// task whose first search kept the goal count, with or without action costs. Nothing here
+// task whose actions cost different amounts whose first search kept the goal count. Nothing here
 // overrides a budget; tests/data/pddl/plateau-trap/domain.pddl explains the task, on which the
 // first search stalls after about 12 000 cheap expansions (~0.1 s).
 constexpr std::int64_t kDocumentedRestartStall = 12000;  // --restart-stall's default
@@ -243,36 +243,10 @@ TEST(DefaultPortfolio, PlateauRestartWithLookaheadRunsOnceTheFirstSearchHasStall
   EXPECT_GT(r.search.lookahead_states, 0);
 }
 
-TEST(DefaultPortfolio, UnitCostTasksGetThePlateauRestartToo) {
-  // The same stall with unit costs: the first search is lazy GBFS with FF's own costs (there is
-  // no unit-cost first search to make), and the restart is the same eager plateau restart. The
-  // lazy restart without preferred operators did not solve this task in 100 000 expansions;
-  // the budget here leaves the restart 2 000.
-  PlannerOptions bounded = default_portfolio();
-  bounded.limits.node_limit = kStallAndRestartBudget;
-  const Grounded unit = plateau_trap("problem-unit-cost.pddl");
-  const PlanResult u = plan_ground(unit.domain, unit.problem, unit.task, bounded);
-  ASSERT_EQ(u.status, SearchStatus::Solved) << to_string(u.status) << ": " << u.algorithm;
-  const ValidationResult v = validate_steps(unit, u);
-  EXPECT_TRUE(v.valid) << v.reason << "\n" << format_ipc_plan(u);
-  EXPECT_EQ(u.search.restarts, 1) << u.algorithm;
-  EXPECT_EQ(u.search.retired_heuristics, 0);
-  const std::int64_t first_search = u.search.expanded - u.solving_expanded;
-  RecordProperty("first_search_expanded", std::to_string(first_search));
-  RecordProperty("restart_expanded", std::to_string(u.solving_expanded));
-  EXPECT_GT(first_search, kDocumentedRestartStall);
-  const auto [first, restart] = first_and_restart(u.algorithm);
-  EXPECT_EQ(first, "lazy-gbfs(ff,goalcount)") << u.algorithm;
-  EXPECT_EQ(restart, "gbfs(ff,goalcount)+novelty+deferred(all)+lookahead") << u.algorithm;
-  EXPECT_GT(u.search.deferred, 0);
-  EXPECT_GT(u.search.lookahead_states, 0);
-}
-
 TEST(DefaultPortfolio, NoPlateauRestartWhereTheDocumentedConfigurationHasNone) {
-  // The portfolio without plateau_restart restarts a unit-cost task lazily, without the
-  // preferred-operator queues: nothing deferred, no lookahead.
+  // The same stall with unit costs: the restart is lazy GBFS without the preferred-operator
+  // queues (the IPC configuration), nothing deferred, no lookahead.
   PlannerOptions bounded = default_portfolio();
-  bounded.plateau_restart = false;
   bounded.limits.node_limit = kStallAndRestartBudget;
   const Grounded unit = plateau_trap("problem-unit-cost.pddl");
   const PlanResult u = plan_ground(unit.domain, unit.problem, unit.task, bounded);
@@ -282,18 +256,16 @@ TEST(DefaultPortfolio, NoPlateauRestartWhereTheDocumentedConfigurationHasNone) {
   EXPECT_EQ(u.search.deferred, 0);
   EXPECT_EQ(u.search.lookahead_states, 0);
   // PlannerOptions' own defaults (the integrated planner's: one kind of search, no portfolio
-  // extras) restart lazily, on the task with costs and on the unit-cost one.
+  // extras) restart lazily on the task with costs too.
   PlannerOptions plain;
   plain.limits.node_limit = kStallAndRestartBudget;
-  for (const char* problem : {"problem.pddl", "problem-unit-cost.pddl"}) {
-    const Grounded g = plateau_trap(problem);
-    const PlanResult p = plan_ground(g.domain, g.problem, g.task, plain);
-    EXPECT_EQ(p.search.restarts, 1) << problem << ": " << p.algorithm;
-    EXPECT_EQ(first_and_restart(p.algorithm).second, "lazy-gbfs(ff,goalcount,no-preferred)")
-        << problem << ": " << p.algorithm;
-    EXPECT_EQ(p.search.deferred, 0) << problem;
-    EXPECT_EQ(p.search.lookahead_states, 0) << problem;
-  }
+  const Grounded costs = plateau_trap("problem.pddl");
+  const PlanResult p = plan_ground(costs.domain, costs.problem, costs.task, plain);
+  EXPECT_EQ(p.search.restarts, 1) << p.algorithm;
+  EXPECT_EQ(p.algorithm.find("+deferred"), std::string::npos) << p.algorithm;
+  EXPECT_EQ(p.algorithm.find("+lookahead"), std::string::npos) << p.algorithm;
+  EXPECT_EQ(p.search.deferred, 0);
+  EXPECT_EQ(p.search.lookahead_states, 0);
 }
 
 TEST(StallLimit, LazySearchStopsAfterThatManyExpansionsWithoutABetterValue) {
