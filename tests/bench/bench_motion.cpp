@@ -12,6 +12,7 @@
 //                [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] [--nodes N]
 //                [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1]
 //                [--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b]
+//                [--ompl-range R]
 //
 // --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them); --trees 0
 // runs ours without the certified trees (ablation); --nodes N builds
@@ -27,6 +28,7 @@
 // scene order. Validity for all planners: every pair (links vs. statics, self, movables; held
 // object vs. statics, movables, non-gripper links) > safety distance.
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -73,6 +75,9 @@ bool g_verbose = false;
 /// --referee 0: skip the dense FCL check of returned paths (profiling only: no colliding-edge
 /// counts then; the check costs more CPU than the planners and drowns their profile).
 bool g_referee = true;
+/// --ompl-range R: RRTConnect's range [rad] (0: OMPL's default, 0.2 x the space's maximum
+/// extent, 2.797 rad for this arm) — to compare step lengths with TreeOptions::step.
+double g_ompl_range = 0;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -105,6 +110,10 @@ struct Run {
   double seconds = 0, length = 0;
   double cpu = 0;  ///< process CPU seconds
   int colliding_edges = 0;
+  /// OMPL only (--verbose): validity checks of solve(), planner-data states, RRTConnect's range.
+  long long checks = 0;
+  int states = 0;
+  double range = 0;
 };
 
 /// Every pair a configuration of `state` must keep apart (static + dynamic).
@@ -190,7 +199,9 @@ Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclC
   space->setBounds(limits);
   og::SimpleSetup ss(space);
   Referee checker(scene, fcl, q.state);
+  long long checks = 0;
   ss.setStateValidityChecker([&](const ob::State* st) {
+    ++checks;
     const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
     return checker.valid(Eigen::Map<const Eigen::VectorXd>(v, dof));
   });
@@ -203,16 +214,27 @@ Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclC
   if (planner == "PRM") {
     ss.setPlanner(std::make_shared<og::PRM>(ss.getSpaceInformation()));
   } else {
-    ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+    auto rrt = std::make_shared<og::RRTConnect>(ss.getSpaceInformation());
+    if (g_ompl_range > 0) rrt->setRange(g_ompl_range);
+    ss.setPlanner(rrt);
   }
   const auto t0 = Clock::now();
   const double c0 = cpu_now();
   const ob::PlannerStatus status = ss.solve(time_limit);
   Run r;
   r.ok = status == ob::PlannerStatus::EXACT_SOLUTION;
+  const long long solve_checks = checks;  // before the simplification's checks
   if (r.ok) ss.simplifySolution();  // OMPL's usual post-processing, timed like our shortcutting
   r.seconds = since(t0);
   r.cpu = cpu_now() - c0;
+  r.checks = solve_checks;
+  if (g_verbose) {
+    ob::PlannerData data(ss.getSpaceInformation());
+    ss.getPlannerData(data);
+    r.states = static_cast<int>(data.numVertices());
+    if (const auto* rrt = dynamic_cast<const og::RRTConnect*>(ss.getPlanner().get()))
+      r.range = rrt->getRange();
+  }
   if (!r.ok) return r;
   std::vector<Eigen::VectorXd> path;
   for (const ob::State* st : ss.getSolutionPath().getStates()) {
@@ -560,6 +582,8 @@ int main(int argc, char** argv) {
       g_kinds = argv[i + 1];
     else if (!std::strcmp(argv[i], "--ompl-planners"))
       g_ompl_planners = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--ompl-range"))
+      g_ompl_range = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--query-cache"))
       g_query_cache = argv[i + 1];
     else if (!std::strcmp(argv[i], "--referee"))
@@ -579,7 +603,8 @@ int main(int argc, char** argv) {
                    "usage: bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] "
                    "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
                    "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
-                   "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b]\n");
+                   "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b] "
+                   "[--ompl-range R]\n");
       return 64;
     }
   }
@@ -643,9 +668,11 @@ int main(int argc, char** argv) {
           o.seed = seed;
           runs[q.kind][std::string("OMPL ") + p + " + FCL"].push_back(o);
           if (g_verbose) {
-            std::fprintf(stderr, "  OMPL %s %s %s: %s cpu %.3f s length %.2f colliding %d\n", p,
-                         q.kind.c_str(), q.name.c_str(), o.ok ? "ok" : "failed", o.cpu, o.length,
-                         o.colliding_edges);
+            std::fprintf(stderr,
+                         "  OMPL %s %s %s: %s cpu %.3f s length %.2f colliding %d | checks %lld "
+                         "states %d range %.3f\n",
+                         p, q.kind.c_str(), q.name.c_str(), o.ok ? "ok" : "failed", o.cpu, o.length,
+                         o.colliding_edges, o.checks, o.states, o.range);
           }
         }
       }
