@@ -92,15 +92,21 @@ bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::Vec
   ++stats.configurations;
   // λ of any segment from q with this |Δq|: the one-end weights bound the two-end ones that
   // certify() uses (the recursion is monotone and R_a + S >= its maximum over the segment).
-  KinematicsData kin(*bounds_.robot_model());
-  RadiusTable R, W;
-  bounds_.radii_at(q, kin, R, &used_slots_);
-  bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
+  // |Δq| = 0 (a validity check: roadmap samples, probes) has λ = 0 for every pair: no
+  // kinematics or radii needed.
+  const bool at_rest = abs_dq.isZero(0.0);
+  RadiusTable W;
+  if (!at_rest) {
+    KinematicsData kin(*bounds_.robot_model());
+    RadiusTable R;
+    bounds_.radii_at(q, kin, R, &used_slots_);
+    bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
+  }
   // eta >= min(d, want) - tol: asking for tol + slack more than s + λ/2 makes an answer at the
   // cap pass certify()'s strict test, λ < (η_a - s) + (η_b - s).
   const double base = safety_ + query.tolerance() + kWantSlack;
   for (std::size_t p = 0; p < weights_.size(); ++p) {
-    eta[p] = query.lower_bound(p, base + 0.5 * motion_bound(p, W, abs_dq));
+    eta[p] = query.lower_bound(p, at_rest ? base : base + 0.5 * motion_bound(p, W, abs_dq));
     ++stats.pair_queries;
     if (!(eta[p] > safety_)) return false;
   }

@@ -258,5 +258,53 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
   EXPECT_GT(t.blocked, 0);
 }
 
+// A validity check (|Δq| = 0: roadmap samples, the lazy search's probes) skips the kinematics
+// and radii a motion needs. Its bounds must be exactly those of the full computation for a
+// vanishing motion (λ/2 ~ 1e-300 m rounds away next to s), its verdicts and work counts too.
+TEST(EdgeCertifier, ValidityCheckAtRestHasTheBoundsOfAVanishingMotion) {
+  const Scene scene = load_scene(scene_path("dexterity_board"));
+  const MotionBounds bounds(*scene.robot);
+  const ProximityClearanceWorld world(scene);
+  const auto model =
+      world.make_model(moving_pairs(static_pairs(scene), bounds), initial_geometry(scene));
+  const EdgeCertifier certifier(*model, bounds, scene.options.safety_distance);
+  const auto at_rest_query = model->new_query();
+  const auto moving_query = model->new_query();
+  const RobotModel& robot = *scene.robot;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
+  const Eigen::VectorXd vanishing = Eigen::VectorXd::Constant(robot.dof(), 1e-300);
+  std::mt19937_64 rng(5);
+  CertifierStats at_rest_stats, moving_stats;
+  std::vector<double> eta_at_rest, eta_moving;
+  int valid = 0, invalid = 0;
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd q(robot.dof());
+    for (int j = 0; j < robot.dof(); ++j) {
+      q[j] = std::uniform_real_distribution<double>(robot.lower_limits()[j],
+                                                    robot.upper_limits()[j])(rng);
+    }
+    at_rest_query->reset_warm_start();
+    moving_query->reset_warm_start();
+    const bool a =
+        certifier.clearance_for_motion(*at_rest_query, q, zero, eta_at_rest, at_rest_stats);
+    const bool b =
+        certifier.clearance_for_motion(*moving_query, q, vanishing, eta_moving, moving_stats);
+    ASSERT_EQ(a, b) << "configuration " << i;
+    ASSERT_EQ(at_rest_stats.pair_queries, moving_stats.pair_queries) << "configuration " << i;
+    if (!b) {
+      ++invalid;
+      continue;
+    }
+    ++valid;
+    ASSERT_EQ(eta_at_rest.size(), eta_moving.size());
+    for (std::size_t p = 0; p < eta_moving.size(); ++p)
+      ASSERT_EQ(eta_at_rest[p], eta_moving[p]) << "configuration " << i << " pair " << p;
+  }
+  EXPECT_EQ(at_rest_stats.configurations, moving_stats.configurations);
+  // Random configurations of this scene are often in collision (the board, the arm itself).
+  EXPECT_GT(valid, 10);
+  EXPECT_GT(invalid, 10);
+}
+
 }  // namespace
 }  // namespace attache::motion
