@@ -113,6 +113,34 @@ bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::Vec
   return true;
 }
 
+bool EdgeCertifier::proves_invalid(ClearanceQuery& query, const Eigen::VectorXd& q,
+                                   CertifierStats& stats, std::uint32_t* witness) const {
+  query.set_configuration(q);
+  ++stats.configurations;
+  const double s = safety_;
+  const double tol = query.tolerance();
+  // The question a validity check asks (clearance_for_motion with no motion): pairs proven
+  // farther than s stop there, as cheaply as in that check.
+  const double want = s + tol + kWantSlack;
+  for (std::size_t p = 0; p < weights_.size(); ++p) {
+    const double eta = query.lower_bound(p, want);
+    ++stats.pair_queries;
+    if (eta > s) continue;
+    // eta >= min(d, want) - tol with want > s, so eta <= s - tol proves d <= s (as in
+    // certify()); above that d may lie in (s, s + tol], which only a bounded question settles.
+    bool proven = eta <= s - tol;
+    if (!proven) {
+      proven = query.closer_than(p, s);
+      ++stats.pair_queries;
+    }
+    if (proven) {
+      if (witness) *witness = static_cast<std::uint32_t>(p);
+      return true;
+    }
+  }
+  return false;
+}
+
 EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& q_a,
                                   const Eigen::VectorXd& q_b, const std::vector<double>& eta_a,
                                   const std::vector<double>& eta_b, CertifierStats& stats,

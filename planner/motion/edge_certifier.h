@@ -76,6 +76,16 @@ class EdgeCertifier {
                             const Eigen::VectorXd& abs_dq, std::vector<double>& eta,
                             CertifierStats& stats) const;
 
+  /// True only if some pair is proven within the safety distance at q (distance <= s): the
+  /// proof certify() accepts at a midpoint (a bound η <= s - tolerance from a question above s),
+  /// or, for a bound in (s - tolerance, s] — where the distance may still be up to
+  /// s + tolerance — ClearanceQuery::closer_than(s). A q this returns true for lies within s
+  /// of the obstacles, so no segment through it can be certified Free. Weaker than "not
+  /// clearance_for_motion(q, 0)", which also fails q whose distance is in (s, s + tolerance].
+  /// The first such pair goes to *witness (if given). Counts one configuration.
+  bool proves_invalid(ClearanceQuery& query, const Eigen::VectorXd& q, CertifierStats& stats,
+                      std::uint32_t* witness = nullptr) const;
+
   /// Certifies [q_a, q_b] given clearance() results at both ends (same model). Endpoints whose
   /// bounds are at or below s make the segment Blocked/Unproven unless the other end proves them.
   /// `max_evaluations` bounds the midpoints (a segment grazing the safety distance along a

@@ -325,6 +325,9 @@ EdgeState Roadmap::certify_edge(int id) {
 }
 
 bool Roadmap::probe_blocked(const RoadmapEdge& e) {
+  // Without pairs (a robot with no moving static pairs) nothing can be proven invalid, and
+  // certify() proves every edge Free: skip the probes (and the min over empty bounds below).
+  if (model_->num_pairs() == 0) return false;
   // Where the certifier's breadth-first bisection would look first: the midpoint, then the
   // quarter toward the end with the smaller bounds (blocked lazy-search edges, dexterity rear
   // top grasps, 2026-12-17: 36 % blocked at the midpoint, 31 % at the quarter toward the end
@@ -335,12 +338,24 @@ bool Roadmap::probe_blocked(const RoadmapEdge& e) {
   const double toward = min_eta(e.b) < min_eta(e.a) ? 0.75 : 0.25;
   const Eigen::VectorXd& q_a = nodes_[e.a].q;
   const Eigen::VectorXd dq = nodes_[e.b].q - q_a;
-  const Eigen::VectorXd validity_only = Eigen::VectorXd::Zero(dof_);
-  std::vector<double> eta;
   for (const double t : {0.5, toward, 1.0 - toward}) {
-    if (!static_clearance_for_motion(q_a + t * dq, eta, validity_only)) return true;
+    if (proven_invalid(q_a + t * dq)) return true;
   }
   return false;
+}
+
+bool Roadmap::proven_invalid(const Eigen::VectorXd& q) {
+  // Both steps are proofs of a distance <= s at q (the hinted pairs first, as in the validity
+  // checks), so certify() could not have proven an edge through q Free: the verdict stays.
+  const int unclear = first_unclear(*certifier_, query(0), q, hint_, stats_.certifier);
+  if (unclear >= 0) {
+    hint_.note(static_cast<std::uint32_t>(unclear));
+    return true;
+  }
+  std::uint32_t witness = 0;
+  if (!certifier_->proves_invalid(query(0), q, stats_.certifier, &witness)) return false;
+  hint_.note(witness);
+  return true;
 }
 
 bool Roadmap::static_clearance(const Eigen::VectorXd& q, std::vector<double>& eta) {

@@ -41,9 +41,11 @@ struct RoadmapOptions {
   /// searches use few of a roadmap's nodes, so most are never resolved.
   bool lazy_node_bounds = true;
   /// Before an edge with an end whose bounds are not resolved yet is certified, its midpoint and
-  /// quarter points are checked valid (every pair > s, failing pairs first): a point that is
-  /// not proves the edge blocked without resolving its ends (3.4 ms each near the dexterity
-  /// scene's rear cubes) or bisecting it. Free edges pay three validity checks.
+  /// quarter points are probed (failing pairs first): a point where some pair is proven within
+  /// the safety distance (EdgeCertifier::proves_invalid — a proof certify() would accept, not
+  /// merely "not proven farther than s") proves the edge blocked without resolving its ends
+  /// (3.4 ms each near the dexterity scene's rear cubes) or bisecting it; the verdict is the one
+  /// certify() gives. Free edges pay three validity checks.
   bool probe_before_resolving = true;
 };
 
@@ -151,9 +153,12 @@ class Roadmap {
   ClearanceQuery& query(unsigned worker);
   int insert_node(Eigen::VectorXd q, std::vector<double> eta);
   void connect(int node, int k);
-  /// A validity probe of e's midpoint or quarter points fails
+  /// A validity probe of e's midpoint or quarter points proves it blocked
   /// (RoadmapOptions::probe_before_resolving).
   bool probe_blocked(const RoadmapEdge& e);
+  /// Some static pair is proven within the safety distance at q (the hint's pairs first, then
+  /// EdgeCertifier::proves_invalid); counted in stats_.certifier.
+  bool proven_invalid(const Eigen::VectorXd& q);
   /// Validates `candidates` on all cores and inserts the valid ones in order, up to `count`;
   /// only the prefix finished before a stop counts. Returns the number added.
   int add_samples(std::vector<Eigen::VectorXd>& candidates, int count, const PlanControl& control);
