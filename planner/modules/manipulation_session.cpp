@@ -214,11 +214,13 @@ GeometricResult ManipulationSession::plan(CallKind kind, const GeometricSnapshot
     return r;
   }
   motion::QueryOptions q;
-  q.seed = call_seed(options_.seed, key);
-  // A retry of a call the CPU-time limit cut gets a seed of its own: the same seed on the same
-  // roadmap would repeat the same work up to the same limit.
+  // A retry of a call the CPU-time limit cut gets seeds of its own: the same seed on the same
+  // roadmap would repeat the same work up to the same limit. Salted, not advanced along the
+  // call's chain: the attempts advance along it (query_with_restarts), so the retry's first seed
+  // would be the cut call's second attempt's.
   const auto cut = timed_out_.find(key);
-  for (int i = 0; cut != timed_out_.end() && i < cut->second; ++i) q.seed = call_seed(q.seed, key);
+  q.seed = call_seed(options_.seed,
+                     cut == timed_out_.end() ? key : key + "#cut" + std::to_string(cut->second));
   // The work budget bounds the call deterministically (same seed, same result under any load);
   // the process CPU time (not the wall clock, which load stretches) is only an outer safety
   // limit, shared by the call's attempts.
@@ -322,11 +324,11 @@ motion::MotionResult ManipulationSession::query_with_restarts(
     if (trace_ && shares.size() > 1)
       std::fprintf(stderr,
                    "[manipulation]   attempt %zu: %s (%.3f s, +%d nodes, work %llu of %llu, %d "
-                   "searches, %d tree rounds)\n",
+                   "searches, %d tree rounds, seed %016llx)\n",
                    attempt + 1, motion::to_string(mr.status), mr.stats.seconds,
                    mr.stats.nodes_added, static_cast<unsigned long long>(mr.stats.work),
                    static_cast<unsigned long long>(q.work_budget), mr.stats.searches,
-                   mr.stats.tree_samples);
+                   mr.stats.tree_samples, static_cast<unsigned long long>(q.seed));
     // Only a budget failure is worth another seed: the others are decided at the goal (IK,
     // clearance), by the start, or by the caller (cancel, wall clock).
     if (mr.status != motion::PlanStatus::NoPath || total == 0) break;

@@ -9,9 +9,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <stdexcept>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "core/scene_loader.h"
 #include "planner/modules/domain_encoding.h"
 #include "planner/modules/manipulation_report.h"
+#include "planner/modules/manipulation_session.h"
 #include "planner/modules/module_options.h"
 #include "tests/planner/integrated/fake_state.h"
 
@@ -599,6 +603,60 @@ TEST_F(ManipulationModule, ACallCutByTheCpuTimeLimitIsPlannedAgainInTheSameState
   EXPECT_EQ(st["transit_failures"].get<long>(), manipulation::kMaxTimedOutTries + 2);
   EXPECT_EQ(st["cache_hits"].get<long>(), 1);
   EXPECT_EQ(st["learned_rejects"].get<long>(), 0);
+}
+
+/// The seeds the module trace (kTraceVariable) prints for each attempt of the calls `run` makes,
+/// in order.
+std::vector<std::string> traced_attempt_seeds(const std::function<void()>& run) {
+  ::setenv(manipulation::kTraceVariable, "1", 1);
+  ::testing::internal::CaptureStderr();
+  run();
+  const std::string trace = ::testing::internal::GetCapturedStderr();
+  ::unsetenv(manipulation::kTraceVariable);
+  std::vector<std::string> seeds;
+  const std::regex attempt_seed(R"(attempt \d+: .*seed ([0-9a-f]{16})\))");
+  for (std::sregex_iterator it(trace.begin(), trace.end(), attempt_seed), end; it != end; ++it)
+    seeds.push_back((*it)[1]);
+  return seeds;
+}
+
+// The retry of a call the CPU-time limit cut plans with seeds none of the cut call's attempts
+// would use. The call's attempts advance its seed along one chain (S0, S1, ...); a retry that
+// advanced along the same chain would start at S1 and repeat the second attempt of the call
+// before it (same seed, same roadmap, same half budget) when that attempt was the one cut.
+TEST_F(ManipulationModule, ARetryAfterACpuTimeCutPlansWithSeedsOfItsOwn) {
+  load("tables");
+  const int red = movable("red_box");
+  const std::string place = start_place(red);
+  const auto pick = call("red_box", place, enc().grasps()[enc().grasp_ids(red).front()]);
+  // One evaluation of work per attempt: both attempts run out of work (the second one runs),
+  // so the trace shows the seeds of the call's chain.
+  const std::vector<std::string> chain = traced_attempt_seeds([&] {
+    init({"scene=scenes/tables.yaml", "seed=3", "nodes=0", "attempts=2", "work=2"});
+    EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  });
+  ASSERT_EQ(chain.size(), 2u) << "both attempts of the work-starved call should run";
+  ASSERT_NE(chain[0], chain[1]);
+  // The same call in the same state, cut at its first attempt, then planned again and cut again.
+  const std::vector<std::string> cut = traced_attempt_seeds([&] {
+    init({"scene=scenes/tables.yaml", "seed=3", "nodes=0", "attempts=2", "budget=0.000001"});
+    for (int i = 0; i < manipulation::kMaxTimedOutTries; ++i)
+      EXPECT_EQ(lib.check_transit(pick, fake_predicates, fake_fluents, 0), modules::INFINITE_COST);
+  });
+  ASSERT_EQ(cut.size(), static_cast<std::size_t>(manipulation::kMaxTimedOutTries))
+      << "each cut call should stop at its first attempt";
+  EXPECT_EQ(exit_stats()["timed_out_calls"].get<long>(), manipulation::kMaxTimedOutTries);
+  // The first call starts the chain (uncut calls keep their seeds); the retry is off it.
+  EXPECT_EQ(cut[0], chain[0]);
+  EXPECT_NE(cut[1], chain[0]);
+  EXPECT_NE(cut[1], chain[1]) << "the retry repeats the cut call's second attempt";
+  // Deterministic per seed: the same two cut calls again give the same seeds.
+  const std::vector<std::string> again = traced_attempt_seeds([&] {
+    init({"scene=scenes/tables.yaml", "seed=3", "nodes=0", "attempts=2", "budget=0.000001"});
+    for (int i = 0; i < manipulation::kMaxTimedOutTries; ++i)
+      lib.check_transit(pick, fake_predicates, fake_fluents, 0);
+  });
+  EXPECT_EQ(again, cut);
 }
 
 TEST_F(ManipulationModule, GoalFailuresOfTheStaticsAloneAreRefusedInEveryState) {
