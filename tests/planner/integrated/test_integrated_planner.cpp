@@ -170,6 +170,42 @@ TEST(Occupancy, InformedRunsTellTheModulesWhichPlacesNeverBecomeFree) {
   }
 }
 
+// The (free ...) facts are computed with the safety distance the modules run with (safety=, here
+// from --safety), not the scene file's: both sides then agree on which places never become free.
+// In the test scene the file's 0.11 m lets the target's footprint cover goal_place, so goal_place
+// never becomes free; with safety=0.01 it is free in the facts and in the modules' count alike,
+// and the goal is solved. Facts made with the file's safety would leave that run without
+// (free goal_place): no plan.
+TEST(Occupancy, TheFreeFactsUseTheModulesSafetyDistance) {
+  const std::string scene =
+      kRoot + "/tests/planner/integrated/scenes/never_free_place_wide_safety.yaml";
+  {
+    const Scene wide = load_scene(scene);
+    const manipulation::DomainEncoding enc(wide);
+    ASSERT_FALSE(manipulation::free_places(wide, enc)[enc.find_place("goal_place")])
+        << "the scene's safety distance should let the target cover goal_place";
+  }
+  // With the file's safety the modules count goal_place never free too. The count is made when
+  // the modules load the scene; the run is cut after a second (with no way to free goal_place,
+  // and a roadmap built 0.11 m clear of everything, it would only run into its time limit).
+  constexpr double kCutAfter = 1.0;  // [s]
+  IntegratedOptions o = fast_options();
+  o.time_limit_seconds = kCutAfter;
+  const IntegratedResult covered = plan_scene_goal(scene, "(on target goal_place)", o);
+  EXPECT_FALSE(covered.solved);
+  EXPECT_EQ(covered.stats.never_free_places, 2);  // covered_place and goal_place
+
+  constexpr double kNarrowSafety = 0.01;  // [m] the base scene's: goal_place is free
+  o.safety_distance = kNarrowSafety;
+  o.time_limit_seconds = fast_options().time_limit_seconds;
+  const IntegratedResult narrow = plan_scene_goal(scene, "(on target goal_place)", o);
+  ASSERT_TRUE(narrow.solved) << symbolic::to_string(narrow.status)
+                             << ": the facts did not follow safety=" << kNarrowSafety;
+  EXPECT_TRUE(narrow.valid) << narrow.invalid_reason;
+  EXPECT_EQ(narrow.stats.never_free_places, 1);  // covered_place only
+  EXPECT_EQ(nlohmann::json::parse(plan_json(narrow))["stats"]["never_free_places"].get<int>(), 1);
+}
+
 TEST(IntegratedPlanner, CancelledBeforeStartStops) {
   std::atomic<bool> cancel{true};
   IntegratedOptions o = fast_options();
