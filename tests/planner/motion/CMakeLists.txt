@@ -1,6 +1,7 @@
 # Motion planner tests. The FCL reference world is a test-support library shared with the
 # benchmark in tests/bench (FCL is never linked into the product's planner).
-add_library(attache_motion_testing STATIC support/fcl_clearance_world.cpp)
+add_library(attache_motion_testing STATIC support/fcl_clearance_world.cpp
+                                          support/static_certifier.cpp)
 target_include_directories(attache_motion_testing PUBLIC "${ATTACHE_SOURCE_ROOT}")
 target_link_libraries(attache_motion_testing PUBLIC attache_motion PRIVATE fcl)
 

@@ -29,6 +29,7 @@
 #include "planner/motion/proximity_clearance_world.h"
 #include "planner/motion/scene_bodies.h"
 #include "tests/planner/motion/support/fcl_clearance_world.h"
+#include "tests/planner/motion/support/static_certifier.h"
 
 namespace attache::motion {
 namespace {
@@ -262,15 +263,11 @@ TEST(EdgeCertifier, DenseRefereeFindsNoCollisionOnCertifiedEdgesInDexterityBoard
 // and radii a motion needs. Its bounds must be exactly those of the full computation for a
 // vanishing motion (λ/2 ~ 1e-300 m rounds away next to s), its verdicts and work counts too.
 TEST(EdgeCertifier, ValidityCheckAtRestHasTheBoundsOfAVanishingMotion) {
-  const Scene scene = load_scene(scene_path("dexterity_board"));
-  const MotionBounds bounds(*scene.robot);
-  const ProximityClearanceWorld world(scene);
-  const auto model =
-      world.make_model(moving_pairs(static_pairs(scene), bounds), initial_geometry(scene));
-  const EdgeCertifier certifier(*model, bounds, scene.options.safety_distance);
-  const auto at_rest_query = model->new_query();
-  const auto moving_query = model->new_query();
-  const RobotModel& robot = *scene.robot;
+  const testing::StaticCertifierScene setup(load_scene(scene_path("dexterity_board")));
+  const EdgeCertifier& certifier = setup.static_certifier.certifier();
+  const auto at_rest_query = setup.static_certifier.model().new_query();
+  const auto moving_query = setup.static_certifier.model().new_query();
+  const RobotModel& robot = *setup.scene.robot;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
   const Eigen::VectorXd vanishing = Eigen::VectorXd::Constant(robot.dof(), 1e-300);
   std::mt19937_64 rng(5);

@@ -14,6 +14,7 @@
 #include "planner/motion/proximity_clearance_world.h"
 #include "planner/motion/scene_bodies.h"
 #include "tests/planner/motion/support/fcl_clearance_world.h"
+#include "tests/planner/motion/support/static_certifier.h"
 
 namespace attache::motion {
 namespace {
@@ -98,14 +99,11 @@ TEST(PairHint, CloserThanIsAProofAndCatchesEveryPairClearlyTooClose) {
 }
 
 TEST(PairHint, SameVerdictsAndWorkAsTheFullCheckWithFewerPairQueries) {
-  const Scene scene = dexterity_board();
-  const MotionBounds bounds(*scene.robot);
-  const ProximityClearanceWorld world(scene);
-  const auto model =
-      world.make_model(moving_pairs(static_pairs(scene), bounds), initial_geometry(scene));
-  const EdgeCertifier certifier(*model, bounds, scene.options.safety_distance);
-  const auto hinted = model->new_query();
-  const auto plain = model->new_query();
+  const testing::StaticCertifierScene setup(dexterity_board());
+  const Scene& scene = setup.scene;
+  const EdgeCertifier& certifier = setup.static_certifier.certifier();
+  const auto hinted = setup.static_certifier.model().new_query();
+  const auto plain = setup.static_certifier.model().new_query();
   PairHint hint;
   CertifierStats with_hint, without;
   std::mt19937_64 rng(11);

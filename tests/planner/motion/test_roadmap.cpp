@@ -12,6 +12,7 @@
 #include "planner/motion/roadmap_connector.h"
 #include "planner/motion/scene_bodies.h"
 #include "tests/planner/motion/support/fcl_clearance_world.h"
+#include "tests/planner/motion/support/static_certifier.h"
 
 namespace attache::motion {
 namespace {
@@ -234,10 +235,9 @@ TEST(Roadmap, ProvesInvalidOnlyOnAProofOfTheSafetyDistance) {
   const Eigen::VectorXd q = scene.q_initial;
   const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(q.size());
   const auto check = [&](const FixedDistanceWorld& world, bool* valid) {
-    const auto model =
-        world.make_model(moving_pairs(static_pairs(scene), bounds), initial_geometry(scene));
-    const EdgeCertifier certifier(*model, bounds, s);
-    const auto query = model->new_query();
+    const testing::StaticCertifier fixed(scene, bounds, world, s);
+    const EdgeCertifier& certifier = fixed.certifier();
+    const auto query = fixed.model().new_query();
     CertifierStats stats;
     std::vector<double> eta;
     if (valid) *valid = certifier.clearance_for_motion(*query, q, at_rest, eta, stats);
