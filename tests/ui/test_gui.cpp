@@ -61,7 +61,8 @@ constexpr int kSanitizerSlowdown = 1;
 #endif
 constexpr int kCancelBoundMs = 200 * kSanitizerSlowdown;
 constexpr int kCancelGuiBoundMs = 5000;
-constexpr int kRealPlannerRunMs = 1500;
+/// Longest wait for the real planner's first search report (it returns as soon as one comes).
+constexpr int kRealPlannerRunMs = 5000;
 
 /// Test double: "plans" for `work_ms` in small slices (reporting progress, honouring cancel)
 /// and returns the fixed demo preview of the scene.
@@ -291,6 +292,10 @@ class GuiTest : public QObject {
     QVERIFY(w.addGoal({"red_box", "table2_p1"}));
     QVERIFY(w.addGoal({"blue_box", "table3_p1"}));
     QVERIFY(w.addGoal({"green_box", "table2_p2"}));
+    // Three goals plan in ~0.5 s now, about when the first 'expanded' report arrives, so the
+    // plan often came first (3 of 6 runs, 2026-12-17); five take ~1.4 s (CLI: 16 steps).
+    QVERIFY(w.addGoal({"yellow_box", "table3_p2"}));
+    QVERIFY(w.addGoal({"bottle1", "table2_p3"}));
     QSignalSpy finished(&w, &MainWindow::planningFinished);
     w.startPlanning();
     QVERIFY(w.planning());
@@ -305,6 +310,12 @@ class GuiTest : public QObject {
     const QString cancelled_during = w.goalPanel()->progressLabel()->text();
     w.cancelPlanning();
     QVERIFY(finished.wait(kCancelGuiBoundMs));
+    // The search can return its plan between the progress report and cancel() (seen once in a
+    // fresh-clone run at load 3: 'latency' -1, no cancelled run): a plan, not a late cancel.
+    if (finished.first().first().value<PlanningStatus>() != PlanningStatus::Cancelled) {
+      QVERIFY(w.lastResult() && w.lastResult()->status == PlanningStatus::Solved);
+      QSKIP("the planner returned its plan before the cancel reached it");
+    }
     const double latency = w.planWorker()->lastCancelLatencyMs();
     qInfo("real planner cancelled after %.1f ms (at '%s')", latency, qPrintable(cancelled_during));
     QVERIFY(latency >= 0);
