@@ -257,13 +257,8 @@ IntegratedResult run(const symbolic::Domain& domain, symbolic::Problem problem,
     // The facts with the safety distance the modules use, so that the modules' never-free places
     // (informed=1, computed from the same scene) are exactly the facts' never-free ones.
     const std::shared_ptr<Scene> facts_scene = scene_at(out.scene_file);
-    if (module_safety && *module_safety != facts_scene->options.safety_distance) {
-      Scene with_safety = *facts_scene;
-      with_safety.options.safety_distance = *module_safety;
-      add_free_facts(problem, domain, with_safety);
-    } else {
-      add_free_facts(problem, domain, *facts_scene);
-    }
+    add_free_facts(problem, domain, *facts_scene,
+                   module_safety.value_or(facts_scene->options.safety_distance));
   }
 
   symbolic::PlannerOptions po;

@@ -1,11 +1,15 @@
 #include "planner/integrated/occupancy.h"
 
+#include <vector>
+
 #include "core/error.h"
+#include "planner/modules/domain_encoding.h"
+#include "planner/modules/place_occupancy.h"
 
 namespace attache::integrated {
 
-void add_free_facts(symbolic::Problem& problem, const symbolic::Domain& domain,
-                    const Scene& scene) {
+void add_free_facts(symbolic::Problem& problem, const symbolic::Domain& domain, const Scene& scene,
+                    double safety_distance) {
   const int free = domain.find_predicate("free");
   if (free < 0)
     throw Error(ExitCode::DataError,
@@ -13,7 +17,7 @@ void add_free_facts(symbolic::Problem& problem, const symbolic::Domain& domain,
                     ": error: --informed needs a domain with (free ?p - place) "
                     "(scenes/domains/manipulation_informed.pddl)");
   const manipulation::DomainEncoding enc(scene);
-  const std::vector<bool> is_free = manipulation::free_places(scene, enc);
+  const std::vector<bool> is_free = manipulation::free_places(scene, enc, safety_distance);
   for (std::size_t i = 0; i < is_free.size(); ++i) {
     if (!is_free[i]) continue;
     const int object = problem.find_object(enc.places()[i].name);

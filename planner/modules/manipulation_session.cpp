@@ -143,8 +143,8 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
     std::vector<int> initial;
     for (int m = 0; m < static_cast<int>(scene_->movables.size()); ++m)
       initial.push_back(encoding_->initial_place(m));
-    const std::vector<bool> freeable =
-        FailureMemo::freeable_places(free_places(*scene_, *encoding_), initial);
+    const std::vector<bool> freeable = FailureMemo::freeable_places(
+        free_places(*scene_, *encoding_, scene_->options.safety_distance), initial);
     never_free_places_ = static_cast<int>(std::count(freeable.begin(), freeable.end(), false));
     memo_.set_freeable_places(freeable);
   }

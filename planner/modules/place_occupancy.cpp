@@ -5,9 +5,10 @@
 
 namespace attache::manipulation {
 
-std::vector<bool> free_places(const Scene& scene, const DomainEncoding& enc) {
+std::vector<bool> free_places(const Scene& scene, const DomainEncoding& enc,
+                              double safety_distance) {
   std::vector<bool> out(enc.places().size(), true);
-  const double inflate = scene.options.safety_distance;
+  const double inflate = safety_distance;
   for (const MovableObject& m : scene.movables) {
     double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, lo_z = lo_x;
     double hi_x = -lo_x, hi_y = -lo_x, hi_z = -lo_x;

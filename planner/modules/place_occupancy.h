@@ -16,8 +16,10 @@ namespace attache::manipulation {
 inline constexpr double kOccupancyHeightBand = 0.05;
 
 /// Per encoded place: true iff no movable's footprint (the xy bounding box of its mesh at its
-/// initial pose, inflated by the scene's safety distance) covers the place's origin within the
+/// initial pose, inflated by `safety_distance` — the one the modules plan with, which a
+/// problem's safety= may set apart from the scene file's) covers the place's origin within the
 /// height band.
-std::vector<bool> free_places(const Scene& scene, const DomainEncoding& encoding);
+std::vector<bool> free_places(const Scene& scene, const DomainEncoding& encoding,
+                              double safety_distance);
 
 }  // namespace attache::manipulation

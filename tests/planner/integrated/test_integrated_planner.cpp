@@ -14,6 +14,8 @@
 #include "planner/integrated/geometric_validator.h"
 #include "planner/integrated/integrated_planner.h"
 #include "planner/integrated/occupancy.h"
+#include "planner/modules/domain_encoding.h"
+#include "planner/modules/place_occupancy.h"
 
 namespace attache::integrated {
 namespace {
@@ -142,7 +144,8 @@ TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
   // Nine objects on twelve places: exactly the three empty ones are free.
   const Scene scene = load_scene(kRoot + "/scenes/tables.yaml");
   const manipulation::DomainEncoding enc(scene);
-  const std::vector<bool> free = manipulation::free_places(scene, enc);
+  const std::vector<bool> free =
+      manipulation::free_places(scene, enc, scene.options.safety_distance);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < free.size(); ++i)
     if (free[i]) names.push_back(enc.places()[i].name);
@@ -150,7 +153,8 @@ TEST(Occupancy, FreePlacesComeFromTheSceneGeometry) {
   // Moving blue_box off table2_p2 frees it.
   Scene moved = scene;
   moved.find_movable("blue_box")->X_WO.translation().z() += 1.0;
-  EXPECT_TRUE(manipulation::free_places(moved, enc)[enc.find_place("table2_p2")]);
+  EXPECT_TRUE(manipulation::free_places(
+      moved, enc, moved.options.safety_distance)[enc.find_place("table2_p2")]);
 }
 
 // --informed hands the modules informed=1, with the (free ...) facts' occupancy: the test scene's
@@ -182,7 +186,8 @@ TEST(Occupancy, TheFreeFactsUseTheModulesSafetyDistance) {
   {
     const Scene wide = load_scene(scene);
     const manipulation::DomainEncoding enc(wide);
-    ASSERT_FALSE(manipulation::free_places(wide, enc)[enc.find_place("goal_place")])
+    ASSERT_FALSE(manipulation::free_places(
+        wide, enc, wide.options.safety_distance)[enc.find_place("goal_place")])
         << "the scene's safety distance should let the target cover goal_place";
   }
   // With the file's safety the modules count goal_place never free too. The count is made when
