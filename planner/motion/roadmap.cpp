@@ -306,20 +306,19 @@ std::vector<int> Roadmap::add_certified_path(const std::vector<Eigen::VectorXd>&
 EdgeState Roadmap::certify_edge(int id) {
   RoadmapEdge& e = edges_[id];
   if (e.state != EdgeState::Unknown) return e.state;
-  if (options_.probe_before_resolving && (!nodes_[e.a].resolved || !nodes_[e.b].resolved) &&
-      probe_blocked(e)) {
-    ++stats_.edges_certified;
-    ++stats_.edges_blocked;
+  const bool probed = options_.probe_before_resolving &&
+                      (!nodes_[e.a].resolved || !nodes_[e.b].resolved) && probe_blocked(e);
+  if (probed) {
     ++stats_.edges_probed_blocked;
     e.state = EdgeState::Blocked;
-    return e.state;
+  } else {
+    resolved_eta(e.a);
+    resolved_eta(e.b);
+    const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q,
+                                             nodes_[e.a].eta, nodes_[e.b].eta, stats_.certifier);
+    e.state = s == EdgeStatus::Free ? EdgeState::Free : EdgeState::Blocked;
   }
-  resolved_eta(e.a);
-  resolved_eta(e.b);
-  const EdgeStatus s = certifier_->certify(query(0), nodes_[e.a].q, nodes_[e.b].q, nodes_[e.a].eta,
-                                           nodes_[e.b].eta, stats_.certifier);
   ++stats_.edges_certified;
-  e.state = s == EdgeStatus::Free ? EdgeState::Free : EdgeState::Blocked;
   if (e.state == EdgeState::Blocked) ++stats_.edges_blocked;
   return e.state;
 }
