@@ -557,12 +557,10 @@ const GeometricResult& ManipulationSession::keep(const std::string& key, Geometr
   // answers "no" now, but is not this state's answer — the next call of it in the same state
   // plans again (with its own seed, plan()), up to kMaxTimedOutTries cuts; after those the cut
   // result is kept, so one state's call never costs more than that many limits.
-  const bool cut = r.status == motion::PlanStatus::TimedOut;
-  if (cut || r.status == motion::PlanStatus::Cancelled) {
-    if (!cut || ++timed_out_[key] < kMaxTimedOutTries) {
-      uncached_ = std::move(r);
-      return uncached_;
-    }
+  if (r.status == motion::PlanStatus::Cancelled ||
+      (r.status == motion::PlanStatus::TimedOut && ++timed_out_[key] < kMaxTimedOutTries)) {
+    uncached_ = std::move(r);
+    return uncached_;
   }
   return cache_.insert_or_assign(key, std::move(r)).first->second;
 }
