@@ -205,12 +205,15 @@ void add_plan_command(CLI::App& app, CommandContext& ctx) {
       "1 unsolvable, 2 time-out, 3 node or memory limit");
   sub->add_option("domain", opts->domain, "PDDL/M domain file");
   sub->add_option("problem", opts->problem, "PDDL/M problem file");
-  sub->add_option("--search", opts->search,
-                  "portfolio (default for DOMAIN PROBLEM: lazy greedy alternating FF and goal "
-                  "count, restarting without preferred operators), lazy-gbfs (lazy greedy, FF + "
-                  "preferred operators; default for --scene), gbfs (eager greedy) or wastar:W "
-                  "(weighted A*, weight W); the last three take (ff,goalcount) to add the goal "
-                  "count, e.g. 'gbfs(ff,goalcount)'");
+  sub->add_option(
+      "--search", opts->search,
+      "portfolio (default for DOMAIN PROBLEM: lazy greedy alternating FF and goal "
+      "count; when it stalls it restarts without preferred operators, or as an eager greedy "
+      "search on tasks with varied action costs or many dead ends: docs/pddl.md), "
+      "lazy-gbfs (lazy greedy, FF + "
+      "preferred operators; default for --scene), gbfs (eager greedy) or wastar:W "
+      "(weighted A*, weight W); the last three take (ff,goalcount) to add the goal "
+      "count, e.g. 'gbfs(ff,goalcount)'");
   sub->add_option("--restart-after", opts->restart_after,
                   "DOMAIN PROBLEM: expansions after which the portfolio's first search gives up "
                   "and restarts (0: never; default 20000); it also restarts earlier when it "

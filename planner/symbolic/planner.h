@@ -37,8 +37,9 @@ constexpr std::int64_t kDefaultRestartAfterExpansions = 20000;
 constexpr std::int64_t kDefaultRestartStallExpansions = 12000;
 
 /// Defaults are the "portfolio" configuration without distance_first: lazy GBFS alternating FF
-/// and the goal count with preferred operators, restarting without preferred operators after
-/// kDefaultRestartAfterExpansions expansions.
+/// and the goal count with preferred operators, restarting after kDefaultRestartAfterExpansions
+/// expansions (or a stall) without preferred operators — or, on tasks with varied costs or many
+/// dead ends, as an eager GBFS (restart_after_expansions below).
 struct PlannerOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::LazyGreedy;
   double weight = 5.0;  ///< WeightedAStar only
