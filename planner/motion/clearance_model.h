@@ -7,6 +7,7 @@
 // a number η with η <= true distance — so that is all this interface promises.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -63,6 +64,17 @@ class ClearanceQuery {
   /// — the implementation may stop refining once it has proven d >= want.
   /// Precondition: set_configuration() was called; i < model.num_pairs().
   virtual double lower_bound(std::size_t i, double want) = 0;
+
+  /// A lower bound on pair `i`'s distance that needs no distance query (the implementation's
+  /// first, cheapest test, e.g. of bounding spheres), with the promise that lower_bound(i, want)
+  /// returns exactly this value, and changes no warm-start state, for every want at or below it.
+  /// Lets a caller whose `want` is costly to compute (EdgeCertifier::clearance_for_motion's
+  /// configuration-dependent motion bounds) settle the pairs that clear an upper bound of it
+  /// first. Engines without such a test return -infinity (the default). Same preconditions.
+  virtual double cheap_lower_bound(std::size_t i) {
+    (void)i;
+    return -std::numeric_limits<double>::infinity();
+  }
 
   /// True only if pair `i` is proven closer than `d` at the current configuration (a real
   /// connecting segment shorter than d, contact, or containment); false proves nothing. One

@@ -96,17 +96,33 @@ bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::Vec
   // kinematics or radii needed.
   const bool at_rest = abs_dq.isZero(0.0);
   RadiusTable W;
-  if (!at_rest) {
-    KinematicsData kin(*bounds_.robot_model());
-    RadiusTable R;
-    bounds_.radii_at(q, kin, R, &used_slots_);
-    bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
-  }
+  bool have_weights = false;
   // eta >= min(d, want) - tol: asking for tol + slack more than s + λ/2 makes an answer at the
   // cap pass certify()'s strict test, λ < (η_a - s) + (η_b - s).
   const double base = safety_ + query.tolerance() + kWantSlack;
   for (std::size_t p = 0; p < weights_.size(); ++p) {
-    eta[p] = query.lower_bound(p, at_rest ? base : base + 0.5 * motion_bound(p, W, abs_dq));
+    double want = base;
+    if (!at_rest) {
+      // The radii are capped by the whole-range weights, so λ_P from the range table bounds
+      // λ_P(W) (the same sums of no smaller terms; rounding is monotone). A pair whose cheap
+      // bound clears that want gets the very answer lower_bound(p, want(W)) would give
+      // (ClearanceQuery::cheap_lower_bound), so the kinematics and radii are computed only
+      // once a pair needs them: most pairs of the far movables' factors never do.
+      const double want_range = base + 0.5 * motion_bound(p, bounds_.range_weights(), abs_dq);
+      if (query.cheap_lower_bound(p) >= want_range) {
+        want = want_range;
+      } else {
+        if (!have_weights) {
+          KinematicsData kin(*bounds_.robot_model());
+          RadiusTable R;
+          bounds_.radii_at(q, kin, R, &used_slots_);
+          bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
+          have_weights = true;
+        }
+        want = base + 0.5 * motion_bound(p, W, abs_dq);
+      }
+    }
+    eta[p] = query.lower_bound(p, want);
     ++stats.pair_queries;
     if (!(eta[p] > safety_)) return false;
   }
@@ -164,12 +180,24 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   // Radii about the joint axes and point speeds (for the whole segment's dq) at every evaluated
   // configuration (ends, then midpoints): each sub-segment's bounds come from its own two ends
   // (motion_bounds.h).
+  // Only the bodies of pairs still open: every row of the radius, weight and rate tables is
+  // computed from that body alone, so the rows used are the same numbers as with all bodies.
+  const auto open_slots = [this](const std::vector<Pending>& pending) {
+    std::vector<int> out;
+    for (const Pending& p : pending) {
+      for (int b : {slots_[p.pair].a, slots_[p.pair].b}) {
+        if (b >= 0 && std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+      }
+    }
+    return out;
+  };
   KinematicsData kin(*bounds_.robot_model());
+  std::vector<int> slots = open_slots(pool);
   std::vector<EdgePointBounds> ends(2);
-  bounds_.edge_point(q_a, dq, kin, ends[0], &used_slots_);
-  bounds_.edge_point(q_b, dq, kin, ends[1], &used_slots_);
+  bounds_.edge_point(q_a, dq, kin, ends[0], &slots);
+  bounds_.edge_point(q_b, dq, kin, ends[1], &slots);
   SubSegmentBounds whole, left_bounds, right_bounds;
-  bounds_.sub_segment(ends[0], ends[1], abs_dq, 1.0, whole, &used_slots_);
+  bounds_.sub_segment(ends[0], ends[1], abs_dq, 1.0, whole, &slots);
   std::size_t open = 0;
   for (const Pending& pending : pool) {
     const double lambda =
@@ -179,6 +207,8 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   }
   pool.resize(open);
   if (pool.empty()) return EdgeStatus::Free;
+  // Halves only ever hold pairs of their parent: the midpoints need these bodies at most.
+  slots = open_slots(pool);
 
   // Breadth-first over sub-segments: coarse midpoints first finds blocked edges early, and every
   // midpoint is evaluated once for all pairs still open on that sub-segment.
@@ -195,9 +225,9 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
     ++stats.configurations;
     const auto r_m = static_cast<std::uint32_t>(ends.size());
     ends.emplace_back();
-    bounds_.edge_point(q_m, dq, kin, ends.back(), &used_slots_);
+    bounds_.edge_point(q_m, dq, kin, ends.back(), &slots);
     bounds_.bisect(ends[seg.r0], ends[r_m], ends[seg.r1], abs_dq, seg.t0, seg.t1, left_bounds,
-                   right_bounds, &used_slots_);
+                   right_bounds, &slots);
     const Eigen::VectorXd& abs_dq_half = left_bounds.abs_dq;
     left.clear();
     right.clear();

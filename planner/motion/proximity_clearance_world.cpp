@@ -144,10 +144,16 @@ class ProximityQuery : public ClearanceQuery {
     }
   }
 
+  double cheap_lower_bound(std::size_t i) override {
+    if (!model_.a(i).mesh || !model_.b(i).mesh) return kInfinity;
+    return sphere_bound(i);
+  }
+
   double lower_bound(std::size_t i, double want) override {
     const BodyGeometry& a = model_.a(i);
     const BodyGeometry& b = model_.b(i);
     if (!a.mesh || !b.mesh) return kInfinity;
+    // cheap_lower_bound() promises exactly this answer for every want at or below it.
     const double sphere = sphere_bound(i);
     if (sphere >= want) return sphere;
     px::DistanceResult r =

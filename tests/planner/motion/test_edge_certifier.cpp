@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -301,6 +302,119 @@ TEST(EdgeCertifier, ValidityCheckAtRestHasTheBoundsOfAVanishingMotion) {
   // Random configurations of this scene are often in collision (the board, the arm itself).
   EXPECT_GT(valid, 10);
   EXPECT_GT(invalid, 10);
+}
+
+/// Our engine's query with its cheap bound hidden (the interface's default), so
+/// clearance_for_motion asks every pair for its configuration-dependent want; or shown. Records
+/// the want of each pair's last lower_bound() call since set_configuration().
+class CheapBoundSwitch : public ClearanceQuery {
+ public:
+  CheapBoundSwitch(std::unique_ptr<ClearanceQuery> inner, bool show)
+      : inner_(std::move(inner)), show_(show) {}
+  void set_configuration(const Eigen::VectorXd& q) override {
+    wants.clear();
+    inner_->set_configuration(q);
+  }
+  double lower_bound(std::size_t i, double want) override {
+    if (wants.size() <= i) wants.resize(i + 1, std::numeric_limits<double>::quiet_NaN());
+    wants[i] = want;
+    return inner_->lower_bound(i, want);
+  }
+  double cheap_lower_bound(std::size_t i) override {
+    return show_ ? inner_->cheap_lower_bound(i) : ClearanceQuery::cheap_lower_bound(i);
+  }
+  bool closer_than(std::size_t i, double d) override { return inner_->closer_than(i, d); }
+  bool all_at_least(double d) override { return inner_->all_at_least(d); }
+  double tolerance() const override { return inner_->tolerance(); }
+  void reset_warm_start() override { inner_->reset_warm_start(); }
+
+ public:
+  std::vector<double> wants;
+
+ private:
+  std::unique_ptr<ClearanceQuery> inner_;
+  bool show_;
+};
+
+TEST(EdgeCertifier, CheapBoundsGiveTheBoundsOfTheConfigurationDependentWant) {
+  // clearance_for_motion settles a pair by its cheap bound (bounding spheres) when that clears
+  // the want of the whole-range weights, and computes the kinematics and radii only for the
+  // pairs that do not. The bounds, verdicts and pair queries must be those of asking every pair
+  // for its configuration-dependent want, on motions short and long, and the cheap bound must
+  // settle some pairs but not all (else the test would not see the difference).
+  const testing::StaticCertifierScene setup(load_scene(scene_path("tables")));
+  const EdgeCertifier& certifier = setup.static_certifier.certifier();
+  CheapBoundSwitch hidden(setup.static_certifier.model().new_query(), false);
+  CheapBoundSwitch shown(setup.static_certifier.model().new_query(), true);
+  const RobotModel& robot = *setup.scene.robot;
+  std::mt19937_64 rng(7);
+  CertifierStats hidden_stats, shown_stats;
+  std::vector<double> eta_hidden, eta_shown;
+  int valid = 0, settled = 0, computed = 0;
+  for (int i = 0; i < 300; ++i) {
+    Eigen::VectorXd q(robot.dof()), abs_dq(robot.dof());
+    const double scale = i % 3 == 0 ? 0.02 : i % 3 == 1 ? 0.2 : 1.0;  // [rad]
+    for (int j = 0; j < robot.dof(); ++j) {
+      q[j] = std::uniform_real_distribution<double>(robot.lower_limits()[j],
+                                                    robot.upper_limits()[j])(rng);
+      abs_dq[j] = scale * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    }
+    hidden.reset_warm_start();
+    shown.reset_warm_start();
+    const bool a = certifier.clearance_for_motion(hidden, q, abs_dq, eta_hidden, hidden_stats);
+    const bool b = certifier.clearance_for_motion(shown, q, abs_dq, eta_shown, shown_stats);
+    ASSERT_EQ(a, b) << "configuration " << i;
+    ASSERT_EQ(hidden_stats.pair_queries, shown_stats.pair_queries) << "configuration " << i;
+    ASSERT_EQ(eta_hidden.size(), eta_shown.size());
+    ASSERT_EQ(hidden.wants.size(), shown.wants.size());
+    for (std::size_t p = 0; p < shown.wants.size(); ++p) {
+      ASSERT_EQ(eta_hidden[p], eta_shown[p]) << "configuration " << i << " pair " << p;
+      // A pair is asked for its own want unless its cheap bound clears a larger one, which
+      // lower_bound() then answers with that same cheap bound.
+      if (shown.wants[p] == hidden.wants[p]) {
+        ++computed;
+        continue;
+      }
+      ASSERT_LT(hidden.wants[p], shown.wants[p]) << "configuration " << i << " pair " << p;
+      ASSERT_GE(shown.cheap_lower_bound(p), shown.wants[p]) << "configuration " << i;
+      ASSERT_EQ(eta_shown[p], shown.cheap_lower_bound(p)) << "configuration " << i;
+      ++settled;
+    }
+    valid += b;
+  }
+  EXPECT_EQ(hidden_stats.configurations, shown_stats.configurations);
+  EXPECT_GT(valid, 30);
+  EXPECT_GT(settled, 100);
+  EXPECT_GT(computed, 100);
+}
+
+TEST(EdgeCertifier, CheapLowerBoundIsWhatLowerBoundAnswersAtOrBelowIt) {
+  // The promise clearance_for_motion relies on: for every want at or below
+  // cheap_lower_bound(i), lower_bound(i, want) is exactly that value (our engine: the bounding
+  // spheres' distance), and a lower bound.
+  const testing::StaticCertifierScene setup(load_scene(scene_path("tables")));
+  const auto query = setup.static_certifier.model().new_query();
+  const RobotModel& robot = *setup.scene.robot;
+  std::mt19937_64 rng(11);
+  int checked = 0;
+  for (int i = 0; i < 50; ++i) {
+    Eigen::VectorXd q(robot.dof());
+    for (int j = 0; j < robot.dof(); ++j) {
+      q[j] = std::uniform_real_distribution<double>(robot.lower_limits()[j],
+                                                    robot.upper_limits()[j])(rng);
+    }
+    query->set_configuration(q);
+    for (std::size_t p = 0; p < setup.static_certifier.model().num_pairs(); ++p) {
+      const double cheap = query->cheap_lower_bound(p);
+      EXPECT_LE(cheap, query->lower_bound(p, std::numeric_limits<double>::infinity()) + 1e-12);
+      if (!(cheap > 0)) continue;
+      for (const double want : {cheap, 0.5 * cheap, 0.0}) {
+        ASSERT_EQ(query->lower_bound(p, want), cheap) << "configuration " << i << " pair " << p;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 }  // namespace

@@ -432,5 +432,60 @@ TEST(MotionBounds, SegmentPairBoundLimitsHowFastTheirDistanceCanChange) {
   }
 }
 
+TEST(MotionBounds, RowsOfASlotSubsetAreTheRowsOfAllSlots) {
+  // EdgeCertifier::certify computes radii, speeds, weights and rates only for the bodies of the
+  // pairs still open; that is exact only if every row is computed from its own body alone. Rows
+  // of a subset must equal the full tables' rows bit for bit, with and without a held object.
+  const Scene scene = tables();
+  const RobotModel& robot = *scene.robot;
+  ASSERT_TRUE(has_grasped_object(scene));
+  const Attachment a = first_object_in_first_grasp(scene);
+  KinematicsData kin(robot);
+  int rows_compared = 0;
+  for (const bool held : {false, true}) {
+    const std::optional<Attachment> attachment = held ? std::optional<Attachment>(a) : std::nullopt;
+    const MotionBounds bounds(robot, attachment, held ? &scene.movables.front().mesh_O : nullptr);
+    std::vector<int> all(bounds.num_slots());
+    for (int b = 0; b < bounds.num_slots(); ++b) all[b] = b;
+    std::mt19937_64 rng(held ? 43 : 41);
+    for (int s = 0; s < kSegments; ++s) {
+      Eigen::VectorXd q_a, q_b;
+      random_segment(robot, rng, s, q_a, q_b);
+      const Eigen::VectorXd dq = q_b - q_a;
+      const Eigen::VectorXd abs_dq = dq.cwiseAbs();
+      // A random subset in random order, as certify() collects it from its open pairs.
+      std::vector<int> subset;
+      for (int b = 0; b < bounds.num_slots(); ++b)
+        if (rng() % 3 == 0) subset.insert(subset.begin() + rng() % (subset.size() + 1), b);
+      if (subset.empty()) subset.push_back(bounds.num_slots() - 1);
+      EdgePointBounds full[3], part[3];
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::VectorXd q = q_a + (0.5 * k) * dq;
+        bounds.edge_point(q, dq, kin, full[k], &all);
+        bounds.edge_point(q, dq, kin, part[k], &subset);
+      }
+      SubSegmentBounds whole_full, whole_part, left_full, right_full, left_part, right_part;
+      bounds.sub_segment(full[0], full[2], abs_dq, 1.0, whole_full, &all);
+      bounds.sub_segment(part[0], part[2], abs_dq, 1.0, whole_part, &subset);
+      bounds.bisect(full[0], full[1], full[2], abs_dq, 0.0, 1.0, left_full, right_full, &all);
+      bounds.bisect(part[0], part[1], part[2], abs_dq, 0.0, 1.0, left_part, right_part, &subset);
+      for (int b : subset) {
+        for (int k = 0; k < 3; ++k) {
+          ASSERT_TRUE(full[k].R.row(b) == part[k].R.row(b)) << "segment " << s << " slot " << b;
+          ASSERT_EQ(full[k].V[b], part[k].V[b]) << "segment " << s << " slot " << b;
+        }
+        for (const auto& [f, p] :
+             {std::pair(&whole_full, &whole_part), std::pair(&left_full, &left_part),
+              std::pair(&right_full, &right_part)}) {
+          ASSERT_TRUE(f->W.row(b) == p->W.row(b)) << "segment " << s << " slot " << b;
+          ASSERT_EQ(f->rates[b], p->rates[b]) << "segment " << s << " slot " << b;
+        }
+        ++rows_compared;
+      }
+    }
+  }
+  EXPECT_GT(rows_compared, kSegments);
+}
+
 }  // namespace
 }  // namespace attache::motion
