@@ -182,17 +182,17 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   // (motion_bounds.h).
   // Only the bodies of pairs still open: every row of the radius, weight and rate tables is
   // computed from that body alone, so the rows used are the same numbers as with all bodies.
-  const auto open_slots = [this](const std::vector<Pending>& pending) {
-    std::vector<int> out;
-    for (const Pending& p : pending) {
-      for (int b : {slots_[p.pair].a, slots_[p.pair].b}) {
-        if (b >= 0 && std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+  std::vector<int> slots;
+  const auto open_slots = [this, &pool, &slots](std::size_t begin, std::size_t end) {
+    slots.clear();
+    for (std::size_t e = begin; e < end; ++e) {
+      for (int b : {slots_[pool[e].pair].a, slots_[pool[e].pair].b}) {
+        if (b >= 0 && std::find(slots.begin(), slots.end(), b) == slots.end()) slots.push_back(b);
       }
     }
-    return out;
   };
   KinematicsData kin(*bounds_.robot_model());
-  std::vector<int> slots = open_slots(pool);
+  open_slots(0, pool.size());
   std::vector<EdgePointBounds> ends(2);
   bounds_.edge_point(q_a, dq, kin, ends[0], &slots);
   bounds_.edge_point(q_b, dq, kin, ends[1], &slots);
@@ -207,8 +207,6 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
   }
   pool.resize(open);
   if (pool.empty()) return EdgeStatus::Free;
-  // Halves only ever hold pairs of their parent: the midpoints need these bodies at most.
-  slots = open_slots(pool);
 
   // Breadth-first over sub-segments: coarse midpoints first finds blocked edges early, and every
   // midpoint is evaluated once for all pairs still open on that sub-segment.
@@ -225,6 +223,9 @@ EdgeStatus EdgeCertifier::certify(ClearanceQuery& query, const Eigen::VectorXd& 
     ++stats.configurations;
     const auto r_m = static_cast<std::uint32_t>(ends.size());
     ends.emplace_back();
+    // Halves only ever hold pairs of their parent, so the midpoint and the halves need this
+    // sub-segment's bodies only (its ends have theirs: they were computed for a superset).
+    open_slots(seg.begin, seg.end);
     bounds_.edge_point(q_m, dq, kin, ends.back(), &slots);
     bounds_.bisect(ends[seg.r0], ends[r_m], ends[seg.r1], abs_dq, seg.t0, seg.t1, left_bounds,
                    right_bounds, &slots);
