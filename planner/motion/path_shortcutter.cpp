@@ -7,8 +7,6 @@ namespace attache::motion {
 
 namespace {
 
-/// A shortcut must save at least this fraction of the stretch it replaces to be worth a check.
-constexpr double kMinRelativeGain = 1e-3;
 /// Where on a shortcut the quick validity probe goes (fraction from its first end).
 constexpr double kProbeAt = 0.5;
 
@@ -69,7 +67,7 @@ ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& che
         path[a.segment] + a.fraction * (path[a.segment + 1] - path[a.segment]);
     const Eigen::VectorXd p2 =
         path[b.segment] + b.fraction * (path[b.segment + 1] - path[b.segment]);
-    if ((p2 - p1).norm() > (1.0 - kMinRelativeGain) * (u2 - u1)) {
+    if ((p2 - p1).norm() > (1.0 - options.min_relative_gain) * (u2 - u1)) {
       ++failures;
       continue;
     }
