@@ -280,10 +280,11 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
         return result;
       }
       if (options.keep_goal_tree) {
-        // Each segment's ends are exactly its tree nodes, so the tree's structure is kept.
+        // Each segment's ends are exactly its tree nodes, so the tree's structure is kept. Only
+        // certified segments become Free edges (a lazy tree's other edges were only probed).
         for (std::size_t i = 0; i < tr.goal_tree.size(); ++i) {
           const int parent = tr.goal_tree_parent[i];
-          if (parent < 0) continue;
+          if (parent < 0 || !tr.goal_tree_certified[i]) continue;
           for (int e : roadmap.add_certified_path({tr.goal_tree[parent], tr.goal_tree[i]})) {
             if (e < 0) continue;
             for (DynamicFactor* f : factors) f->mark_edge_free(roadmap, e);

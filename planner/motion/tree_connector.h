@@ -1,12 +1,22 @@
 #pragma once
-// Bidirectional tree search (RRT-Connect, Kuffner & LaValle 2000) with certified edges, for the
-// queries a lazily checked roadmap answers badly: an end in a narrow passage the uniform samples
-// rarely reach (a cube picked from under the dexterity scene's board), or a held object that
-// blocks most roadmap edges (a rear cube carried across the robot). The trees grow from the
-// start and from every goal and only through configurations and edges certified in every
-// geometry group of the query (static and dynamic), so every edge they return is as exact as a
-// roadmap edge: no sampling resolution. Deterministic for a seed; the work it does is counted by
-// the certifiers it uses, so a query's work budget bounds it.
+// Bidirectional tree search (RRT-Connect, Kuffner & LaValle 2000) for the queries a lazily
+// checked roadmap answers badly: an end in a narrow passage the uniform samples rarely reach (a
+// cube picked from under the dexterity scene's board, a rear cube's top grasp without it), or a
+// held object that blocks most roadmap edges (a rear cube carried across the robot). The trees
+// grow from the start and from every goal. Every edge of a returned path is certified in every
+// geometry group of the query (static and dynamic), exactly as a roadmap edge is: no sampling
+// resolution. Deterministic for a seed; the work is counted by the certifiers it uses, so a
+// query's work budget bounds it.
+//
+// Two ways to grow (TreeOptions::lazy):
+//  * certified (the former default): every new node's bounds are resolved and every edge is
+//    certified when it is added, so the trees hold only proven edges; steps must stay short
+//    (0.3 rad), since certifying a long edge near obstacles bisects it deeply.
+//  * lazy: long steps, as OMPL's RRTConnect takes; a new node is only checked valid (every pair
+//    > s) and its edge only probed for validity at a joint-space resolution (midpoint, quarters,
+//    ... — a filter, never a verdict). When the trees meet, the connecting path's edges are
+//    certified exactly; an edge that fails is cut from its tree with the subtree behind it and
+//    the rounds go on. Verdicts are cached per tree edge, so an edge is certified at most once.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -19,15 +29,27 @@
 namespace attache::motion {
 
 struct TreeOptions {
-  /// Random samples (extend + connect rounds); 0 disables the trees. 600 (was 1 500): since the
+  /// Rounds (a random sample, an extension and a connect) of the certified trees; 0 disables
+  /// the trees, lazy ones too. 600 (was 1 500): since the
   /// goal tree of trees that fail is kept for the lazy search (ConnectorOptions::keep_goal_tree),
   /// the long tail of rounds rarely pays — rear-cube top grasps without the board, 3 seeds:
   /// 0.6–2.5 s CPU with 600 against 1.2–3.9 s with 1 500, the same 9/9; side grasps under the
   /// board (which need up to ~500 rounds) as fast (bench_motion, 2026-12-17).
   int max_samples = 600;
-  /// Longest straight extension [rad, joint-space Euclidean]. Longer steps need fewer nodes but
-  /// more bisection per edge; node bounds are resolved for steps of this length.
+  /// Longest straight extension of the certified trees [rad, joint-space Euclidean]. Longer
+  /// steps need fewer nodes but more bisection per edge; node bounds are resolved for steps of
+  /// this length.
   double step = 0.3;
+  /// Lazy trees (see the file comment): long steps checked by validity probes only, the path
+  /// certified when the trees meet.
+  bool lazy = true;
+  /// Rounds of the lazy trees.
+  int lazy_max_samples = 4000;
+  /// Longest extension of the lazy trees [rad].
+  double lazy_step = 2.797;
+  /// Largest joint-space distance between validity probes on a lazy edge [rad]: an edge of
+  /// length L gets 2^k - 1 probes in bisection order, the smallest k with L / 2^k <= this.
+  double probe_resolution = 0.45;
   std::uint64_t seed = 1;
 };
 
@@ -37,11 +59,17 @@ struct TreeResult {
   int goal = -1;                           ///< index into the goal list
   int samples = 0;                         ///< rounds used
   int nodes = 0;                           ///< tree nodes added (both trees)
-  /// When the trees did not connect: the goal tree (every node certified clear and every
-  /// node-parent segment certified free in every group), node 0.. in insertion order, for the
-  /// caller to keep (parent[0] = -1; roots have parent -1).
+  int edges_certified = 0;                 ///< lazy trees: edges certified when the trees met
+  int edges_rejected = 0;                  ///< of those: not certified free (cut from their tree)
+  /// When the trees did not connect: the goal tree, node 0.. in insertion order, for the caller
+  /// to keep (parent[0] = -1; roots have parent -1). Every node is valid in every group; the
+  /// segment to its parent is certified free in every group where goal_tree_certified[i] is
+  /// set (always for the certified trees; for the lazy trees only edges certified on a
+  /// connecting path — the others are only probed and must not be taken for free). Nodes cut
+  /// off behind a rejected edge are left out.
   std::vector<Eigen::VectorXd> goal_tree;
   std::vector<int> goal_tree_parent;
+  std::vector<char> goal_tree_certified;
 };
 
 /// Not thread-safe; borrows the roadmap (static group) and the factors for the call. Start and

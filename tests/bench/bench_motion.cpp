@@ -12,7 +12,7 @@
 //                [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] [--nodes N]
 //                [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1]
 //                [--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b]
-//                [--ompl-range R]
+//                [--ompl-range R] [--tree-lazy 0|1] [--tree-probe R]
 //
 // --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them); --trees 0
 // runs ours without the certified trees (ablation); --nodes N builds
@@ -537,9 +537,13 @@ bool load_queries(const std::string& path, std::vector<Query>& queries) {
 
 /// --nodes: initial roadmap size (0: the planner's default; the modules use 60-100).
 int g_initial_nodes = 0;
-/// --tree-step / --tree-samples: TreeOptions (0: the planner's defaults).
+/// --tree-step / --tree-samples / --tree-probe: TreeOptions (0: the planner's defaults; step and
+/// samples set lazy_step / lazy_max_samples for lazy trees, else step / max_samples).
+/// --tree-lazy 0|1: TreeOptions::lazy (-1: the default).
 double g_tree_step = 0;
 int g_tree_samples = 0;
+double g_tree_probe = 0;
+int g_tree_lazy = -1;
 /// --keep-paths 0: found paths are not added to the roadmap (PlannerOptions::keep_paths).
 bool g_keep_paths = true;
 
@@ -547,8 +551,15 @@ PlannerOptions planner_options(std::uint64_t roadmap_seed, bool trees) {
   PlannerOptions o;
   if (g_initial_nodes > 0) o.initial_nodes = g_initial_nodes;
   o.roadmap.seed = roadmap_seed;
-  if (g_tree_step > 0) o.connector.trees.step = g_tree_step;
-  if (g_tree_samples > 0) o.connector.trees.max_samples = g_tree_samples;
+  if (g_tree_lazy >= 0) o.connector.trees.lazy = g_tree_lazy != 0;
+  if (g_tree_step > 0) {
+    (o.connector.trees.lazy ? o.connector.trees.lazy_step : o.connector.trees.step) = g_tree_step;
+  }
+  if (g_tree_probe > 0) o.connector.trees.probe_resolution = g_tree_probe;
+  if (g_tree_samples > 0) {
+    (o.connector.trees.lazy ? o.connector.trees.lazy_max_samples
+                            : o.connector.trees.max_samples) = g_tree_samples;
+  }
   if (!trees) o.connector.trees.max_samples = 0;
   o.keep_paths = g_keep_paths;
   return o;
@@ -596,6 +607,10 @@ int main(int argc, char** argv) {
       g_tree_step = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--tree-samples"))
       g_tree_samples = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tree-probe"))
+      g_tree_probe = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tree-lazy"))
+      g_tree_lazy = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--trees"))
       trees = std::atoi(argv[i + 1]) != 0;
     else {
@@ -604,7 +619,7 @@ int main(int argc, char** argv) {
                    "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
                    "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
                    "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b] "
-                   "[--ompl-range R]\n");
+                   "[--ompl-range R] [--tree-lazy 0|1] [--tree-probe R]\n");
       return 64;
     }
   }

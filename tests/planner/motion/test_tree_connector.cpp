@@ -3,7 +3,10 @@
 // they produce is clear under an independent dense FCL check (steps of at most 1 mm of robot
 // motion, same safety distance); they are deterministic for a seed and off with 0 samples; they
 // use only their share of a query's work budget, leaving the rest for roadmap growth; the goal
-// tree of trees that do not connect is kept in the roadmap, certified.
+// tree of trees that do not connect is kept in the roadmap, certified. Lazy trees (long probed
+// steps, the connecting path certified when the trees meet): a lazy edge that fails
+// certification is cut and the trees go on, and a failed lazy goal tree reports as certified
+// only the edges that were.
 
 #include <gtest/gtest.h>
 
@@ -30,13 +33,14 @@ std::shared_ptr<const Scene> board_scene() {
       load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity_board.yaml"));
 }
 
-/// Every segment of path[begin..end] densely clear (robot vs. statics, self, movables).
+/// Every segment of path[begin..end] densely clear (robot vs. statics, self, and — unless
+/// `movables` is false, for trees run on the static group alone — movables).
 void expect_densely_clear(const Scene& scene, const std::vector<Eigen::VectorXd>& path,
-                          std::size_t begin, std::size_t end) {
+                          std::size_t begin, std::size_t end, bool movables = true) {
   const testing::FclClearanceWorld fcl(scene);
   const MotionBounds bounds(*scene.robot);
   std::vector<BodyPair> pairs = moving_pairs(static_pairs(scene), bounds);
-  for (int m = 0; m < static_cast<int>(scene.movables.size()); ++m) {
+  for (int m = 0; movables && m < static_cast<int>(scene.movables.size()); ++m) {
     for (const BodyPair& p : movable_pairs(scene, m)) pairs.push_back(p);
   }
   const auto model = fcl.make_model(pairs, initial_geometry(scene));
@@ -110,34 +114,71 @@ TEST(TreeConnector, ReachUnderTheBoardThatATinyRoadmapMisses) {
   expect_densely_clear(*scene, r.path, r.free_begin, r.free_end);
 }
 
-TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
-  const auto scene = board_scene();
+/// The free-space ends of a pick from under the board (what the trees are asked to connect).
+std::pair<Eigen::VectorXd, Eigen::VectorXd> under_board_query(
+    const std::shared_ptr<const Scene>& scene) {
   MotionPlanner planner(scene, make_proximity_clearance_world(scene), tiny(true));
   const MotionResult pick = pick_under_board(planner);
-  ASSERT_TRUE(pick.ok()) << pick.message;
-  const Eigen::VectorXd start = pick.path[pick.free_begin];
-  const Eigen::VectorXd goal = pick.path[pick.free_end];
+  EXPECT_TRUE(pick.ok()) << pick.message;
+  return {pick.path[pick.free_begin], pick.path[pick.free_end]};
+}
+
+TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
+  const auto scene = board_scene();
+  const auto [start, goal] = under_board_query(scene);
+  const auto world = make_proximity_clearance_world(scene);
+  for (const bool lazy : {true, false}) {
+    SCOPED_TRACE(lazy ? "lazy trees" : "certified trees");
+    TreeOptions o;
+    o.lazy = lazy;
+    o.seed = 7;
+    std::vector<std::vector<Eigen::VectorXd>> paths;
+    for (int run = 0; run < 2; ++run) {
+      Roadmap roadmap(*scene, *world, RoadmapOptions{});
+      const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
+      ASSERT_EQ(t.status, PlanStatus::Success);
+      EXPECT_EQ(t.goal, 0);
+      EXPECT_EQ(t.path.front(), start);
+      EXPECT_EQ(t.path.back(), goal);
+      // Lazy trees certify the connecting path's edges; certified ones certify as they grow.
+      if (lazy) {
+        EXPECT_GT(t.edges_certified, 0);
+      } else {
+        EXPECT_EQ(t.edges_certified, 0);
+      }
+      paths.push_back(t.path);
+    }
+    EXPECT_EQ(paths[0], paths[1]);
+    expect_densely_clear(*scene, paths[0], 0, paths[0].size() - 1, false);
+
+    Roadmap roadmap(*scene, *world, RoadmapOptions{});
+    o.max_samples = 0;
+    const TreeResult off = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
+    EXPECT_EQ(off.status, PlanStatus::NoPath);
+    EXPECT_EQ(off.samples, 0);
+  }
+}
+
+/// Without validity probes (a resolution longer than any step) lazy edges are only checked at
+/// their new node, so many that pass are blocked in between: certification must reject them,
+/// cut them from their trees and go on, and the path returned must still be clear everywhere.
+/// A lazy tree that returned a probed but uncertified edge fails the dense check here.
+TEST(TreeConnector, LazyEdgesThatFailCertificationAreCutAndTheTreesGoOn) {
+  constexpr double kNoProbes = 100.0;  // [rad] longer than any step: no probe on any edge
+  const auto scene = board_scene();
+  const auto [start, goal] = under_board_query(scene);
   const auto world = make_proximity_clearance_world(scene);
   TreeOptions o;
-  o.seed = 7;
-  std::vector<std::vector<Eigen::VectorXd>> paths;
-  for (int run = 0; run < 2; ++run) {
-    Roadmap roadmap(*scene, *world, RoadmapOptions{});
-    const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
-    ASSERT_EQ(t.status, PlanStatus::Success);
-    EXPECT_EQ(t.goal, 0);
-    EXPECT_EQ(t.path.front(), start);
-    EXPECT_EQ(t.path.back(), goal);
-    paths.push_back(t.path);
-  }
-  EXPECT_EQ(paths[0], paths[1]);
-  expect_densely_clear(*scene, paths[0], 0, paths[0].size() - 1);
-
+  o.lazy = true;
+  o.probe_resolution = kNoProbes;
   Roadmap roadmap(*scene, *world, RoadmapOptions{});
-  o.max_samples = 0;
-  const TreeResult off = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
-  EXPECT_EQ(off.status, PlanStatus::NoPath);
-  EXPECT_EQ(off.samples, 0);
+  const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
+  ASSERT_EQ(t.status, PlanStatus::Success) << "rounds " << t.samples;
+  EXPECT_GT(t.edges_rejected, 0) << "no edge failed certification: the test shows nothing";
+  EXPECT_LT(t.edges_rejected, t.edges_certified);
+  EXPECT_EQ(t.path.front(), start);
+  EXPECT_EQ(t.path.back(), goal);
+  expect_densely_clear(*scene, t.path, 0, t.path.size() - 1, false);
 }
 
 /// A rear cube's top grasp in the scene without the board: the trees do not reach it within a
@@ -184,6 +225,9 @@ TEST(TreeConnector, GoalTreeOfTreesThatDoNotConnectIsKeptCertified) {
   q.max_new_nodes = 0;
   for (const bool keep : {false, true}) {
     PlannerOptions o = tiny(true);
+    // Certified trees keep every goal-tree edge (lazy ones only those certified on a connecting
+    // path: LazyGoalTreeKeepsOnlyCertifiedEdges).
+    o.connector.trees.lazy = false;
     o.connector.trees.max_samples = kFewRounds;
     o.connector.keep_goal_tree = keep;
     o.keep_paths = false;
@@ -209,6 +253,54 @@ TEST(TreeConnector, GoalTreeOfTreesThatDoNotConnectIsKeptCertified) {
     }
     EXPECT_GT(checked, 0);
   }
+}
+
+/// Lazy trees that do not connect: their goal tree comes back with every node valid, only the
+/// edges certified on a connecting path (rejected ones cut, their subtrees left out) marked
+/// certified, and those clear under the dense referee; the roadmap then gains Free edges only
+/// for those, never for an edge that was merely probed.
+TEST(TreeConnector, LazyGoalTreeKeepsOnlyCertifiedEdges) {
+  constexpr int kFewRounds = 150;
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+  MotionPlanner planner(scene, make_proximity_clearance_world(scene), tiny(true));
+  ASSERT_TRUE(planner.prepare());
+  // A rear cube's top grasp (a goal in a pocket): the planner's own goal and start.
+  QueryOptions q;
+  q.time_budget = 120;
+  const MotionResult pick = planner.plan_transit(planner.initial_state(), "cube_rear1", "top_3", q);
+  ASSERT_TRUE(pick.ok()) << pick.message;
+  const Eigen::VectorXd start = pick.path[pick.free_begin];
+  const Eigen::VectorXd goal = pick.path[pick.free_end];
+  const auto world = make_proximity_clearance_world(scene);
+  Roadmap roadmap(*scene, *world, RoadmapOptions{});
+  TreeOptions o;
+  o.lazy = true;
+  o.lazy_max_samples = kFewRounds;
+  o.probe_resolution = 1.0;  // coarse: connections whose edges fail certification happen
+  // The static group only (no factors): the dense check below leaves the movables out too.
+  const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
+  if (t.status == PlanStatus::Success) GTEST_SKIP() << "the trees connected: nothing to check";
+  ASSERT_EQ(t.status, PlanStatus::NoPath);
+  ASSERT_FALSE(t.goal_tree.empty());
+  ASSERT_EQ(t.goal_tree.size(), t.goal_tree_parent.size());
+  ASSERT_EQ(t.goal_tree.size(), t.goal_tree_certified.size());
+  EXPECT_EQ(t.goal_tree.front(), goal);
+  EXPECT_EQ(t.goal_tree_parent.front(), -1);
+  int certified = 0, unchecked = 0;
+  for (std::size_t i = 0; i < t.goal_tree.size(); ++i) {
+    const int parent = t.goal_tree_parent[i];
+    if (parent < 0) continue;
+    ASSERT_LT(parent, static_cast<int>(i)) << "parents come first";
+    if (!t.goal_tree_certified[i]) {
+      ++unchecked;
+      continue;
+    }
+    ++certified;
+    expect_densely_clear(*scene, {t.goal_tree[parent], t.goal_tree[i]}, 0, 1, false);
+  }
+  EXPECT_GT(unchecked, 0) << "every goal-tree edge certified: the test shows nothing";
+  EXPECT_LE(certified, t.edges_certified - t.edges_rejected);
 }
 
 }  // namespace
