@@ -15,6 +15,7 @@ attache_library(attache_motion
           path_checker.cpp
           path_shortcutter.cpp
           proximity_clearance_world.cpp
+          recent_kinematics.cpp
           roadmap.cpp
           roadmap_connector.cpp
           roadmap_search.cpp

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "planner/motion/recent_kinematics.h"
+
 namespace attache::motion {
 
 namespace {
@@ -48,7 +50,7 @@ double largest_radius_on_segment(double r_a, double r_b, double s) {
 
 MotionBounds::MotionBounds(const RobotModel& robot, const std::optional<Attachment>& attachment,
                            const TriangleMesh* attached_mesh_O)
-    : robot_(robot), attachment_(attachment) {
+    : robot_(robot), attachment_(attachment), kinematics_owner_(RecentKinematics::new_owner()) {
   const int n_links = static_cast<int>(robot.links().size());
   link_radii_ = Eigen::MatrixXd::Zero(n_links, robot.dof());
   for (int l = 0; l < n_links; ++l) {
@@ -104,7 +106,8 @@ int MotionBounds::slot(const BodyId& body) const {
 void MotionBounds::radii_at(const Eigen::VectorXd& q, KinematicsData& kin, RadiusTable& R,
                             const std::vector<int>* slots) const {
   // Distances from axes do not depend on where the robot stands: the identity root will do.
-  forward_kinematics(robot_, Isometry3::Identity(), q, kin);
+  // The groups of a query evaluate the same configurations in turn (RecentKinematics).
+  kin = RecentKinematics::get(kinematics_owner_, robot_, Isometry3::Identity(), q);
   R.setZero(num_slots(), robot_.dof());
   Vec3 points_W[kMaxExactHullPoints];
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();

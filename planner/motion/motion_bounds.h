@@ -35,6 +35,7 @@
 //     bisection.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "core/kinematics.h"
@@ -162,6 +163,8 @@ class MotionBounds {
   Eigen::VectorXd attached_radii_;
   std::vector<Slot> slots_;
   RadiusTable range_weights_;
+  /// RecentKinematics key of the identity-rooted kinematics radii_at() uses.
+  std::uint64_t kinematics_owner_;
 };
 
 }  // namespace attache::motion

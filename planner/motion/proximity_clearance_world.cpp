@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/kinematics.h"
+#include "planner/motion/recent_kinematics.h"
 #include "planner/motion/scene_bodies.h"
 #include "proximity/distance_mesh.h"
 #include "proximity/mesh_distance.h"
@@ -75,6 +76,9 @@ bool contains(const BodyGeometry& outer, const Isometry3& X_WO, const BodyGeomet
 
 struct ProximityClearanceWorld::Impl {
   const Scene* scene = nullptr;
+  /// RecentKinematics key of this world's robot and root pose: the queries of all its models
+  /// (a query's static group and dynamic factors) share the link poses of a configuration.
+  std::uint64_t kinematics_owner = RecentKinematics::new_owner();
   std::vector<BodyGeometry> links, statics, movables;
 
   const BodyGeometry& geometry(const BodyId& b, const GeometryState& state) const {
@@ -124,7 +128,6 @@ class ProximityQuery : public ClearanceQuery {
  public:
   explicit ProximityQuery(const ProximityModel& model)
       : model_(model),
-        kin_(*model.world().scene->robot),
         X_WA_(model.num_pairs()),
         X_WB_(model.num_pairs()),
         coherence_(model.num_pairs()) {}
@@ -136,11 +139,12 @@ class ProximityQuery : public ClearanceQuery {
     q_ = q;
     posed_ = true;
     const Scene& scene = *model_.world().scene;
-    forward_kinematics(*scene.robot, scene.X_WR, q, kin_);
+    const KinematicsData& kin =
+        RecentKinematics::get(model_.world().kinematics_owner, *scene.robot, scene.X_WR, q);
     for (std::size_t i = 0; i < model_.num_pairs(); ++i) {
       const BodyPair& p = model_.pair(i);
-      X_WA_[i] = body_pose(scene, model_.state(), kin_, p.a);
-      X_WB_[i] = body_pose(scene, model_.state(), kin_, p.b);
+      X_WA_[i] = body_pose(scene, model_.state(), kin, p.a);
+      X_WB_[i] = body_pose(scene, model_.state(), kin, p.b);
     }
   }
 
@@ -225,7 +229,6 @@ class ProximityQuery : public ClearanceQuery {
   const ProximityModel& model_;
   Eigen::VectorXd q_;  ///< configuration of the poses below (valid if posed_)
   bool posed_ = false;
-  KinematicsData kin_;
   std::vector<Isometry3> X_WA_, X_WB_;
   std::vector<px::PairCoherence> coherence_;
   px::PairCoherence probe_;  ///< closer_than()'s warm start, copied from coherence_ per call
