@@ -84,12 +84,13 @@ class XmlIndex {
     const TiXmlElement* e = find(tag, name);
     return e ? e->Row() : 0;
   }
-  /// Row of <link name=link><collision>[index]<geometry><mesh>, else the closest ancestor's.
-  int collision_row(const std::string& link, std::size_t index) const {
+  /// Row of <link name=link><element>[index]<geometry><mesh> (element: "collision" or
+  /// "visual"), else the closest ancestor's.
+  int geometry_row(const std::string& link, const char* element, std::size_t index) const {
     const TiXmlElement* e = find("link", link);
     if (e == nullptr) return 0;
-    const TiXmlElement* c = e->FirstChildElement("collision");
-    for (std::size_t i = 0; c && i < index; ++i) c = c->NextSiblingElement("collision");
+    const TiXmlElement* c = e->FirstChildElement(element);
+    for (std::size_t i = 0; c && i < index; ++i) c = c->NextSiblingElement(element);
     if (c == nullptr) return e->Row();
     const TiXmlElement* g = c->FirstChildElement("geometry");
     if (g == nullptr) return c->Row();
@@ -153,6 +154,7 @@ class RobotModelBuilder {
     link.name = ulink.name;
     link.parent_joint = parent_joint;
     link.collision_L = collision_mesh(ulink);
+    link.visual_L = visual_mesh(ulink);
     if (ulink.visual && ulink.visual->material) {
       const urdf::Material& m = *ulink.visual->material;
       const urdf::Color& c = m.color;
@@ -239,13 +241,29 @@ class RobotModelBuilder {
     for (std::size_t i = 0; i < ulink.collision_array.size(); ++i) {
       const urdf::Collision& c = *ulink.collision_array[i];
       if (!c.geometry) continue;
-      merged.append(geometry_mesh(*c.geometry, ulink.name, i), to_isometry(c.origin));
+      merged.append(geometry_mesh(*c.geometry, ulink.name, kCollision, i), to_isometry(c.origin));
     }
     return merged;
   }
 
-  TriangleMesh geometry_mesh(const urdf::Geometry& g, const std::string& link, std::size_t index) {
-    const int line = xml_.collision_row(link, index);
+  // A broken visual is reported like a broken collision element, although planning never uses
+  // it: a view that silently showed the collision mesh instead would be a wrong answer too.
+  TriangleMesh visual_mesh(const urdf::Link& ulink) {
+    TriangleMesh merged;
+    for (std::size_t i = 0; i < ulink.visual_array.size(); ++i) {
+      const urdf::Visual& v = *ulink.visual_array[i];
+      if (!v.geometry) continue;
+      merged.append(geometry_mesh(*v.geometry, ulink.name, kVisual, i), to_isometry(v.origin));
+    }
+    return merged;
+  }
+
+  static constexpr const char* kCollision = "collision";
+  static constexpr const char* kVisual = "visual";
+
+  TriangleMesh geometry_mesh(const urdf::Geometry& g, const std::string& link, const char* element,
+                             std::size_t index) {
+    const int line = xml_.geometry_row(link, element, index);
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& box = static_cast<const urdf::Box&>(g);
@@ -279,7 +297,7 @@ class RobotModelBuilder {
         }
       }
     }
-    throw error(line, "link '" + link + "': unsupported collision geometry");
+    throw error(line, "link '" + link + "': unsupported " + element + " geometry");
   }
 
   /// Resolves a URDF mesh reference to an existing file, or "" if there is none.

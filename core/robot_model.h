@@ -34,6 +34,10 @@ struct Link {
   int parent_joint = -1;
   /// All collision elements of the link merged into one mesh, in the link frame L.
   TriangleMesh collision_L;
+  /// All visual elements merged, in L, for display only; empty when the link has none.
+  TriangleMesh visual_L;
+  /// What a view draws: the visual mesh, or the collision mesh of a link without visuals.
+  const TriangleMesh& display_L() const { return visual_L.empty() ? collision_L : visual_L; }
   /// Display colour (URDF material of the first visual, else grey), RGBA in [0,1].
   Eigen::Vector4f rgba = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.0f);
 };

@@ -64,8 +64,8 @@ Vec3 top_center(const Aabb& box) {
 ScenePainter::ScenePainter(std::shared_ptr<const Scene> scene, Renderer& renderer)
     : scene_(std::move(scene)), renderer_(renderer), kin_(*scene_->robot) {
   for (const auto& link : scene_->robot->links())
-    link_meshes_.push_back(link.collision_L.empty() ? MeshHandle{}
-                                                    : renderer_.upload_mesh(link.collision_L));
+    link_meshes_.push_back(link.display_L().empty() ? MeshHandle{}
+                                                    : renderer_.upload_mesh(link.display_L()));
   for (const auto& s : scene_->statics) static_meshes_.push_back(renderer_.upload_mesh(s.mesh_O));
   double footprint = 0;
   for (const auto& m : scene_->movables) {
@@ -191,8 +191,8 @@ Aabb ScenePainter::bounds(const WorldState& state) {
     b.extend(s.movables[i].mesh_O.aabb().transformed(object_pose(s, state, kin, int(i))));
   const auto& links = s.robot->links();
   for (std::size_t i = 0; i < links.size(); ++i)
-    if (!links[i].collision_L.empty())
-      b.extend(links[i].collision_L.aabb().transformed(kin.X_WL[i]));
+    if (!links[i].display_L().empty())
+      b.extend(links[i].display_L().aabb().transformed(kin.X_WL[i]));
   return b;
 }
 
@@ -213,8 +213,8 @@ Aabb ScenePainter::focus_bounds(const WorldState& state) {
     b.extend(s.movables[i].mesh_O.aabb().transformed(object_pose(s, state, kin, int(i))));
   const auto& links = s.robot->links();
   for (std::size_t i = 0; i < links.size(); ++i)
-    if (!links[i].collision_L.empty())
-      b.extend(links[i].collision_L.aabb().transformed(kin.X_WL[i]));
+    if (!links[i].display_L().empty())
+      b.extend(links[i].display_L().aabb().transformed(kin.X_WL[i]));
   return b.empty() ? all : b;
 }
 

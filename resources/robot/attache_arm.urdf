@@ -41,7 +41,7 @@
   </link>
   <link name="link_1">
     <visual>
-      <geometry><mesh filename="meshes/link_1.obj"/></geometry>
+      <geometry><mesh filename="meshes/visual/link_1.obj"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
     <collision>
@@ -69,7 +69,7 @@
   </link>
   <link name="link_3">
     <visual>
-      <geometry><mesh filename="meshes/link_3.obj"/></geometry>
+      <geometry><mesh filename="meshes/visual/link_3.obj"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
     <collision>
@@ -97,7 +97,7 @@
   </link>
   <link name="link_5">
     <visual>
-      <geometry><mesh filename="meshes/link_5.obj"/></geometry>
+      <geometry><mesh filename="meshes/visual/link_5.obj"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
     <collision>

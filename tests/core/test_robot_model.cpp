@@ -71,6 +71,16 @@ TEST(BundledRobot, CollisionMeshesAreClosedAndAboutTheThePapersSize) {
   EXPECT_NEAR(base.extent().x(), 0.6, 0.02);
   EXPECT_NEAR(base.extent().y(), 0.6, 0.02);
   EXPECT_GT(base.min.z(), 0.01);
+  // Where two links share a joint housing, the display mesh of the first has it slightly
+  // smaller so the two do not z-fight on screen (resources/robot/generate_robot.py); collision
+  // meshes are what planning uses and keep the full housing.
+  for (const char* name : {"link_1", "link_3", "link_5"}) {
+    SCOPED_TRACE(name);
+    const Link& l = robot->links()[robot->link_index(name)];
+    ASSERT_FALSE(l.visual_L.empty());
+    EXPECT_EQ(l.visual_L.num_triangles(), l.collision_L.num_triangles());
+    EXPECT_LT(l.visual_L.aabb().max.z(), l.collision_L.aabb().max.z() - 0.001);
+  }
   // Neighbouring arm links get different colours so the arm reads well on screen.
   for (int i = 1; i <= 7; ++i) {
     const int a = robot->link_index("link_" + std::to_string(i - 1));
@@ -317,6 +327,45 @@ TEST_F(UrdfTest, UnknownMeshFileNamesTheElement) {
 </robot>
 )",
                      5, "meshes/missing.stl");
+}
+
+TEST_F(UrdfTest, VisualsAreMergedForDisplayAndLeaveCollisionAlone) {
+  const auto robot = RobotModel::from_urdf_file(write("robot.urdf", R"(<robot name="v">
+  <link name="a">
+    <visual><origin xyz="0 0 1"/><geometry><box size="0.2 0.2 0.2"/></geometry></visual>
+    <visual><geometry><sphere radius="0.05"/></geometry></visual>
+    <collision><geometry><box size="1 1 1"/></geometry></collision>
+  </link>
+  <link name="b"><collision><geometry><box size="1 2 3"/></geometry></collision></link>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+</robot>)"));
+  const Link& a = robot->links()[robot->link_index("a")];
+  // Both visuals, each at its origin; the collision box untouched.
+  EXPECT_NEAR(a.visual_L.aabb().max.z(), 1.1, 1e-12);
+  EXPECT_NEAR(a.visual_L.aabb().min.z(), -0.05, 1e-9);
+  EXPECT_GT(a.visual_L.num_triangles(), 12u);
+  EXPECT_EQ(&a.display_L(), &a.visual_L);
+  EXPECT_EQ(a.collision_L.num_triangles(), 12u);
+  EXPECT_NEAR(a.collision_L.aabb().max.z(), 0.5, 1e-12);
+  EXPECT_EQ(robot->total_triangles(), 24u);  // collision triangles only
+  // No visual: a view draws the collision mesh.
+  const Link& b = robot->links()[robot->link_index("b")];
+  EXPECT_TRUE(b.visual_L.empty());
+  EXPECT_EQ(&b.display_L(), &b.collision_L);
+}
+
+TEST_F(UrdfTest, BrokenVisualMeshIsParseErrorAtItsElement) {
+  expect_parse_error(R"(<robot name="r">
+  <link name="a">
+    <visual><geometry><box size="1 1 1"/></geometry></visual>
+    <visual>
+      <geometry><mesh filename="meshes/no_such_visual.dae"/></geometry>
+    </visual>
+    <collision><geometry><box size="1 1 1"/></geometry></collision>
+  </link>
+</robot>
+)",
+                     5, "no_such_visual.dae");
 }
 
 TEST_F(UrdfTest, GarbageMeshFileIsParseErrorAtTheMeshElement) {
