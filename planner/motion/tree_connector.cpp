@@ -17,8 +17,11 @@ double uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
-/// Lazy steps are at most this fraction of the distance from the start to the nearest goal.
-constexpr double kLazyStepPerDistance = 0.5;
+/// Lazy steps are at most this fraction of the distance from the start to the nearest goal
+/// (bench_motion, ours only, 3 seeds, interleaved: 0.5 kept the short transfers fast but made
+/// the board's side grasps 0.062-0.072 s median; 1.0 0.027-0.034 s there but the dexterity
+/// transfers up to 0.010 s; 0.75 0.034-0.042 s and 0.006-0.008 s).
+constexpr double kLazyStepPerDistance = 0.75;
 
 /// Keeps the tree's random stream apart from the shortcutter's, which uses the same query seed.
 constexpr std::uint64_t kSeedSalt = 0x7265657472656574ULL;
@@ -221,10 +224,10 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
   if (options.max_samples <= 0 || goals.empty()) return result;
   const int rounds = options.lazy ? options.lazy_max_samples : options.max_samples;
   constexpr int kStart = 0, kGoal = 1;
-  // A lazy step longer than half the way to the nearest goal only makes a detour: the first
+  // A lazy step that is long for the way to the nearest goal only makes a detour: the first
   // step goes that far toward a random sample before the other tree connects to it, and the
   // detour's long edges are then certified and shortcut (bench_motion, transfers of 1.4-1.9
-  // rad: 0.007 -> 0.011-0.014 s median CPU with the full lazy step, 0.007 with the half way).
+  // rad: 0.007 -> 0.011-0.014 s median CPU with the full lazy step, 0.007 with half the way).
   double step = options.step;
   if (options.lazy) {
     double nearest_goal = std::numeric_limits<double>::infinity();

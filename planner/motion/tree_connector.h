@@ -45,7 +45,8 @@ struct TreeOptions {
   bool lazy = true;
   /// Rounds of the lazy trees.
   int lazy_max_samples = 4000;
-  /// Longest extension of the lazy trees [rad].
+  /// Longest extension of the lazy trees [rad]; a query also caps it at 3/4 of the distance
+  /// from its start to the nearest goal (longer first steps only make detours).
   double lazy_step = 2.797;
   /// Largest joint-space distance between validity probes on a lazy edge [rad]: an edge of
   /// length L gets 2^k - 1 probes in bisection order, the smallest k with L / 2^k <= this.
