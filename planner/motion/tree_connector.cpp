@@ -222,6 +222,24 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
   assert(options.step > 0 && options.lazy_step >= options.step && "tree steps must be positive");
   assert((!options.lazy || options.probe_resolution > 0) && "probe resolution must be positive");
   if (options.max_samples <= 0 || goals.empty()) return result;
+  if (options.lazy && options.certified_rounds > 0) {
+    // Certified short-step trees first: easy queries connect within a few rounds, on a nearly
+    // straight path whose short edges are cheap to certify. Fresh lazy trees after them, not
+    // grown on from their nodes: lazy edges from short-step nodes inside a pocket graze its
+    // walls and fail certification (521-639 instead of 91 rejected, docs/motion.md).
+    TreeOptions certified = options;
+    certified.lazy = false;
+    certified.max_samples = options.certified_rounds;
+    TreeResult first = connect_with_trees(roadmap, factors, start, goals, certified, control);
+    if (first.status != PlanStatus::NoPath || first.samples < options.certified_rounds)
+      return first;
+    TreeOptions lazy = options;
+    lazy.certified_rounds = 0;
+    result = connect_with_trees(roadmap, factors, start, goals, lazy, control);
+    result.samples += first.samples;
+    result.nodes += first.nodes;
+    return result;
+  }
   const int rounds = options.lazy ? options.lazy_max_samples : options.max_samples;
   constexpr int kStart = 0, kGoal = 1;
   // A lazy step that is long for the way to the nearest goal only makes a detour: the first

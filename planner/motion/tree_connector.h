@@ -45,6 +45,12 @@ struct TreeOptions {
   bool lazy = true;
   /// Rounds of the lazy trees.
   int lazy_max_samples = 4000;
+  /// Lazy trees: rounds of certified trees (`step`, `max_samples` = this) tried first; fresh
+  /// lazy trees only if those do not connect. Easy queries connect in a few certified rounds on
+  /// short, cheaply certified edges, where a lazy path's long first step is a detour to certify
+  /// and shortcut (bench_motion, tables rows: 0.010-0.015 s with lazy trees alone, 0.008-0.010 s
+  /// certified or with these rounds first; the rear top grasps pay ~20 ms for them).
+  int certified_rounds = 20;
   /// Longest extension of the lazy trees [rad]; a query also caps it at 3/4 of the distance
   /// from its start to the nearest goal (longer first steps only make detours).
   double lazy_step = 2.797;

@@ -131,6 +131,7 @@ TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
     SCOPED_TRACE(lazy ? "lazy trees" : "certified trees");
     TreeOptions o;
     o.lazy = lazy;
+    o.certified_rounds = 0;  // the lazy trees themselves
     o.seed = 7;
     std::vector<std::vector<Eigen::VectorXd>> paths;
     for (int run = 0; run < 2; ++run) {
@@ -170,6 +171,7 @@ TEST(TreeConnector, LazyEdgesThatFailCertificationAreCutAndTheTreesGoOn) {
   const auto world = make_proximity_clearance_world(scene);
   TreeOptions o;
   o.lazy = true;
+  o.certified_rounds = 0;
   o.probe_resolution = kNoProbes;
   Roadmap roadmap(*scene, *world, RoadmapOptions{});
   const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
@@ -255,6 +257,41 @@ TEST(TreeConnector, GoalTreeOfTreesThatDoNotConnectIsKeptCertified) {
   }
 }
 
+/// Lazy trees try `certified_rounds` of certified trees first: a query those connect within
+/// that many rounds gets exactly the certified trees' path (no lazy edge certified); one round
+/// fewer and fresh lazy trees take over, and their path is clear as well.
+TEST(TreeConnector, CertifiedRoundsFirstThenFreshLazyTrees) {
+  const auto scene = board_scene();
+  const auto [start, goal] = under_board_query(scene);
+  const auto world = make_proximity_clearance_world(scene);
+  TreeOptions certified;
+  certified.lazy = false;
+  Roadmap r0(*scene, *world, RoadmapOptions{});
+  const TreeResult c = connect_with_trees(r0, {}, start, {goal}, certified, PlanControl{});
+  ASSERT_EQ(c.status, PlanStatus::Success);
+  ASSERT_GT(c.samples, 1) << "connected in one round: the test shows nothing";
+
+  TreeOptions o;
+  o.lazy = true;
+  o.certified_rounds = c.samples;
+  Roadmap r1(*scene, *world, RoadmapOptions{});
+  const TreeResult within = connect_with_trees(r1, {}, start, {goal}, o, PlanControl{});
+  ASSERT_EQ(within.status, PlanStatus::Success);
+  EXPECT_EQ(within.path, c.path);
+  EXPECT_EQ(within.samples, c.samples);
+  EXPECT_EQ(within.edges_certified, 0);
+
+  o.certified_rounds = c.samples - 1;
+  Roadmap r2(*scene, *world, RoadmapOptions{});
+  const TreeResult after = connect_with_trees(r2, {}, start, {goal}, o, PlanControl{});
+  ASSERT_EQ(after.status, PlanStatus::Success);
+  EXPECT_GT(after.samples, o.certified_rounds);
+  EXPECT_GT(after.edges_certified, 0) << "the lazy trees connected";
+  EXPECT_EQ(after.path.front(), start);
+  EXPECT_EQ(after.path.back(), goal);
+  expect_densely_clear(*scene, after.path, 0, after.path.size() - 1, false);
+}
+
 /// Lazy trees that do not connect: their goal tree comes back with every node valid, only the
 /// edges certified on a connecting path (rejected ones cut, their subtrees left out) marked
 /// certified, and those clear under the dense referee; the roadmap then gains Free edges only
@@ -276,6 +313,7 @@ TEST(TreeConnector, LazyGoalTreeKeepsOnlyCertifiedEdges) {
   Roadmap roadmap(*scene, *world, RoadmapOptions{});
   TreeOptions o;
   o.lazy = true;
+  o.certified_rounds = 0;
   o.lazy_max_samples = kFewRounds;
   o.probe_resolution = 1.0;  // coarse: connections whose edges fail certification happen
   // The static group only (no factors): the dense check below leaves the movables out too.
