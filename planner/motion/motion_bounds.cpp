@@ -108,12 +108,15 @@ void MotionBounds::radii_at(const Eigen::VectorXd& q, KinematicsData& kin, Radiu
   // Distances from axes do not depend on where the robot stands: the identity root will do.
   // The groups of a query evaluate the same configurations in turn (RecentKinematics).
   kin = RecentKinematics::get(kinematics_owner_, robot_, Isometry3::Identity(), q);
-  R.setZero(num_slots(), robot_.dof());
+  // Rows left out keep the whole-range weights, which bound the radii everywhere: a body missing
+  // from `slots` costs looser bounds, never an unsound one.
+  R = range_weights_;
   Vec3 points_W[kMaxExactHullPoints];
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
   for (int row = 0; row < n_rows; ++row) {
     const int b = slots ? (*slots)[row] : row;
     const Slot& slot = slots_[b];
+    R.row(b).setZero();
     if (slot.hull_L.empty()) continue;
     const Isometry3& X_WL = kin.X_WL[slot.link];
     const std::size_t n = slot.hull_L.size();
@@ -143,10 +146,11 @@ void MotionBounds::radii_at(const Eigen::VectorXd& q, KinematicsData& kin, Radiu
 void MotionBounds::segment_weights(const RadiusTable& R_a, const RadiusTable* R_b,
                                    const Eigen::VectorXd& abs_dq, RadiusTable& W,
                                    const std::vector<int>* slots) const {
-  W.setZero(num_slots(), robot_.dof());
+  W = range_weights_;  // rows left out: the weights that hold everywhere (as in radii_at)
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
   for (int row = 0; row < n_rows; ++row) {
     const int b = slots ? (*slots)[row] : row;
+    W.row(b).setZero();
     // Distal joints first: S is how far the body's points can move relative to the next
     // joint's axis, from the weights already bounded.
     double s = 0;
@@ -166,11 +170,13 @@ void MotionBounds::segment_weights(const RadiusTable& R_a, const RadiusTable* R_
 
 void MotionBounds::speeds_at(const KinematicsData& kin, const Eigen::VectorXd& dq,
                              Eigen::VectorXd& V, const std::vector<int>* slots) const {
-  V.setZero(num_slots());
+  // Rows left out: no speed bound (the weight sums then decide, as in radii_at).
+  V.setConstant(num_slots(), kNoSpeedBound);
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
   for (int row = 0; row < n_rows; ++row) {
     const int b = slots ? (*slots)[row] : row;
     const Slot& slot = slots_[b];
+    V[b] = 0;
     if (slot.hull_L.empty()) continue;
     // v(p) = Ω × p + c: Ω = Σ a_j dq_j, c = Σ (o_j × a_j) dq_j (+ a_j dq_j when prismatic).
     Vec3 omega = Vec3::Zero(), c = Vec3::Zero();
@@ -198,7 +204,7 @@ void MotionBounds::speeds_at(const KinematicsData& kin, const Eigen::VectorXd& d
 void MotionBounds::segment_rates(const RadiusTable& W, const Eigen::VectorXd& abs_dq,
                                  const Eigen::VectorXd& V_a, const Eigen::VectorXd* V_b,
                                  Eigen::VectorXd& lambda, const std::vector<int>* slots) const {
-  lambda.setZero(num_slots());
+  lambda.setConstant(num_slots(), kNoSpeedBound);  // rows left out: no bound
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
   for (int row = 0; row < n_rows; ++row) {
     const int b = slots ? (*slots)[row] : row;

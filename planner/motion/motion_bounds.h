@@ -48,6 +48,11 @@ namespace attache::motion {
 /// configuration coordinate.
 using RadiusTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// What speeds_at and segment_rates hold for a body left out of their `slots` subset: no bound.
+/// Finite, so that the sum of two, scaling by a share of an edge and min(V_a + t G,
+/// V_b + (1 - t) G) stay finite; far above any weight sum, which then decides the pair's λ.
+inline constexpr double kNoSpeedBound = 1e100;
+
 /// What a bisection keeps of one evaluated configuration q(t) = q_a + t dq of an edge
 /// (MotionBounds::edge_point): radii there and point speeds for the whole edge's dq.
 struct EdgePointBounds {
@@ -92,13 +97,15 @@ class MotionBounds {
   /// Radii at configuration q: R(slot, j) >= the distance of every point of the body from the
   /// axis of configuration coordinate j at q (revolute joints on the body's chain; 1 for
   /// prismatic ones, 0 off the chain), at most the whole-range weight. `kin`: scratch made from
-  /// this robot. R is resized. `slots`: if given, only these rows are computed (the rest are 0).
+  /// this robot. R is resized. `slots`: if given, only these rows are computed; the rest hold the
+  /// whole-range weights (range_weights()), which bound them everywhere, so a body missing from
+  /// `slots` loosens bounds but never breaks them.
   void radii_at(const Eigen::VectorXd& q, KinematicsData& kin, RadiusTable& R,
                 const std::vector<int>* slots = nullptr) const;
 
   /// Speeds at the configuration of the last radii_at(kin): V[slot] >= |dp/dt| of every point
-  /// of the body when the joints move at velocity dq (the rows `slots`, others 0). The velocity
-  /// field of a rigid body is affine in the point, so its norm is largest at a hull point.
+  /// of the body when the joints move at velocity dq (the rows `slots`, others kNoSpeedBound). The
+  /// velocity field of a rigid body is affine in the point, so its norm is largest at a hull point.
   void speeds_at(const KinematicsData& kin, const Eigen::VectorXd& dq, Eigen::VectorXd& V,
                  const std::vector<int>* slots = nullptr) const;
 
@@ -106,7 +113,8 @@ class MotionBounds {
   /// |Δq| = abs_dq: lambda[slot] = min(W.row(slot) · abs_dq, the speed bound), the speed bound
   /// being the largest of min(V_a + t G, V_b + (1 - t) G) over t, with G bounding how much the
   /// velocity of a point can change along the segment (file comment, 4). V_a, V_b: speeds_at
-  /// the ends for the segment's own dq; V_b == nullptr: only the start is known.
+  /// the ends for the segment's own dq; V_b == nullptr: only the start is known. Rows not in
+  /// `slots` hold kNoSpeedBound.
   void segment_rates(const RadiusTable& W, const Eigen::VectorXd& abs_dq,
                      const Eigen::VectorXd& V_a, const Eigen::VectorXd* V_b,
                      Eigen::VectorXd& lambda, const std::vector<int>* slots = nullptr) const;
@@ -137,7 +145,7 @@ class MotionBounds {
   /// R_a and R_b and |q_b - q_a| = abs_dq (file comment): λ_B = W.row(slot(B)) · abs_dq bounds
   /// how far any point of B moves, at a uniform rate, along it. R_b == nullptr: weights that hold
   /// on every segment from the configuration of R_a with that |Δq|. Never above the whole-range
-  /// weights. W is resized; `slots` as for radii_at.
+  /// weights. W is resized; `slots` as for radii_at (rows left out: the whole-range weights).
   void segment_weights(const RadiusTable& R_a, const RadiusTable* R_b,
                        const Eigen::VectorXd& abs_dq, RadiusTable& W,
                        const std::vector<int>* slots = nullptr) const;

@@ -391,9 +391,15 @@ TEST(EdgeCertifier, CheapBoundsGiveTheBoundsOfTheConfigurationDependentWant) {
 TEST(EdgeCertifier, CheapLowerBoundIsWhatLowerBoundAnswersAtOrBelowIt) {
   // The promise clearance_for_motion relies on: for every want at or below
   // cheap_lower_bound(i), lower_bound(i, want) is exactly that value (our engine: the bounding
-  // spheres' distance), and a lower bound.
+  // spheres' distance), and a lower bound of the distance FCL's reference world measures.
   const testing::StaticCertifierScene setup(load_scene(scene_path("tables")));
-  const auto query = setup.static_certifier.model().new_query();
+  const ClearanceModel& model = setup.static_certifier.model();
+  const auto query = model.new_query();
+  std::vector<BodyPair> pairs;
+  for (std::size_t p = 0; p < model.num_pairs(); ++p) pairs.push_back(model.pair(p));
+  const testing::FclClearanceWorld fcl_world(setup.scene);
+  const auto fcl_model = fcl_world.make_model(pairs, initial_geometry(setup.scene));
+  const auto fcl_query = fcl_model->new_query();
   const RobotModel& robot = *setup.scene.robot;
   std::mt19937_64 rng(11);
   int checked = 0;
@@ -404,9 +410,13 @@ TEST(EdgeCertifier, CheapLowerBoundIsWhatLowerBoundAnswersAtOrBelowIt) {
                                                     robot.upper_limits()[j])(rng);
     }
     query->set_configuration(q);
-    for (std::size_t p = 0; p < setup.static_certifier.model().num_pairs(); ++p) {
+    fcl_query->set_configuration(q);
+    for (std::size_t p = 0; p < model.num_pairs(); ++p) {
       const double cheap = query->cheap_lower_bound(p);
-      EXPECT_LE(cheap, query->lower_bound(p, std::numeric_limits<double>::infinity()) + 1e-12);
+      // FCL's distances are lowered by its kSlack; kRefereeSlack allows for that and rounding.
+      EXPECT_LE(cheap,
+                fcl_query->lower_bound(p, std::numeric_limits<double>::infinity()) + kRefereeSlack)
+          << "configuration " << i << " pair " << p;
       if (!(cheap > 0)) continue;
       for (const double want : {cheap, 0.5 * cheap, 0.0}) {
         ASSERT_EQ(query->lower_bound(p, want), cheap) << "configuration " << i << " pair " << p;
@@ -415,6 +425,87 @@ TEST(EdgeCertifier, CheapLowerBoundIsWhatLowerBoundAnswersAtOrBelowIt) {
     }
   }
   EXPECT_GT(checked, 100);
+}
+
+TEST(EdgeCertifier, BodiesLeftOutOfTheSlotSubsetNeverTightenABound) {
+  // certify() computes the radius, speed, weight and rate tables only for the bodies of the
+  // pairs still open. Its soundness must not rest on that bookkeeping: a body left out gets rows
+  // that bound it no tighter than its computed rows would (whole-range weights, no speed bound),
+  // so a pair's λ from a subset's tables is never below its λ from all bodies' tables. Checked
+  // row by row with and without a held object, and pair by pair on the certifier's pairs.
+  const testing::StaticCertifierScene setup(load_scene(scene_path("tables")));
+  const EdgeCertifier& certifier = setup.static_certifier.certifier();
+  const Scene& scene = setup.scene;
+  const RobotModel& robot = *scene.robot;
+  ASSERT_TRUE(!scene.movables.empty() && !scene.movables.front().grasps.empty());
+  Attachment held;
+  held.movable = 0;
+  held.link = robot.tool_link();
+  held.X_LO = scene.movables.front().grasps.front().X_OG.inverse();
+  const MotionBounds held_bounds(robot, held, &scene.movables.front().mesh_O);
+  constexpr int kSubsetSegments = 60;
+  constexpr double kLengths[] = {0.05, 0.3, 1.0};  // [rad]
+  KinematicsData kin(robot);
+  std::mt19937_64 rng(13);
+  int rows_compared = 0, pairs_compared = 0;
+  for (const MotionBounds* bounds : {&setup.bounds, &held_bounds}) {
+    std::vector<int> all(bounds->num_slots());
+    for (int b = 0; b < bounds->num_slots(); ++b) all[b] = b;
+    for (int s = 0; s < kSubsetSegments; ++s) {
+      Eigen::VectorXd q_a(robot.dof()), u(robot.dof());
+      for (int j = 0; j < robot.dof(); ++j) {
+        q_a[j] = std::uniform_real_distribution<double>(robot.lower_limits()[j],
+                                                        robot.upper_limits()[j])(rng);
+        u[j] = std::normal_distribution<double>()(rng);
+      }
+      const Eigen::VectorXd q_b = (q_a + kLengths[s % 3] * u.normalized())
+                                      .cwiseMax(robot.lower_limits())
+                                      .cwiseMin(robot.upper_limits());
+      const Eigen::VectorXd dq = q_b - q_a;
+      const Eigen::VectorXd abs_dq = dq.cwiseAbs();
+      std::vector<int> subset, left_out;
+      for (int b = 0; b < bounds->num_slots(); ++b) (rng() % 2 ? subset : left_out).push_back(b);
+      EdgePointBounds full[3], part[3];
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::VectorXd q = q_a + (0.5 * k) * dq;
+        bounds->edge_point(q, dq, kin, full[k], &all);
+        bounds->edge_point(q, dq, kin, part[k], &subset);
+      }
+      SubSegmentBounds whole_full, whole_part, left_full, right_full, left_part, right_part;
+      bounds->sub_segment(full[0], full[2], abs_dq, 1.0, whole_full, &all);
+      bounds->sub_segment(part[0], part[2], abs_dq, 1.0, whole_part, &subset);
+      bounds->bisect(full[0], full[1], full[2], abs_dq, 0.0, 1.0, left_full, right_full, &all);
+      bounds->bisect(part[0], part[1], part[2], abs_dq, 0.0, 1.0, left_part, right_part, &subset);
+      const std::pair<const SubSegmentBounds*, const SubSegmentBounds*> halves[] = {
+          {&whole_full, &whole_part}, {&left_full, &left_part}, {&right_full, &right_part}};
+      for (int b : left_out) {
+        for (int k = 0; k < 3; ++k) {
+          ASSERT_TRUE((part[k].R.row(b).array() >= full[k].R.row(b).array()).all())
+              << "segment " << s << " slot " << b;
+          ASSERT_GE(part[k].V[b], full[k].V[b]) << "segment " << s << " slot " << b;
+        }
+        for (const auto& [f, p] : halves) {
+          ASSERT_TRUE((p->W.row(b).array() >= f->W.row(b).array()).all())
+              << "segment " << s << " slot " << b;
+          ASSERT_GE(p->rates[b], f->rates[b]) << "segment " << s << " slot " << b;
+          ASSERT_TRUE(std::isfinite(p->rates[b])) << "segment " << s << " slot " << b;
+        }
+        ++rows_compared;
+      }
+      if (bounds != &setup.bounds) continue;  // the certifier's pairs hold no object
+      for (std::size_t pair = 0; pair < setup.static_certifier.model().num_pairs(); ++pair) {
+        for (const auto& [f, p] : halves) {
+          const double lambda_part = certifier.motion_bound(pair, p->W, p->rates, p->abs_dq);
+          ASSERT_TRUE(std::isfinite(lambda_part)) << "segment " << s << " pair " << pair;
+          ASSERT_GE(lambda_part, certifier.motion_bound(pair, f->W, f->rates, f->abs_dq))
+              << "segment " << s << " pair " << pair;
+        }
+        ++pairs_compared;
+      }
+    }
+  }
+  EXPECT_GT(rows_compared, 500);
+  EXPECT_GT(pairs_compared, 500);
 }
 
 }  // namespace
