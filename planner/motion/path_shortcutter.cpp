@@ -1,6 +1,7 @@
 #include "planner/motion/path_shortcutter.h"
 
 #include <algorithm>
+#include <cassert>
 #include <random>
 
 namespace attache::motion {
@@ -38,6 +39,7 @@ double path_length(const std::vector<Eigen::VectorXd>& path) {
 
 ShortcutStats shortcut_path(std::vector<Eigen::VectorXd>& path, PathChecker& checker,
                             const ShortcutOptions& options, const PlanControl& control) {
+  assert(options.min_relative_gain >= 0 && options.min_relative_gain < 1);
   ShortcutStats stats;
   stats.length_before = stats.length_after = path_length(path);
   if (path.size() < 3) return stats;

@@ -20,12 +20,13 @@ struct ShortcutOptions {
   /// (shortcutting was ~70 % of a reused-roadmap query).
   int max_attempts = 12;
   int max_failures_in_row = 4;  ///< stop early when the path stopped improving
-  /// A shortcut must save at least this fraction of the stretch it replaces to be certified (a
-  /// trial below counts as a failure). Certifying a long shortcut costs about as much however
-  /// little it saves: on the tables queries of bench_motion (2026-12-17) half of the accepted
-  /// shortcuts saved under 1 % of the path and took 40 % of the shortcutting CPU. At 0.02
-  /// (instead of 0.001) the configuration evaluations of the tables / dexterity home queries
-  /// drop 21 / 38 %, paths grow 0.1-1.8 %.
+  /// A shortcut must save at least this fraction of the stretch of the path it replaces (not of
+  /// the whole path) to be certified; a trial below counts as a failure toward
+  /// max_failures_in_row. In [0, 1) (asserted by shortcut_path). Certifying a long shortcut costs
+  /// about as much however little it saves: on the tables queries of bench_motion (2026-12-17) half
+  /// of the accepted shortcuts saved under 1 % of the path and took 40 % of the shortcutting CPU.
+  /// At 0.02 (instead of 0.001) the configuration evaluations of the tables / dexterity home
+  /// queries drop 21 / 38 %, paths grow 0.1-1.8 %.
   double min_relative_gain = 0.02;
   /// Midpoints per geometry group one shortcut may need; a shortcut grazing the safety distance
   /// is dropped instead (one took 22 000 evaluations in the dexterity scene).

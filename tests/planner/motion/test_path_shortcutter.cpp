@@ -58,13 +58,15 @@ TEST(PathShortcutter, SharpCornerIsCutAndASmallGainIsNotCertified) {
   for (std::size_t i = 0; i < flat.size(); ++i) EXPECT_EQ(flat[i], flat_before[i]);
 
   // A right angle at the corner: chords save up to 29 %, well above the minimum.
-  std::vector<Eigen::VectorXd> sharp = kinked(scene, kLength, 1.0 - std::sin(M_PI / 4));
+  std::vector<Eigen::VectorXd> sharp = kinked(scene, kLength, 1.0 - std::sin(EIGEN_PI / 4));
   PathChecker sharp_checker(roadmap, {});
   ASSERT_TRUE(sharp_checker.certify_path(sharp)) << "the test path must be free";
   const double length_before = path_length(sharp);
   const ShortcutStats sharp_stats = shortcut_path(sharp, sharp_checker, options, PlanControl{});
   EXPECT_GT(sharp_stats.accepted, 0);
-  EXPECT_LT(path_length(sharp), (1.0 - options.min_relative_gain) * length_before);
+  // Every accepted shortcut saves at least min_relative_gain of the stretch it replaces, which
+  // bounds no fraction of the whole path: the path is only known to be shorter.
+  EXPECT_LT(path_length(sharp), length_before);
   EXPECT_EQ(sharp.front(), scene.q_initial);
   EXPECT_DOUBLE_EQ(sharp.back()[0], scene.q_initial[0] + kLength);
   EXPECT_TRUE(PathChecker(roadmap, {}).certify_path(sharp));
