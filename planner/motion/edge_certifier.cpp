@@ -109,18 +109,23 @@ bool EdgeCertifier::clearance_for_motion(ClearanceQuery& query, const Eigen::Vec
       // (ClearanceQuery::cheap_lower_bound), so the kinematics and radii are computed only
       // once a pair needs them: most pairs of the far movables' factors never do.
       const double want_range = base + 0.5 * motion_bound(p, bounds_.range_weights(), abs_dq);
-      if (query.cheap_lower_bound(p) >= want_range) {
-        want = want_range;
-      } else {
-        if (!have_weights) {
-          KinematicsData kin(*bounds_.robot_model());
-          RadiusTable R;
-          bounds_.radii_at(q, kin, R, &used_slots_);
-          bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
-          have_weights = true;
-        }
-        want = base + 0.5 * motion_bound(p, W, abs_dq);
+      const double cheap = query.cheap_lower_bound(p);
+      if (cheap >= want_range) {
+        // What lower_bound(p, want_range) would answer, without computing the spheres again.
+        // Counted as the pair query it stands for.
+        eta[p] = cheap;
+        ++stats.pair_queries;
+        if (!(eta[p] > safety_)) return false;
+        continue;
       }
+      if (!have_weights) {
+        KinematicsData kin(*bounds_.robot_model());
+        RadiusTable R;
+        bounds_.radii_at(q, kin, R, &used_slots_);
+        bounds_.segment_weights(R, nullptr, abs_dq, W, &used_slots_);
+        have_weights = true;
+      }
+      want = base + 0.5 * motion_bound(p, W, abs_dq);
     }
     eta[p] = query.lower_bound(p, want);
     ++stats.pair_queries;

@@ -366,17 +366,19 @@ TEST(EdgeCertifier, CheapBoundsGiveTheBoundsOfTheConfigurationDependentWant) {
     ASSERT_EQ(a, b) << "configuration " << i;
     ASSERT_EQ(hidden_stats.pair_queries, shown_stats.pair_queries) << "configuration " << i;
     ASSERT_EQ(eta_hidden.size(), eta_shown.size());
-    ASSERT_EQ(hidden.wants.size(), shown.wants.size());
-    for (std::size_t p = 0; p < shown.wants.size(); ++p) {
+    // The hidden query is asked every pair up to where the check stopped; the shown one only
+    // the pairs its cheap bound does not settle.
+    ASSERT_GE(hidden.wants.size(), shown.wants.size());
+    for (std::size_t p = 0; p < hidden.wants.size(); ++p) {
       ASSERT_EQ(eta_hidden[p], eta_shown[p]) << "configuration " << i << " pair " << p;
-      // A pair is asked for its own want unless its cheap bound clears a larger one, which
-      // lower_bound() then answers with that same cheap bound.
-      if (shown.wants[p] == hidden.wants[p]) {
+      if (p < shown.wants.size() && !std::isnan(shown.wants[p])) {
+        ASSERT_EQ(shown.wants[p], hidden.wants[p]) << "configuration " << i << " pair " << p;
         ++computed;
         continue;
       }
-      ASSERT_LT(hidden.wants[p], shown.wants[p]) << "configuration " << i << " pair " << p;
-      ASSERT_GE(shown.cheap_lower_bound(p), shown.wants[p]) << "configuration " << i;
+      // Settled without a lower_bound() call: the cheap bound clears the pair's own want, so
+      // lower_bound() would have answered it.
+      ASSERT_GE(shown.cheap_lower_bound(p), hidden.wants[p]) << "configuration " << i;
       ASSERT_EQ(eta_shown[p], shown.cheap_lower_bound(p)) << "configuration " << i;
       ++settled;
     }
