@@ -23,6 +23,11 @@ double uniform01(std::mt19937_64& rng) {
 /// transfers up to 0.010 s; 0.75 0.034-0.042 s and 0.006-0.008 s).
 constexpr double kLazyStepPerDistance = 0.75;
 
+/// Deepest bisection of a lazy edge's validity probes (2^k - 1 probes at depth k): bounds the
+/// probes, and keeps `parts` from overflowing, for a tiny or non-positive probe_resolution. The
+/// defaults (lazy_step 2.797, resolution 0.45) need depth 3.
+constexpr int kMaxProbeDepth = 16;
+
 /// Keeps the tree's random stream apart from the shortcutter's, which uses the same query seed.
 constexpr std::uint64_t kSeedSalt = 0x7265657472656574ULL;
 
@@ -159,7 +164,8 @@ class Trees {
     const Eigen::VectorXd dq = b - a;
     const double length = dq.norm();
     GroupClearance scratch;
-    for (int parts = 2; length / (parts / 2) > resolution_; parts *= 2) {
+    for (int depth = 1, parts = 2; depth <= kMaxProbeDepth && length / (parts / 2) > resolution_;
+         ++depth, parts *= 2) {
       for (int k = 1; k < parts; k += 2) {
         if (!checker_.clearance(a + (static_cast<double>(k) / parts) * dq, scratch, zero_))
           return false;
@@ -221,6 +227,8 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
   // A step that is not positive would never get closer in the connect loop below.
   assert(options.step > 0 && options.lazy_step >= options.step && "tree steps must be positive");
   assert((!options.lazy || options.probe_resolution > 0) && "probe resolution must be positive");
+  // Release builds: no trees rather than an endless connect loop.
+  if (!(options.step > 0) || !std::isfinite(options.step)) return result;
   if (options.max_samples <= 0 || goals.empty()) return result;
   if (options.lazy && options.certified_rounds > 0) {
     // Certified short-step trees first: easy queries connect within a few rounds, on a nearly
@@ -251,7 +259,9 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     double nearest_goal = std::numeric_limits<double>::infinity();
     for (const Eigen::VectorXd& g : goals)
       nearest_goal = std::min(nearest_goal, (g - start).norm());
-    step = std::clamp(kLazyStepPerDistance * nearest_goal, options.step, options.lazy_step);
+    // Ordered bounds: std::clamp with lazy_step < step (asserted against above) is undefined.
+    step = std::clamp(kLazyStepPerDistance * nearest_goal, options.step,
+                      std::max(options.step, options.lazy_step));
   }
   Trees trees(roadmap, factors, options, step);
   if (!trees.add_root(kStart, start, 0)) return result;

@@ -38,7 +38,7 @@ struct TreeOptions {
   int max_samples = 600;
   /// Longest straight extension of the certified trees [rad, joint-space Euclidean]. Longer
   /// steps need fewer nodes but more bisection per edge; node bounds are resolved for steps of
-  /// this length.
+  /// this length. Must be positive and finite (asserted; release builds run no trees else).
   double step = 0.3;
   /// Lazy trees (see the file comment): long steps checked by validity probes only, the path
   /// certified when the trees meet.
@@ -55,7 +55,8 @@ struct TreeOptions {
   /// from its start to the nearest goal (longer first steps only make detours).
   double lazy_step = 2.797;
   /// Largest joint-space distance between validity probes on a lazy edge [rad]: an edge of
-  /// length L gets 2^k - 1 probes in bisection order, the smallest k with L / 2^k <= this.
+  /// length L gets 2^k - 1 probes in bisection order, the smallest k with L / 2^k <= this, k at
+  /// most 16 (so a tiny or non-positive value, asserted against, stays bounded).
   double probe_resolution = 0.45;
   std::uint64_t seed = 1;
 };

@@ -557,8 +557,8 @@ PlannerOptions planner_options(std::uint64_t roadmap_seed, bool trees) {
   }
   if (g_tree_probe > 0) o.connector.trees.probe_resolution = g_tree_probe;
   if (g_tree_samples > 0) {
-    (o.connector.trees.lazy ? o.connector.trees.lazy_max_samples
-                            : o.connector.trees.max_samples) = g_tree_samples;
+    (o.connector.trees.lazy ? o.connector.trees.lazy_max_samples : o.connector.trees.max_samples) =
+        g_tree_samples;
   }
   if (!trees) o.connector.trees.max_samples = 0;
   o.keep_paths = g_keep_paths;
@@ -620,6 +620,24 @@ int main(int argc, char** argv) {
                    "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
                    "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b] "
                    "[--ompl-range R] [--tree-lazy 0|1] [--tree-probe R]\n");
+      return 64;
+    }
+  }
+  {
+    // TreeOptions only asserts on these (Release: undefined or endless); refuse them here.
+    const TreeOptions defaults;
+    const bool lazy = g_tree_lazy >= 0 ? g_tree_lazy != 0 : defaults.lazy;
+    const char* bad = nullptr;
+    if (!std::isfinite(g_tree_step) || g_tree_step < 0)
+      bad = "--tree-step must be a finite length >= 0 (0: the default)";
+    else if (lazy && g_tree_step > 0 && g_tree_step < defaults.step)
+      bad = "--tree-step of lazy trees (their lazy_step) must be >= TreeOptions::step";
+    else if (!lazy && g_tree_step > defaults.lazy_step)
+      bad = "--tree-step of certified trees must be <= TreeOptions::lazy_step";
+    else if (!std::isfinite(g_tree_probe) || g_tree_probe < 0)
+      bad = "--tree-probe must be a finite length >= 0 (0: the default)";
+    if (bad != nullptr) {
+      std::fprintf(stderr, "bench_motion: %s\n", bad);
       return 64;
     }
   }
