@@ -239,7 +239,9 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     certified.lazy = false;
     certified.max_samples = options.certified_rounds;
     TreeResult first = connect_with_trees(roadmap, factors, start, goals, certified, control);
-    if (first.status != PlanStatus::NoPath || first.samples < options.certified_rounds)
+    // A stop in the last certified round still goes on to the lazy trees, which report it
+    // before their first round: the same calls as before such stops were reported.
+    if (first.status == PlanStatus::Success || first.samples < options.certified_rounds)
       return first;
     TreeOptions lazy = options;
     lazy.certified_rounds = 0;
@@ -311,6 +313,10 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     result.status = PlanStatus::Success;
     break;
   }
+  // A stop in the last round, in a connect loop or while certifying ends the loop without a
+  // verdict: report it, not NoPath.
+  if (result.status == PlanStatus::NoPath && control.should_stop())
+    result.status = stop_status(control);
   result.nodes = trees.added();
   result.edges_certified = trees.certified();
   result.edges_rejected = trees.rejected();
