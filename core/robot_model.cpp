@@ -237,23 +237,24 @@ class RobotModelBuilder {
   }
 
   TriangleMesh collision_mesh(const urdf::Link& ulink) {
-    TriangleMesh merged;
-    for (std::size_t i = 0; i < ulink.collision_array.size(); ++i) {
-      const urdf::Collision& c = *ulink.collision_array[i];
-      if (!c.geometry) continue;
-      merged.append(geometry_mesh(*c.geometry, ulink.name, kCollision, i), to_isometry(c.origin));
-    }
-    return merged;
+    return merged_mesh(ulink.collision_array, ulink.name, kCollision);
   }
 
   // A broken visual is reported like a broken collision element, although planning never uses
   // it: a view that silently showed the collision mesh instead would be a wrong answer too.
   TriangleMesh visual_mesh(const urdf::Link& ulink) {
+    return merged_mesh(ulink.visual_array, ulink.name, kVisual);
+  }
+
+  /// The geometry of urdf::Collision or urdf::Visual elements, each at its origin, in one mesh.
+  template <class Element>
+  TriangleMesh merged_mesh(const std::vector<std::shared_ptr<Element>>& elements,
+                           const std::string& link, const char* element) {
     TriangleMesh merged;
-    for (std::size_t i = 0; i < ulink.visual_array.size(); ++i) {
-      const urdf::Visual& v = *ulink.visual_array[i];
-      if (!v.geometry) continue;
-      merged.append(geometry_mesh(*v.geometry, ulink.name, kVisual, i), to_isometry(v.origin));
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      const Element& e = *elements[i];
+      if (!e.geometry) continue;
+      merged.append(geometry_mesh(*e.geometry, link, element, i), to_isometry(e.origin));
     }
     return merged;
   }
