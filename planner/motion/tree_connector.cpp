@@ -255,7 +255,8 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
   // A lazy step that is long for the way to the nearest goal only makes a detour: the first
   // step goes that far toward a random sample before the other tree connects to it, and the
   // detour's long edges are then certified and shortcut (bench_motion, transfers of 1.4-1.9
-  // rad: 0.007 -> 0.011-0.014 s median CPU with the full lazy step, 0.007 with half the way).
+  // rad: 0.011-0.014 s median CPU with the full lazy step). So the step is that distance times
+  // kLazyStepPerDistance (its figures there), kept within [step, lazy_step].
   double step = options.step;
   if (options.lazy) {
     double nearest_goal = std::numeric_limits<double>::infinity();

@@ -51,8 +51,9 @@ struct TreeOptions {
   /// and shortcut (bench_motion, tables rows: 0.010-0.015 s with lazy trees alone, 0.008-0.010 s
   /// certified or with these rounds first; the rear top grasps pay ~20 ms for them).
   int certified_rounds = 20;
-  /// Longest extension of the lazy trees [rad]; a query also caps it at 3/4 of the distance
-  /// from its start to the nearest goal (longer first steps only make detours).
+  /// Longest extension of the lazy trees [rad]. A query's lazy step is 3/4 of the distance from
+  /// its start to the nearest goal (longer first steps only make detours), but never below
+  /// `step` nor above this.
   double lazy_step = 2.797;
   /// Largest joint-space distance between validity probes on a lazy edge [rad]: an edge of
   /// length L gets 2^k - 1 probes in bisection order, the smallest k with L / 2^k <= this, k at
