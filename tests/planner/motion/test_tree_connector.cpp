@@ -6,7 +6,7 @@
 // tree of trees that do not connect is kept in the roadmap, certified. Lazy trees (long probed
 // steps, the connecting path certified when the trees meet): a lazy edge that fails
 // certification is cut and the trees go on, and a failed lazy goal tree reports as certified
-// only the edges that were.
+// only the edges that were, and only those become Free edges of the roadmap.
 
 #include <gtest/gtest.h>
 
@@ -292,34 +292,46 @@ TEST(TreeConnector, CertifiedRoundsFirstThenFreshLazyTrees) {
   expect_densely_clear(*scene, after.path, 0, after.path.size() - 1, false);
 }
 
-/// Lazy trees that do not connect: their goal tree comes back with every node valid, only the
-/// edges certified on a connecting path (rejected ones cut, their subtrees left out) marked
-/// certified, and those clear under the dense referee; the roadmap then gains Free edges only
-/// for those, never for an edge that was merely probed.
-TEST(TreeConnector, LazyGoalTreeKeepsOnlyCertifiedEdges) {
-  constexpr int kFewRounds = 150;
-  const auto scene = std::make_shared<const Scene>(
-      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+/// The free-space ends of a rear cube's top grasp in the scene without the board (a goal in a
+/// pocket): the planner's own start and goal.
+std::pair<Eigen::VectorXd, Eigen::VectorXd> top_grasp_query(
+    const std::shared_ptr<const Scene>& scene) {
   MotionPlanner planner(scene, make_proximity_clearance_world(scene), tiny(true));
-  ASSERT_TRUE(planner.prepare());
-  // A rear cube's top grasp (a goal in a pocket): the planner's own goal and start.
+  EXPECT_TRUE(planner.prepare());
   QueryOptions q;
   q.time_budget = 120;
   const MotionResult pick = planner.plan_transit(planner.initial_state(), "cube_rear1", "top_3", q);
-  ASSERT_TRUE(pick.ok()) << pick.message;
-  const Eigen::VectorXd start = pick.path[pick.free_begin];
-  const Eigen::VectorXd goal = pick.path[pick.free_end];
-  const auto world = make_proximity_clearance_world(scene);
-  Roadmap roadmap(*scene, *world, RoadmapOptions{});
+  EXPECT_TRUE(pick.ok()) << pick.message;
+  return {pick.path[pick.free_begin], pick.path[pick.free_end]};
+}
+
+/// Lazy trees on the top grasp that do not connect in a few rounds; coarse probes, so
+/// connections whose edges fail certification happen (deterministic for the default seed).
+constexpr int kFewLazyRounds = 150;
+constexpr double kCoarseProbes = 1.0;  ///< [rad]
+
+TreeOptions few_coarse_lazy_rounds() {
   TreeOptions o;
   o.lazy = true;
   o.certified_rounds = 0;
-  o.lazy_max_samples = kFewRounds;
-  o.probe_resolution = 1.0;  // coarse: connections whose edges fail certification happen
+  o.lazy_max_samples = kFewLazyRounds;
+  o.probe_resolution = kCoarseProbes;
+  return o;
+}
+
+/// Lazy trees that do not connect: their goal tree comes back with every node valid, only the
+/// edges certified on a connecting path (rejected ones cut, their subtrees left out) marked
+/// certified, and those clear under the dense referee.
+TEST(TreeConnector, LazyGoalTreeKeepsOnlyCertifiedEdges) {
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+  const auto [start, goal] = top_grasp_query(scene);
+  const auto world = make_proximity_clearance_world(scene);
+  Roadmap roadmap(*scene, *world, RoadmapOptions{});
   // The static group only (no factors): the dense check below leaves the movables out too.
-  const TreeResult t = connect_with_trees(roadmap, {}, start, {goal}, o, PlanControl{});
-  if (t.status == PlanStatus::Success) GTEST_SKIP() << "the trees connected: nothing to check";
-  ASSERT_EQ(t.status, PlanStatus::NoPath);
+  const TreeResult t =
+      connect_with_trees(roadmap, {}, start, {goal}, few_coarse_lazy_rounds(), PlanControl{});
+  ASSERT_EQ(t.status, PlanStatus::NoPath) << "the trees connected: pick fewer rounds";
   ASSERT_FALSE(t.goal_tree.empty());
   ASSERT_EQ(t.goal_tree.size(), t.goal_tree_parent.size());
   ASSERT_EQ(t.goal_tree.size(), t.goal_tree_certified.size());
@@ -338,7 +350,72 @@ TEST(TreeConnector, LazyGoalTreeKeepsOnlyCertifiedEdges) {
     expect_densely_clear(*scene, {t.goal_tree[parent], t.goal_tree[i]}, 0, 1, false);
   }
   EXPECT_GT(unchecked, 0) << "every goal-tree edge certified: the test shows nothing";
+  EXPECT_GT(certified, 0) << "no goal-tree edge certified: the test shows nothing";
   EXPECT_LE(certified, t.edges_certified - t.edges_rejected);
+}
+
+/// Roadmap node at exactly q, or -1.
+int node_at(const Roadmap& roadmap, const Eigen::VectorXd& q) {
+  const std::vector<int> nearest = roadmap.nearest(q, 1);
+  return !nearest.empty() && roadmap.node(nearest[0]).q == q ? nearest[0] : -1;
+}
+
+/// The connector keeps such a lazy goal tree in the roadmap with Free edges for the certified
+/// segments only: a merely probed segment stays out (not Free), and every Free edge the query
+/// added is clear under the dense referee. The goal tree is the one the same trees grow on a
+/// fresh roadmap (deterministic; checked by finding its certified segments as Free edges).
+TEST(TreeConnector, ConnectorKeepsOnlyTheCertifiedEdgesOfALazyGoalTree) {
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+  const auto [start, goal] = top_grasp_query(scene);
+  const auto world = make_proximity_clearance_world(scene);
+  ConnectorOptions o;
+  o.max_new_nodes = 0;  // only the roadmap, the trees and the kept goal tree
+  o.keep_goal_tree = true;
+  o.trees = few_coarse_lazy_rounds();
+  Roadmap bare(*scene, *world, RoadmapOptions{});
+  const TreeResult t = connect_with_trees(bare, {}, start, {goal}, o.trees, PlanControl{});
+  ASSERT_EQ(t.status, PlanStatus::NoPath);
+
+  Roadmap roadmap(*scene, *world, RoadmapOptions{});
+  roadmap.grow(kTinyRoadmap, PlanControl{});
+  const int edges = roadmap.num_edges();
+  MotionStats stats;
+  const ConnectResult r =
+      connect_through_roadmap(roadmap, {}, start, {goal}, o, PlanControl{}, stats);
+  ASSERT_EQ(stats.tree_samples, kFewLazyRounds) << "the trees connected: " << r.message;
+  const auto free_between = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const int na = node_at(roadmap, a), nb = node_at(roadmap, b);
+    for (int e = edges; na >= 0 && nb >= 0 && e < roadmap.num_edges(); ++e) {
+      const RoadmapEdge& edge = roadmap.edge(e);
+      if ((edge.a == na && edge.b == nb) || (edge.a == nb && edge.b == na))
+        return edge.state == EdgeState::Free;
+    }
+    return false;
+  };
+  int kept = 0, left_out = 0;
+  for (std::size_t i = 0; i < t.goal_tree.size(); ++i) {
+    const int parent = t.goal_tree_parent[i];
+    if (parent < 0) continue;
+    const bool free = free_between(t.goal_tree[parent], t.goal_tree[i]);
+    if (t.goal_tree_certified[i]) {
+      EXPECT_TRUE(free) << "certified goal-tree segment " << i << " not kept Free";
+      ++kept;
+    } else {
+      EXPECT_FALSE(free) << "probed goal-tree segment " << i << " kept as a Free edge";
+      ++left_out;
+    }
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(left_out, 0);
+  int checked = 0;
+  for (int e = edges; e < roadmap.num_edges(); ++e) {
+    const RoadmapEdge& edge = roadmap.edge(e);
+    if (edge.state != EdgeState::Free) continue;
+    expect_densely_clear(*scene, {roadmap.node(edge.a).q, roadmap.node(edge.b).q}, 0, 1, false);
+    ++checked;
+  }
+  EXPECT_GE(checked, kept);
 }
 
 }  // namespace
