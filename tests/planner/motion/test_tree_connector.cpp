@@ -127,11 +127,14 @@ TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
   const auto scene = board_scene();
   const auto [start, goal] = under_board_query(scene);
   const auto world = make_proximity_clearance_world(scene);
-  for (const bool lazy : {true, false}) {
-    SCOPED_TRACE(lazy ? "lazy trees" : "certified trees");
+  enum class Trees { Default, Lazy, Certified };
+  for (const Trees kind : {Trees::Default, Trees::Lazy, Trees::Certified}) {
+    SCOPED_TRACE(kind == Trees::Default ? "default (certified rounds, then lazy trees)"
+                 : kind == Trees::Lazy  ? "lazy trees"
+                                        : "certified trees");
     TreeOptions o;
-    o.lazy = lazy;
-    o.certified_rounds = 0;  // the lazy trees themselves
+    o.lazy = kind != Trees::Certified;
+    if (kind != Trees::Default) o.certified_rounds = 0;  // the lazy trees themselves
     o.seed = 7;
     std::vector<std::vector<Eigen::VectorXd>> paths;
     for (int run = 0; run < 2; ++run) {
@@ -141,10 +144,11 @@ TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
       EXPECT_EQ(t.goal, 0);
       EXPECT_EQ(t.path.front(), start);
       EXPECT_EQ(t.path.back(), goal);
-      // Lazy trees certify the connecting path's edges; certified ones certify as they grow.
-      if (lazy) {
+      // Lazy trees certify the connecting path's edges; certified ones certify as they grow
+      // (the default: either, by whether its certified rounds connect).
+      if (kind == Trees::Lazy) {
         EXPECT_GT(t.edges_certified, 0);
-      } else {
+      } else if (kind == Trees::Certified) {
         EXPECT_EQ(t.edges_certified, 0);
       }
       paths.push_back(t.path);
