@@ -13,6 +13,7 @@
 //                [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1]
 //                [--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b]
 //                [--ompl-range R] [--tree-lazy 0|1] [--tree-probe R]
+//                [--tree-certified-rounds N]
 //
 // --ompl 0 leaves out the OMPL rows (for profiling ours; the comparison needs them); --trees 0
 // runs ours without the certified trees (ablation); --nodes N builds
@@ -540,10 +541,12 @@ int g_initial_nodes = 0;
 /// --tree-step / --tree-samples / --tree-probe: TreeOptions (0: the planner's defaults; step and
 /// samples set lazy_step / lazy_max_samples for lazy trees, else step / max_samples).
 /// --tree-lazy 0|1: TreeOptions::lazy (-1: the default).
+/// --tree-certified-rounds N: TreeOptions::certified_rounds of lazy trees (-1: the default).
 double g_tree_step = 0;
 int g_tree_samples = 0;
 double g_tree_probe = 0;
 int g_tree_lazy = -1;
+int g_tree_certified_rounds = -1;
 /// --keep-paths 0: found paths are not added to the roadmap (PlannerOptions::keep_paths).
 bool g_keep_paths = true;
 
@@ -556,6 +559,7 @@ PlannerOptions planner_options(std::uint64_t roadmap_seed, bool trees) {
     (o.connector.trees.lazy ? o.connector.trees.lazy_step : o.connector.trees.step) = g_tree_step;
   }
   if (g_tree_probe > 0) o.connector.trees.probe_resolution = g_tree_probe;
+  if (g_tree_certified_rounds >= 0) o.connector.trees.certified_rounds = g_tree_certified_rounds;
   if (g_tree_samples > 0) {
     (o.connector.trees.lazy ? o.connector.trees.lazy_max_samples : o.connector.trees.max_samples) =
         g_tree_samples;
@@ -609,6 +613,8 @@ int main(int argc, char** argv) {
       g_tree_samples = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--tree-probe"))
       g_tree_probe = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tree-certified-rounds"))
+      g_tree_certified_rounds = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--tree-lazy"))
       g_tree_lazy = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--trees"))
@@ -619,7 +625,8 @@ int main(int argc, char** argv) {
                    "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
                    "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
                    "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b] "
-                   "[--ompl-range R] [--tree-lazy 0|1] [--tree-probe R]\n");
+                   "[--ompl-range R] [--tree-lazy 0|1] [--tree-probe R] "
+                   "[--tree-certified-rounds N]\n");
       return 64;
     }
   }
