@@ -50,11 +50,15 @@ constexpr double kSanitizerSlowdown = 4;
 #else
 constexpr double kSanitizerSlowdown = 1;
 #endif
-/// A problem that keeps the integrated planner busy for many seconds: class2-02 with the paper's
-/// blind heuristic (--no-informed) needs ~650 geometric checks, ~60 % failing (~18 s CPU). With
-/// geometric knowledge (the default) every tables problem now solves in 1-3 s, too fast to be
-/// stopped reliably.
+/// The slowest tables problem with the paper's blind heuristic (--no-informed): ~2 s on the
+/// 2026-12-17 VM (it was ~18 s CPU when chosen), for the tests that compare whole runs.
 const char* kSlowProblem = "scenes/tables/class2-02.pddl";
+/// A goal no plan reaches — two objects on one place — that neither the delete relaxation nor the
+/// blind heuristic sees: the search keeps expanding (and calling the geometric modules) until it
+/// is stopped, however fast planning gets. The time-limit and cancellation tests need that; a
+/// solvable problem finished before the limit on a faster machine and the test skipped.
+const char* kUnreachableGoal = "(and (on red_box table2_p2) (on bottle1 table2_p2))";
+const char* kUnreachableScene = "scenes/tables.yaml";
 
 std::string source(const std::string& rel) {
   return (fs::path(ATTACHE_SOURCE_DIR) / rel).string();
@@ -361,8 +365,9 @@ TEST_F(CliBounds, IntegratedPlanningHonoursItsTimeLimit) {
   load_scene(source("scenes/tables.yaml"));
   const double load_seconds = seconds_since(t_load);
   const auto t0 = Clock::now();
-  const auto r = run_cli({"plan", "--problem", source(kSlowProblem), "--no-informed",
-                          "--time-limit", std::to_string(kLimit), "--no-validate"});
+  const auto r =
+      run_cli({"plan", "--scene", source(kUnreachableScene), "--goal", kUnreachableGoal,
+               "--no-informed", "--time-limit", std::to_string(kLimit), "--no-validate"});
   const double elapsed = seconds_since(t0) - load_seconds;
   if (r.code != kExitTimedOut && elapsed < kLimit)
     GTEST_SKIP() << "finished (exit " << r.code << ") after " << elapsed
@@ -382,8 +387,9 @@ TEST_F(CliBounds, IntegratedPlanningStopsSoonAfterCancel) {
   o.time_limit_seconds = 300;
   o.cancel = &cancel;
   o.informed = false;
-  auto result = std::async(std::launch::async,
-                           [&] { return integrated::plan_problem_file(source(kSlowProblem), o); });
+  auto result = std::async(std::launch::async, [&] {
+    return integrated::plan_scene_goal(source(kUnreachableScene), kUnreachableGoal, o);
+  });
   if (result.wait_for(std::chrono::duration<double>(kRunBeforeCancel)) == std::future_status::ready)
     GTEST_SKIP() << "planning finished before it could be cancelled";
   const auto t0 = Clock::now();
