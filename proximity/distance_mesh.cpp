@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <deque>
 #include <numeric>
 
 namespace attache::proximity {
@@ -92,6 +93,27 @@ const ConvexHull* DecompositionNode::hull(const TriangleMesh& mesh) const {
 std::size_t DecompositionNode::built_nodes() const {
   if (!split_done_.load(std::memory_order_acquire)) return 1;
   return 1 + children_[0]->built_nodes() + children_[1]->built_nodes();
+}
+
+std::size_t DistanceMesh::warm_cache(std::size_t max_indices) const {
+  const auto indices = [](const DecompositionNode& n) {
+    return n.triangles.size() + n.vertices.size();
+  };
+  std::size_t held = indices(root_);
+  std::deque<const DecompositionNode*> open{&root_};
+  while (!open.empty()) {
+    const DecompositionNode& node = *open.front();
+    open.pop_front();
+    node.hull(*mesh_);
+    // Breadth-first, so a budget cut keeps the levels every query passes through.
+    if (node.triangles.size() < 2 || held >= max_indices) continue;
+    for (int i = 0; i < 2; ++i) {
+      const DecompositionNode* c = node.child(i, *mesh_);
+      held += indices(*c);
+      open.push_back(c);
+    }
+  }
+  return held;
 }
 
 DistanceMesh::DistanceMesh(std::shared_ptr<const TriangleMesh> mesh_M) : mesh_(std::move(mesh_M)) {

@@ -58,6 +58,12 @@ class DistanceMesh {
   int triangle_of_vertex(std::uint32_t v) const { return vertex_triangle_[v]; }
   /// Nodes of the lazily built cache that exist now (1 = only the root).
   std::size_t cached_nodes() const { return root_.built_nodes(); }
+  /// Builds the cache ahead of the queries: the decomposition breadth-first from the root, each
+  /// node with its hull, so that a query never pays for a node's first use. Splitting stops once
+  /// the tree holds `max_indices` triangle and vertex indices (it may pass that by one split), so
+  /// a huge mesh gets its upper levels and stays lazy below. Returns the indices the tree holds.
+  /// Queries answer the same warm or cold. Thread-safe (the nodes' once_flags); idempotent.
+  std::size_t warm_cache(std::size_t max_indices) const;
 
  private:
   std::shared_ptr<const TriangleMesh> mesh_;

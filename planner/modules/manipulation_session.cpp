@@ -128,6 +128,10 @@ ManipulationSession::ManipulationSession(const ModuleOptions& options) : options
   po.roadmap.threads = options.threads;
   po.initial_nodes = options.initial_nodes >= 0 ? options.initial_nodes : kDefaultInitialNodes;
   if (options.growth_batch > 0) po.connector.growth_batch = options.growth_batch;
+  // One plan per session on a small roadmap touches a fraction of the geometry: building all of
+  // it up front cost more than it saved (dexterity-01 0.078 -> 0.12 s CPU, dexterity-11 with
+  // the board 0.81 -> 0.83 s median, 5 seeds), so the distance meshes stay lazy here.
+  po.precompute_geometry = false;
   // Every planner option before the planner is built: it keeps its own copy of `po`.
   if (options.tree_work_fraction > 0) po.connector.tree_work_fraction = options.tree_work_fraction;
   std::shared_ptr<const Scene> scene = scene_;

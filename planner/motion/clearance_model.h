@@ -7,6 +7,7 @@
 // a number η with η <= true distance — so that is all this interface promises.
 
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -121,6 +122,11 @@ class ClearanceWorld {
   /// state.attached is set; Movable indices have an entry in state.X_WM.
   virtual std::unique_ptr<ClearanceModel> make_model(std::vector<BodyPair> pairs,
                                                      const GeometryState& state) const = 0;
+  /// Builds now what the world would otherwise build on first use inside a query (our engine:
+  /// the distance meshes' decomposition trees and hulls), so that later queries run at their
+  /// steady cost. Stops early when `should_stop` says so (what is not built stays lazy, answers
+  /// are the same). Optional (the default does nothing); idempotent; thread-safe like the rest.
+  virtual void precompute(const std::function<bool()>& should_stop) const { (void)should_stop; }
 };
 
 }  // namespace attache::motion

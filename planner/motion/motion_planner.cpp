@@ -130,13 +130,18 @@ std::size_t MotionPlanner::cached_factors() const {
 
 bool MotionPlanner::prepare(const PlanControl& control) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (prepared_) return true;
+  if (!prepared_) build_initial(control);
+  return prepared_;
+}
+
+void MotionPlanner::build_initial(const PlanControl& control) {
+  if (options_.precompute_geometry)
+    world_->precompute([&control] { return control.should_stop(); });
   const int missing = options_.initial_nodes - roadmap_->num_nodes();
   if (missing > 0) roadmap_->grow(missing, control);
-  if (control.should_stop()) return false;
-  if (options_.connector.eager_edges && !roadmap_->certify_all(control)) return false;
+  if (control.should_stop()) return;
+  if (options_.connector.eager_edges && !roadmap_->certify_all(control)) return;
   prepared_ = true;
-  return true;
 }
 
 WorldState MotionPlanner::initial_state() const {
@@ -203,18 +208,13 @@ bool MotionPlanner::begin(QueryContext& ctx) {
 
   if (!prepared_) {
     const auto t0 = Clock::now();
-    const int missing = options_.initial_nodes - roadmap_->num_nodes();
-    if (missing > 0) roadmap_->grow(missing, ctx.control);
-    if (!ctx.control.should_stop() && options_.connector.eager_edges) {
-      roadmap_->certify_all(ctx.control);
-    }
+    build_initial(ctx.control);
     ctx.result.stats.roadmap_seconds += seconds_since(t0);
-    if (ctx.control.should_stop()) {
+    if (!prepared_) {
       ctx.result.status = stop_status(ctx.control);
       ctx.result.message = "stopped while building the roadmap";
       return false;
     }
-    prepared_ = true;
   }
   // The initial roadmap is the scene's, not the query's: the work budget starts after it.
   // temporaries are still empty: an absolute count (work_used subtracts work_before, so reset

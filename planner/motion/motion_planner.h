@@ -49,6 +49,12 @@ struct PlannerOptions {
   double lift_distance = 0.05;    ///< held object lifted / lowered this far along its z axis [m]
   double default_velocity = 1.0;  ///< for joints without a URDF limit [rad/s]
   double acceleration_per_velocity = 2.0;  ///< acceleration limit = this × velocity limit [1/s]
+  /// With the initial roadmap, build the world's lazily built geometry too
+  /// (ClearanceWorld::precompute; ~40 ms for the bundled scenes), so no query pays for it: cold,
+  /// the first queries on a fresh world spent ~11 % of their instructions building hulls. Worth it
+  /// for a planner that answers many queries; a short-lived one that touches little of the geometry
+  /// may turn it off.
+  bool precompute_geometry = true;
 };
 
 /// One planner per scene. Not thread-safe for concurrent queries: calls serialise on an internal
@@ -104,6 +110,8 @@ class MotionPlanner {
   void check_state(const WorldState& state) const;
   /// Prepares the roadmap within the query's control; false (status set) if stopped.
   bool begin(QueryContext& ctx);
+  /// The initial roadmap (and precomputed geometry) within `control`; prepared_ unless stopped.
+  void build_initial(const PlanControl& control);
   MotionResult end(QueryContext& ctx);
   /// Joint limits and clearance of the start in the given groups; false (status set) if not.
   bool start_ok(QueryContext& ctx, const Eigen::VectorXd& q,

@@ -248,6 +248,9 @@ class OwningProximityWorld : public ClearanceWorld {
                                              const GeometryState& state) const override {
     return world_.make_model(std::move(pairs), state);
   }
+  void precompute(const std::function<bool()>& should_stop) const override {
+    world_.precompute(should_stop);
+  }
 
  private:
   std::shared_ptr<const Scene> scene_;
@@ -265,6 +268,15 @@ ProximityClearanceWorld::ProximityClearanceWorld(const Scene& scene)
 }
 
 ProximityClearanceWorld::~ProximityClearanceWorld() = default;
+
+void ProximityClearanceWorld::precompute(const std::function<bool()>& should_stop) const {
+  for (const auto* bodies : {&impl_->links, &impl_->statics, &impl_->movables}) {
+    for (const BodyGeometry& g : *bodies) {
+      if (should_stop()) return;
+      if (g.mesh) g.mesh->warm_cache(kWarmIndicesPerMesh);
+    }
+  }
+}
 
 std::unique_ptr<ClearanceModel> ProximityClearanceWorld::make_model(
     std::vector<BodyPair> pairs, const GeometryState& state) const {

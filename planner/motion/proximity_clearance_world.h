@@ -32,6 +32,14 @@ class ProximityClearanceWorld : public ClearanceWorld {
 
   std::unique_ptr<ClearanceModel> make_model(std::vector<BodyPair> pairs,
                                              const GeometryState& state) const override;
+  /// Builds every mesh's decomposition and hulls (up to kWarmIndicesPerMesh indices per mesh;
+  /// below that, nodes stay lazy); `should_stop` is asked between meshes. Answers are the same
+  /// warm or cold.
+  void precompute(const std::function<bool()>& should_stop) const override;
+  /// Per mesh, the decomposition indices precompute() builds at most (4 M: 16 MB). The bundled
+  /// scenes' meshes (a few thousand triangles) get their whole tree; bigger ones their upper
+  /// levels.
+  static constexpr std::size_t kWarmIndicesPerMesh = std::size_t{1} << 22;
 
   struct Impl;
 

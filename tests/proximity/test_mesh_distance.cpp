@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "proximity/gjk.h"
@@ -325,6 +326,38 @@ TEST(MeshDistance, CacheIsBuiltLazilyOnlyWhereNeeded) {
   EXPECT_NEAR(r1.distance, 0.1 - 0.02 - 0.005 * std::sqrt(2.0), 2e-3);
   EXPECT_GT(da.cached_nodes(), 1u);
   EXPECT_LT(da.cached_nodes(), torus.num_triangles() / 2);
+}
+
+TEST(MeshDistance, WarmCacheBuildsTheTreeAheadAndQueriesAnswerTheSame) {
+  const auto torus = std::make_shared<TriangleMesh>(make_torus(0.1, 0.02, 32, 16));
+  const auto box = std::make_shared<TriangleMesh>(make_box(Vec3(0.01, 0.01, 0.01)));
+  const DistanceMesh cold(torus), warm(torus), db(box);
+  const std::size_t triangles = torus->num_triangles();
+  const std::size_t full = warm.warm_cache(std::numeric_limits<std::size_t>::max());
+  EXPECT_EQ(warm.cached_nodes(), 2 * triangles - 1);  // every node down to single triangles
+  EXPECT_EQ(warm.warm_cache(std::numeric_limits<std::size_t>::max()), full);  // idempotent
+  MeshDistanceScratch scratch;
+  std::mt19937 rng(4);
+  for (int i = 0; i < 50; ++i) {
+    const Isometry3 X_WB = random_pose(rng, 0.15);
+    const DistanceResult a =
+        mesh_distance(cold, Isometry3::Identity(), db, X_WB, QueryRequest::exact(), scratch);
+    const DistanceResult b =
+        mesh_distance(warm, Isometry3::Identity(), db, X_WB, QueryRequest::exact(), scratch);
+    EXPECT_EQ(a.distance, b.distance) << i;
+  }
+  EXPECT_EQ(warm.cached_nodes(), 2 * triangles - 1);  // the queries found nothing left to build
+
+  // A budget keeps the upper levels only, passing it by at most one split.
+  const DistanceMesh capped(torus);
+  const std::size_t root = triangles + torus->num_vertices();
+  const std::size_t budget = 3 * root;
+  const std::size_t held = capped.warm_cache(budget);
+  EXPECT_GE(held, budget);
+  EXPECT_LT(held, budget + triangles + 2 * torus->num_vertices());
+  EXPECT_GT(capped.cached_nodes(), 3u);
+  EXPECT_LT(capped.cached_nodes(), 64u);
+  EXPECT_LT(held, full);
 }
 
 TEST(MeshDistance, WorkIsFarBelowBruteForce) {
