@@ -330,6 +330,40 @@ TEST(MotionPlanner, ReportsProgressAndHonoursCancellation) {
   EXPECT_EQ(r.status, PlanStatus::Cancelled);
 }
 
+/// Our world, counting ClearanceWorld::precompute calls.
+class CountingWorld : public ClearanceWorld {
+ public:
+  explicit CountingWorld(std::shared_ptr<const Scene> scene)
+      : world_(make_proximity_clearance_world(std::move(scene))) {}
+  std::unique_ptr<ClearanceModel> make_model(std::vector<BodyPair> pairs,
+                                             const GeometryState& state) const override {
+    return world_->make_model(std::move(pairs), state);
+  }
+  void precompute(const std::function<bool()>& should_stop) const override {
+    ++calls;
+    world_->precompute(should_stop);
+  }
+  mutable std::atomic<int> calls{0};
+
+ private:
+  std::shared_ptr<const ClearanceWorld> world_;
+};
+
+TEST(MotionPlanner, PrecomputesTheGeometryOnceWithTheInitialRoadmapIfAsked) {
+  const auto scene = load("tables");
+  const std::string grasp = scene->movables.front().grasps.front().name;
+  for (bool precompute : {true, false}) {
+    PlannerOptions o = test_options();
+    o.precompute_geometry = precompute;
+    const auto world = std::make_shared<CountingWorld>(scene);
+    MotionPlanner planner(scene, world, o);
+    EXPECT_EQ(world->calls, 0);  // not at construction: prepare() or the first query does it
+    planner.plan_transit(planner.initial_state(), "red_box", grasp, {});
+    planner.plan_transit(planner.initial_state(), "red_box", grasp, {});
+    EXPECT_EQ(world->calls, precompute ? 1 : 0) << precompute;
+  }
+}
+
 TEST(MotionPlanner, BadNamesAreUserErrors) {
   const auto scene = load("tables");
   MotionPlanner planner(scene, make_proximity_clearance_world(scene), test_options());
