@@ -28,6 +28,21 @@
 // are left out (every planner solves them with one edge); of the rest, up to K per kind in
 // scene order. Validity for all planners: every pair (links vs. statics, self, movables; held
 // object vs. statics, movables, non-gripper links) > safety distance.
+//
+// OMPL's random streams are fixed per run: each OMPL run (planner, scene, query kind and name,
+// seed index k = 1..N of --seeds) gets the seed splitmix64(FNV-1a-64("planner|scene|kind|name|k"))
+// — derived mechanically from what names the run, never chosen by looking at results. Its state
+// samplers (RRTConnect's sampler_; PRM's valid-state sampler and its random-bounce sampler) are
+// allocated through StateSpace::setStateSamplerAllocator with RNG::setLocalSeed(seed mixed with
+// the sampler's allocation index), and RNG::setSeed(seed) before the run fixes the instance seeds
+// of OMPL's private generators created during it (the PathSimplifier's, PRM's rng_, GNAT's pivot
+// selection; OMPL 1.5 reseeds its seed generator then, after logging that earlier generators are
+// not affected). So a query with the same seed index draws the same numbers whatever else ran in
+// the process (--scenes / --kinds / --ompl-planners subsets included). RRTConnect is then
+// deterministic: the same validity checks, tree states and simplified path per run (only its CPU
+// time varies). PRM is not and cannot be: it grows and expands its roadmap in time slices while
+// another thread polls for a solution every millisecond, so how many of the (fixed) draws it
+// uses before it stops depends on timing and load.
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
@@ -43,6 +58,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -80,6 +96,38 @@ bool g_referee = true;
 /// extent, 2.797 rad for this arm) — to compare step lengths with TreeOptions::step.
 double g_ompl_range = 0;
 
+/// FNV-1a (64 bit) of a run's name: a fixed, documented function, so OMPL's seeds follow from the
+/// run's identity alone.
+std::uint64_t fnv1a(const std::string& text) {
+  constexpr std::uint64_t kOffsetBasis = 0xcbf29ce484222325ULL;
+  constexpr std::uint64_t kPrime = 0x100000001b3ULL;
+  std::uint64_t h = kOffsetBasis;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= kPrime;
+  }
+  return h;
+}
+
+/// splitmix64 finaliser folded to OMPL's 32-bit seeds (the same mix as the roadmap's seeds).
+std::uint32_t mix_seed(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return static_cast<std::uint32_t>(x) | 1u;  // OMPL treats seed 0 as "unset"
+}
+
+/// OMPL's uniform real-vector sampler with a generator seeded by the bench, so a run's draws do
+/// not depend on how many OMPL generators the process created before it.
+class SeededOmplSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededOmplSampler(const ob::StateSpace* space, std::uint32_t seed)
+      : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -111,10 +159,13 @@ struct Run {
   double seconds = 0, length = 0;
   double cpu = 0;  ///< process CPU seconds
   int colliding_edges = 0;
-  /// OMPL only (--verbose): validity checks of solve(), planner-data states, RRTConnect's range.
+  /// OMPL only (--verbose): validity checks of solve(), planner-data states, RRTConnect's range,
+  /// the run's seed and how many state samplers the planner allocated from it.
   long long checks = 0;
   int states = 0;
   double range = 0;
+  std::uint32_t ompl_seed = 0;
+  int samplers = 0;
 };
 
 /// Every pair a configuration of `state` must keep apart (static + dynamic).
@@ -188,8 +239,20 @@ class Referee {
   Eigen::VectorXd travel_weights_;
 };
 
-Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclClearanceWorld& fcl,
-             const Query& q, double time_limit) {
+/// The seed of one OMPL run (see the header comment): `seed_index` is 1..N of --seeds.
+std::uint32_t ompl_run_seed(const std::string& planner, const std::string& scene_name,
+                            const Query& q, int seed_index) {
+  return mix_seed(fnv1a(planner + "|" + scene_name + "|" + q.kind + "|" + q.name + "|" +
+                        std::to_string(seed_index)));
+}
+
+Run run_ompl(const std::string& planner, const Scene& scene, const std::string& scene_name,
+             const testing::FclClearanceWorld& fcl, const Query& q, double time_limit,
+             int seed_index) {
+  const std::uint32_t run_seed = ompl_run_seed(planner, scene_name, q, seed_index);
+  // Before any OMPL object of this run exists: the generators OMPL keeps private (simplifier,
+  // PRM's rng_, GNAT pivots) take their instance seeds from this sequence, in creation order.
+  ompl::RNG::setSeed(run_seed);
   const int dof = scene.robot->dof();
   auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
   ob::RealVectorBounds limits(dof);
@@ -198,6 +261,15 @@ Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclC
     limits.setHigh(j, scene.robot->upper_limits()[j]);
   }
   space->setBounds(limits);
+  // Every state sampler of the run (RRTConnect's; PRM's valid-state sampler allocates its inner
+  // one here too) gets its own stream: the run seed mixed with the allocation index, so two
+  // samplers of one planner never draw the same numbers.
+  auto samplers = std::make_shared<int>(0);
+  space->setStateSamplerAllocator([run_seed, samplers](const ob::StateSpace* s) {
+    const std::uint64_t index = static_cast<std::uint64_t>((*samplers)++);
+    return std::make_shared<SeededOmplSampler>(s,
+                                               mix_seed((std::uint64_t{run_seed} << 32) | index));
+  });
   og::SimpleSetup ss(space);
   Referee checker(scene, fcl, q.state);
   long long checks = 0;
@@ -229,6 +301,8 @@ Run run_ompl(const std::string& planner, const Scene& scene, const testing::FclC
   r.seconds = since(t0);
   r.cpu = cpu_now() - c0;
   r.checks = solve_checks;
+  r.ompl_seed = run_seed;
+  r.samplers = *samplers;
   if (g_verbose) {
     ob::PlannerData data(ss.getSpaceInformation());
     ss.getPlannerData(data);
@@ -648,8 +722,9 @@ int main(int argc, char** argv) {
       return 64;
     }
   }
+  // Silences, among the rest, OMPL's error that RNG::setSeed comes after generation started:
+  // run_ompl reseeds on purpose before every run (header comment).
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(1);
   std::printf(
       "time limit %.1f s per query; %d seeds; up to %d queries per kind and scene; trees %s; "
       "colliding = edges of returned paths that collide under a dense FCL check (1 mm steps)\n\n",
@@ -704,15 +779,16 @@ int main(int argc, char** argv) {
           if (!g_ompl_planners.empty() &&
               ("," + g_ompl_planners + ",").find(std::string(",") + p + ",") == std::string::npos)
             continue;
-          Run o = run_ompl(p, *scene, fcl, q, time_limit);
+          Run o = run_ompl(p, *scene, name, fcl, q, time_limit, seed + 1);
           o.seed = seed;
           runs[q.kind][std::string("OMPL ") + p + " + FCL"].push_back(o);
           if (g_verbose) {
             std::fprintf(stderr,
-                         "  OMPL %s %s %s: %s cpu %.3f s length %.2f colliding %d | checks %lld "
-                         "states %d range %.3f\n",
-                         p, q.kind.c_str(), q.name.c_str(), o.ok ? "ok" : "failed", o.cpu, o.length,
-                         o.colliding_edges, o.checks, o.states, o.range);
+                         "  OMPL %s %s %s seed %d (%u, %d samplers): %s cpu %.3f s length %.4f "
+                         "colliding %d | checks %lld states %d range %.3f\n",
+                         p, q.kind.c_str(), q.name.c_str(), seed + 1, o.ompl_seed, o.samplers,
+                         o.ok ? "ok" : "failed", o.cpu, o.length, o.colliding_edges, o.checks,
+                         o.states, o.range);
           }
         }
       }
