@@ -32,17 +32,18 @@
 // OMPL's random streams are fixed per run: each OMPL run (planner, scene, query kind and name,
 // seed index k = 1..N of --seeds) gets the seed splitmix64(FNV-1a-64("planner|scene|kind|name|k"))
 // — derived mechanically from what names the run, never chosen by looking at results. Its state
-// samplers (RRTConnect's sampler_; PRM's valid-state sampler and its random-bounce sampler) are
-// allocated through StateSpace::setStateSamplerAllocator with RNG::setLocalSeed(seed mixed with
-// the sampler's allocation index), and RNG::setSeed(seed) before the run fixes the instance seeds
-// of OMPL's private generators created during it (the PathSimplifier's, PRM's rng_, GNAT's pivot
-// selection; OMPL 1.5 reseeds its seed generator then, after logging that earlier generators are
-// not affected). So a query with the same seed index draws the same numbers whatever else ran in
-// the process (--scenes / --kinds / --ompl-planners subsets included). RRTConnect is then
-// deterministic: the same validity checks, tree states and simplified path per run (only its CPU
-// time varies). PRM is not and cannot be: it grows and expands its roadmap in time slices while
-// another thread polls for a solution every millisecond, so how many of the (fixed) draws it
-// uses before it stops depends on timing and load.
+// samplers (StateSpace::setup's projection-bounds estimate; RRTConnect's sampler_; PRM's
+// valid-state and random-bounce samplers; the path repair of simplification, when a simplified
+// path needs it) are allocated through StateSpace::setStateSamplerAllocator with
+// RNG::setLocalSeed(seed mixed with the sampler's allocation index), and RNG::setSeed(seed) before
+// the run fixes the instance seeds of OMPL's private generators created during it (the
+// PathSimplifier's, PRM's rng_, GNAT's pivot selection; OMPL 1.5 reseeds its seed generator then,
+// after logging that earlier generators are not affected). So a query with the same seed index
+// draws the same numbers whatever else ran in the process (--scenes / --kinds / --ompl-planners
+// subsets included). RRTConnect is then deterministic: the same validity checks, tree states and
+// simplified path per run (only its CPU time varies). PRM is not and cannot be: it grows and
+// expands its roadmap in time slices while another thread polls for a solution every millisecond,
+// so how many of the (fixed) draws it uses before it stops depends on timing and load.
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
@@ -261,9 +262,9 @@ Run run_ompl(const std::string& planner, const Scene& scene, const std::string& 
     limits.setHigh(j, scene.robot->upper_limits()[j]);
   }
   space->setBounds(limits);
-  // Every state sampler of the run (RRTConnect's; PRM's valid-state sampler allocates its inner
+  // Every state sampler of the run (header comment; PRM's valid-state sampler allocates its inner
   // one here too) gets its own stream: the run seed mixed with the allocation index, so two
-  // samplers of one planner never draw the same numbers.
+  // samplers of one run never draw the same numbers.
   auto samplers = std::make_shared<int>(0);
   space->setStateSamplerAllocator([run_seed, samplers](const ob::StateSpace* s) {
     const std::uint64_t index = static_cast<std::uint64_t>((*samplers)++);
