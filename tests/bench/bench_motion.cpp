@@ -651,7 +651,19 @@ int main(int argc, char** argv) {
   int reuse = 100, per_kind = 4, seeds = 3;
   bool manipulation = true, ompl = true, trees = true;
   std::string scenes = "tables,dexterity,dexterity_board";
-  for (int i = 1; i + 1 < argc; i += 2) {
+  const auto usage = [] {
+    std::fprintf(stderr,
+                 "usage: bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] "
+                 "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
+                 "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
+                 "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b] "
+                 "[--ompl-range R] [--tree-lazy 0|1] [--tree-probe R] "
+                 "[--tree-certified-rounds N]\n");
+    return 64;
+  };
+  for (int i = 1; i < argc; i += 2) {
+    // Every flag takes a value: a trailing one without it ran the whole default benchmark.
+    if (i + 1 >= argc) return usage();
     if (!std::strcmp(argv[i], "--time-limit"))
       time_limit = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--reuse"))
@@ -694,16 +706,8 @@ int main(int argc, char** argv) {
       g_tree_lazy = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--trees"))
       trees = std::atoi(argv[i + 1]) != 0;
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_motion [--time-limit S] [--reuse N] [--queries K] [--seeds N] "
-                   "[--scenes a,b] [--manipulation 0|1] [--ompl 0|1] [--trees 0|1] "
-                   "[--nodes N] [--tree-step R] [--tree-samples N] [--verbose 0|1] [--referee 0|1] "
-                   "[--query-cache DIR] [--kinds a,b] [--keep-paths 0|1] [--ompl-planners a,b] "
-                   "[--ompl-range R] [--tree-lazy 0|1] [--tree-probe R] "
-                   "[--tree-certified-rounds N]\n");
-      return 64;
-    }
+    else
+      return usage();
   }
   {
     // TreeOptions only asserts on these (Release: undefined or endless); refuse them here.
