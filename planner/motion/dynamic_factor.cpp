@@ -54,6 +54,15 @@ void DynamicFactor::mark_edge_free(const Roadmap& roadmap, int edge) {
   if (edge_state_[edge] == EdgeState::Unknown) edge_state_[edge] = EdgeState::Free;
 }
 
+void DynamicFactor::adopt_node_eta(const Roadmap& roadmap, int node, std::vector<double> eta) {
+  if (trivial()) return;
+  if (node >= static_cast<int>(node_state_.size()))
+    node_state_.resize(roadmap.num_nodes(), kUnknown);
+  if (node_state_[node] != kUnknown) return;
+  node_state_[node] = kValid;
+  node_eta_.emplace(node, std::move(eta));
+}
+
 const std::vector<double>* DynamicFactor::node_eta(const Roadmap& roadmap, int node) {
   static const std::vector<double> kNone;
   if (trivial()) return &kNone;

@@ -46,6 +46,11 @@ class DynamicFactor {
   void mark_edge_free(const Roadmap& roadmap, int edge);
   /// Bounds of node n resolved to the factor's margin (cached), or nullptr if it is not valid.
   const std::vector<double>* node_eta(const Roadmap& roadmap, int node);
+  /// Takes over bounds of node n that clearance(node's q, eta) — the factor's margin — already
+  /// computed and found valid (a query's start and goals, checked before they became nodes), so
+  /// node_valid() does not evaluate the same configuration again. A node already known keeps
+  /// what it has.
+  void adopt_node_eta(const Roadmap& roadmap, int node, std::vector<double> eta);
 
   /// Uncached checks for configurations and segments that are not in the roadmap. Bounds are
   /// resolved up to s + margin (default: the factor's clearance margin).

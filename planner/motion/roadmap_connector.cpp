@@ -198,13 +198,22 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     return result;
   }
 
-  // The static bounds just computed (group 0, the roadmap's margin) are what a node keeps.
+  // The bounds just computed (static and every factor's, each group's margin) are what a node
+  // keeps: the factors take theirs over instead of evaluating the node again in node_valid()
+  // (12-15 % of the tables queries' instructions before).
   const int k_ends = std::max(options.endpoint_neighbours, roadmap.options().neighbours);
-  const int start_node = roadmap.add_configuration(start, c_start.eta[0], k_ends);
+  const auto add_end = [&](const Eigen::VectorXd& q, GroupClearance& c) {
+    const int n = roadmap.add_configuration(q, c.eta[0], k_ends);
+    if (n < 0) return n;
+    for (std::size_t f = 0; f < factors.size(); ++f)
+      factors[f]->adopt_node_eta(roadmap, n, std::move(c.eta[f + 1]));
+    return n;
+  };
+  const int start_node = add_end(start, c_start);
   std::vector<int> goal_nodes;
   std::vector<int> goal_of_node;  // parallel to goal_nodes
   for (int g : valid) {
-    const int n = roadmap.add_configuration(goals[g], c_goal[g].eta[0], k_ends);
+    const int n = add_end(goals[g], c_goal[g]);
     if (n < 0) continue;
     goal_nodes.push_back(n);
     goal_of_node.push_back(g);
