@@ -69,12 +69,14 @@ class Trees {
         typical_(Eigen::VectorXd::Constant(roadmap.dof(), options.step / std::sqrt(roadmap.dof()))),
         zero_(Eigen::VectorXd::Zero(roadmap.dof())) {}
 
-  /// Adds q as a root of tree t if it is clear in every group.
+  /// Adds q as a root of tree t if it is clear in every group. Certified trees resolve its
+  /// bounds for a typical step (their first edges are certified with them); lazy trees only
+  /// check it valid, as every lazy node, and resolve it for the edges of a connecting path.
   bool add_root(int t, const Eigen::VectorXd& q, int root) {
     TreeNode n;
     n.q = q;
     n.root = root;
-    if (!checker_.clearance(q, n.c, typical_)) return false;
+    if (!checker_.clearance(q, n.c, lazy_ ? zero_ : typical_)) return false;
     tree_[t].push_back(std::move(n));
     return true;
   }
@@ -209,8 +211,9 @@ class Trees {
   bool lazy_;
   double step_;
   double resolution_;
-  Eigen::VectorXd typical_;  ///< |Δq| of a step_-long edge in a random direction (for roots)
-  Eigen::VectorXd zero_;     ///< |Δq| = 0: validity-only checks
+  /// |Δq| of a step-long edge in a random direction (for the roots of certified trees)
+  Eigen::VectorXd typical_;
+  Eigen::VectorXd zero_;  ///< |Δq| = 0: validity-only checks
   std::vector<TreeNode> tree_[2];
   int added_ = 0;
   int certified_ = 0;
