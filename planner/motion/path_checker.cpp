@@ -87,4 +87,19 @@ bool PathChecker::certify_path(const std::vector<Eigen::VectorXd>& path) {
   return true;
 }
 
+bool PathChecker::probe(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+                        int max_depth) {
+  const Eigen::VectorXd dq = b - a;
+  const double length = dq.norm();
+  const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(a.size());
+  GroupClearance scratch;
+  for (int depth = 1, parts = 2; depth <= max_depth && length / (parts / 2) > resolution;
+       ++depth, parts *= 2) {
+    for (int k = 1; k < parts; k += 2) {
+      if (!clearance(a + (static_cast<double>(k) / parts) * dq, scratch, at_rest)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace attache::motion

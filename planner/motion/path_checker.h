@@ -39,6 +39,14 @@ class PathChecker {
                const GroupClearance& c_b);
   /// Every vertex valid and every segment certified.
   bool certify_path(const std::vector<Eigen::VectorXd>& path);
+  /// Validity probes (clearance with |Δq| = 0) of the open segment (a, b) in bisection order —
+  /// midpoint, quarters, eighths, ... — down to pieces of at most `resolution` [rad, joint-space
+  /// Euclidean], at most 2^max_depth - 1 probes; false at the first point that is not valid.
+  /// A filter, never a verdict: a segment that passes is not certified, and one that fails is
+  /// only given up (a point not proven farther than s, where certify() would bisect a long
+  /// segment level by level, each level asking every open pair for more than s, before it
+  /// reaches the blocked stretch).
+  bool probe(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, int max_depth);
 
   std::uint64_t segments_checked() const { return segments_; }
   /// Midpoint limit per group for certify() (EdgeCertifier::certify); optional segments such

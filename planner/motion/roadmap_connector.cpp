@@ -11,6 +11,16 @@ namespace attache::motion {
 
 namespace {
 
+/// Validity probes of a direct segment before its ends are resolved and it is certified
+/// (PathChecker::probe): pieces of at most this length [rad], at most 2^kDirectProbeDepth - 1
+/// probes. Direct segments of the tables queries that need the roadmap are 0.9-5.2 rad long and
+/// all blocked; certifying them until a midpoint proved them blocked was ~10 % of those queries'
+/// instructions. bench_motion tables (callgrind, 3 seeds x 3 queries; the same paths in every
+/// query of all scenes): midpoint only 1.251 G instructions, 0.45 rad / depth 3 1.195 G,
+/// 0.45 / 4 1.197 G, 0.2 / 5 1.191 G, 0.1 / 6 1.163 G, 0.05 / 7 1.163 G, 0.02 / 9 1.163 G.
+constexpr double kDirectProbeResolution = 0.1;
+constexpr int kDirectProbeDepth = 6;
+
 int edge_between(const Roadmap& roadmap, int a, int b) {
   for (const auto& [n, e] : roadmap.node(a).adjacent) {
     if (n == b) return e;
@@ -124,7 +134,11 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
   // Direct segment to the nearest goal first, its ends resolved per pair only as far as this
   // one segment needs: short moves need no roadmap at all, and when it succeeds the ends are
   // never resolved to the roadmap's margin (most of such a query's cost otherwise). When it
-  // fails, the checks below start over with node bounds.
+  // fails, the checks below start over with node bounds. Validity probes first
+  // (PathChecker::probe): a blocked direct segment is the common case for queries that need the
+  // roadmap, and resolving both ends, then bisecting the segment level by level until a
+  // midpoint proves it blocked, cost more than the rest of an easy query. A segment a probe
+  // rejects or certify() fails is not tried again below.
   int tried_direct = -1;
   if (!goals.empty()) {
     std::size_t nearest = 0;
@@ -133,11 +147,10 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     }
     const Eigen::VectorXd abs_dq = (goals[nearest] - start).cwiseAbs();
     GroupClearance a, b;
-    // Quick reject first (validity of the midpoint only, as the shortcutter does): a blocked
-    // direct segment is the common case for queries that need the roadmap, and resolving both
-    // ends for it costs more than the rest of an easy query.
-    if (checker.clearance(0.5 * (start + goals[nearest]), a, Eigen::VectorXd::Zero(start.size())) &&
-        checker.clearance(start, a, abs_dq) && checker.clearance(goals[nearest], b, abs_dq)) {
+    if (!checker.probe(start, goals[nearest], kDirectProbeResolution, kDirectProbeDepth)) {
+      tried_direct = static_cast<int>(nearest);
+    } else if (checker.clearance(start, a, abs_dq) &&
+               checker.clearance(goals[nearest], b, abs_dq)) {
       tried_direct = static_cast<int>(nearest);
       if (checker.certify(start, a, goals[nearest], b)) {
         result.status = PlanStatus::Success;
@@ -182,11 +195,13 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     result.message = "no goal configuration is clear by the safety distance";
     return result;
   }
-  // Direct segment to the nearest goal: short moves need no roadmap at all.
+  // Direct segment to the nearest valid goal, unless that one was examined above (its ends
+  // have their bounds at the margin now).
   std::stable_sort(valid.begin(), valid.end(), [&](int a, int b) {
     return (goals[a] - start).squaredNorm() < (goals[b] - start).squaredNorm();
   });
   if (valid.front() != tried_direct &&
+      checker.probe(start, goals[valid.front()], kDirectProbeResolution, kDirectProbeDepth) &&
       checker.certify(start, c_start, goals[valid.front()], c_goal[valid.front()])) {
     result.status = PlanStatus::Success;
     result.goal = valid.front();

@@ -160,20 +160,9 @@ class Trees {
   int rejected() const { return rejected_; }
 
  private:
-  /// Validity probes of the open segment (a, b) in bisection order, stopping at the first
-  /// point that is not valid. A filter only: a segment that passes is not certified.
+  /// Validity probes of the open segment (a, b) (PathChecker::probe): a filter only.
   bool probe(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    const Eigen::VectorXd dq = b - a;
-    const double length = dq.norm();
-    GroupClearance scratch;
-    for (int depth = 1, parts = 2; depth <= kMaxProbeDepth && length / (parts / 2) > resolution_;
-         ++depth, parts *= 2) {
-      for (int k = 1; k < parts; k += 2) {
-        if (!checker_.clearance(a + (static_cast<double>(k) / parts) * dq, scratch, zero_))
-          return false;
-      }
-    }
-    return true;
+    return checker_.probe(a, b, resolution_, kMaxProbeDepth);
   }
 
   /// Node bounds resolved for edges of at most abs_dq at it (cached; widened when an edge needs

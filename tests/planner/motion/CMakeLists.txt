@@ -6,7 +6,7 @@ target_include_directories(attache_motion_testing PUBLIC "${ATTACHE_SOURCE_ROOT}
 target_link_libraries(attache_motion_testing PUBLIC attache_motion PRIVATE fcl)
 
 foreach(name motion_bounds edge_certifier trajectory roadmap motion_planner tree_connector
-             pair_hint plan_control path_shortcutter recent_kinematics)
+             pair_hint plan_control path_shortcutter recent_kinematics path_checker)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp")
     attache_test(test_motion_${name} SOURCES test_${name}.cpp
                  DEPS attache_motion attache_motion_testing LABELS motion)
