@@ -28,7 +28,7 @@ class PathChecker {
   /// The same, resolving bounds only as far as straight motions from q of at most |Δq| = abs_dq
   /// (per joint) need: pair P up to s + λ_P(abs_dq) / 2 (EdgeCertifier::clearance_for_motion).
   /// A zero abs_dq checks validity only (every pair > s), which is far cheaper near obstacles
-  /// than resolving a 0.25 m margin.
+  /// than resolving a margin.
   bool clearance(const Eigen::VectorXd& q, GroupClearance& out, const Eigen::VectorXd& abs_dq);
   /// clearance(q, out) for the roadmap node at q: its static bounds and each factor's cached
   /// node bounds, computed only where not known yet (a start or goal that earlier queries made

@@ -32,8 +32,13 @@ struct RoadmapOptions {
   unsigned threads = 0;    ///< 0 = all hardware threads
   std::uint64_t seed = 1;  ///< sampler seed
   /// Clearance above the safety distance worth resolving at nodes [m]: bounds beyond
-  /// s + margin may stay loose (edges needing more bisect a little more).
-  double clearance_margin = 0.25;
+  /// s + margin may stay loose (edges needing more bisect a little more). Also the margin of
+  /// the planner's dynamic factors. 0.05 (was 0.25): resolving every pair within 0.25 m of a
+  /// node or a query's end to its tight bound cost far more than the few extra midpoints the
+  /// looser bounds need (bench_motion, callgrind, the same paths in every query: tables
+  /// 1.163 G -> 0.916 G instructions, dexterity transfers and homes 410 M -> 309 M; 0.1:
+  /// 0.923 G / 324 M, 0: 0.910 G / 309 M).
+  double clearance_margin = 0.05;
   /// Candidate samples drawn per batch per requested node (valid fraction is unknown a priori).
   int oversampling = 2;
   /// Samples are only checked valid (every pair > s, bounded queries that stop early) and get
