@@ -32,8 +32,11 @@ namespace {
 /// bounds are short. Bounds stay lower bounds, so certification is unchanged; only the split of
 /// work between ends and midpoints moves. Measured (bench_motion, tables, 2 seeds, load ~6):
 /// no cap 0.022-0.033 s median CPU per query, 0.25 m 0.014-0.022 s, 0.1 m 0.015-0.020 s, the
-/// same paths.
-constexpr double kMaxEndResolution = 0.1;
+/// same paths. 0.05 since 2026-12-17 late evening (with the node margin at 0.05 m): callgrind,
+/// bench_motion tables (3 seeds x 3 queries per kind) 0.916 G -> 0.897 G instructions (0.02:
+/// 0.903 G, 0.2: 0.965 G), dexterity transfers and homes 309 M -> 291 M, every query's path
+/// unchanged.
+constexpr double kMaxEndResolution = 0.05;
 
 }  // namespace
 

@@ -215,7 +215,7 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
 
   // The bounds just computed (static and every factor's, each group's margin) are what a node
   // keeps: the factors take theirs over instead of evaluating the node again in node_valid()
-  // (12-15 % of the tables queries' instructions before).
+  // (callgrind, bench_motion tables: 2 % of the queries' instructions before).
   const int k_ends = std::max(options.endpoint_neighbours, roadmap.options().neighbours);
   const auto add_end = [&](const Eigen::VectorXd& q, GroupClearance& c) {
     const int n = roadmap.add_configuration(q, c.eta[0], k_ends);
