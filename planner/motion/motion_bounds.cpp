@@ -1,8 +1,10 @@
 #include "planner/motion/motion_bounds.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 #include "planner/motion/recent_kinematics.h"
 
@@ -44,6 +46,53 @@ double largest_radius_on_segment(double r_a, double r_b, double s) {
   if (!(s > 0)) return std::min(r_a, r_b);
   const double t = std::clamp((r_b - r_a + s) / (2 * s), 0.0, 1.0);
   return std::min(r_a + t * s, r_b + (1 - t) * s);
+}
+
+/// Rows of radii and speeds computed at the configurations a thread evaluated last, per
+/// MotionBounds (its RecentKinematics owner key, never reused). A segment is certified in each
+/// geometry group of a query in turn — the static group and one dynamic factor per movable, the
+/// movables' factors sharing one MotionBounds — and every group computed the radii and speeds
+/// of the same bodies at the same ends and midpoints again (tables queries of bench_motion: 53 %
+/// of the radius rows were repeats). Every row depends on its own body, q (and dq) alone, so a
+/// row taken from here is the one the computation gives, bit for bit.
+struct RecentPoint {
+  std::uint64_t owner = 0;  ///< 0: empty (owners start at 1)
+  Eigen::VectorXd q;
+  RadiusTable R;  ///< rows with have_R set are radii_at's rows at q
+  std::vector<char> have_R;
+  Eigen::VectorXd dq;  ///< the velocity the rows of V are for
+  Eigen::VectorXd V;   ///< rows with have_V set are speeds at q for dq
+  std::vector<char> have_V;
+};
+
+/// Entries per thread: a group's bisection evaluates several midpoints before the next group
+/// evaluates the same ones.
+constexpr int kRecentPoints = 16;
+
+bool bitwise_equal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  // Bitwise, as RecentKinematics: -0.0 and 0.0 differ, a NaN never matches.
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+/// This thread's entry of `owner` for exactly q; a fresh one (no rows) in the oldest slot if
+/// none. Valid until the thread's next call.
+RecentPoint& recent_point(std::uint64_t owner, const Eigen::VectorXd& q, int slots, int dof) {
+  thread_local std::array<RecentPoint, kRecentPoints> entries;
+  thread_local int next = 0;
+  for (RecentPoint& e : entries) {
+    if (e.owner == owner && bitwise_equal(e.q, q)) return e;
+  }
+  RecentPoint& e = entries[next];
+  next = (next + 1) % kRecentPoints;
+  e.owner = owner;
+  e.q = q;
+  e.R.resize(slots, dof);
+  e.have_R.assign(slots, 0);
+  e.dq.resize(0);
+  e.V.resize(slots);
+  e.have_V.assign(slots, 0);
+  return e;
 }
 
 }  // namespace
@@ -111,35 +160,44 @@ void MotionBounds::radii_at(const Eigen::VectorXd& q, KinematicsData& kin, Radiu
   // Rows left out keep the whole-range weights, which bound the radii everywhere: a body missing
   // from `slots` costs looser bounds, never an unsound one.
   R = range_weights_;
-  Vec3 points_W[kMaxExactHullPoints];
+  RecentPoint& recent = recent_point(kinematics_owner_, q, num_slots(), robot_.dof());
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
   for (int row = 0; row < n_rows; ++row) {
     const int b = slots ? (*slots)[row] : row;
-    const Slot& slot = slots_[b];
-    R.row(b).setZero();
-    if (slot.hull_L.empty()) continue;
-    const Isometry3& X_WL = kin.X_WL[slot.link];
-    const std::size_t n = slot.hull_L.size();
-    for (std::size_t i = 0; i < n; ++i) points_W[i] = X_WL * slot.hull_L[i];
-    for (int j : slot.chain) {
-      const Joint& joint = robot_.joints()[j];
-      const int k = joint.q_index;
-      if (joint.type != JointType::Revolute) {
-        R(b, k) = range_weights_(b, k);
-        continue;
-      }
-      // The child frame holds the joint's axis at its origin (kinematics.cpp).
-      const Isometry3& X_WC = kin.X_WL[joint.child_link];
-      const Vec3 a = (X_WC.linear() * joint.axis_J).normalized();
-      const Vec3 o = X_WC.translation();
-      // Squared distances, one square root: this loop is most of the bound's cost.
-      double r2 = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 d = points_W[i] - o;
-        r2 = std::max(r2, (d - a * a.dot(d)).squaredNorm());
-      }
-      R(b, k) = std::min(std::sqrt(r2) + kRadiusSlack, range_weights_(b, k));
+    if (!recent.have_R[b]) {
+      radii_row(b, kin, recent.R);
+      recent.have_R[b] = 1;
     }
+    R.row(b) = recent.R.row(b);
+  }
+}
+
+void MotionBounds::radii_row(int b, const KinematicsData& kin, RadiusTable& R) const {
+  const Slot& slot = slots_[b];
+  R.row(b).setZero();
+  if (slot.hull_L.empty()) return;
+  Vec3 points_W[kMaxExactHullPoints];
+  const Isometry3& X_WL = kin.X_WL[slot.link];
+  const std::size_t n = slot.hull_L.size();
+  for (std::size_t i = 0; i < n; ++i) points_W[i] = X_WL * slot.hull_L[i];
+  for (int j : slot.chain) {
+    const Joint& joint = robot_.joints()[j];
+    const int k = joint.q_index;
+    if (joint.type != JointType::Revolute) {
+      R(b, k) = range_weights_(b, k);
+      continue;
+    }
+    // The child frame holds the joint's axis at its origin (kinematics.cpp).
+    const Isometry3& X_WC = kin.X_WL[joint.child_link];
+    const Vec3 a = (X_WC.linear() * joint.axis_J).normalized();
+    const Vec3 o = X_WC.translation();
+    // Squared distances, one square root: this loop is most of the bound's cost.
+    double r2 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 d = points_W[i] - o;
+      r2 = std::max(r2, (d - a * a.dot(d)).squaredNorm());
+    }
+    R(b, k) = std::min(std::sqrt(r2) + kRadiusSlack, range_weights_(b, k));
   }
 }
 
@@ -175,30 +233,33 @@ void MotionBounds::speeds_at(const KinematicsData& kin, const Eigen::VectorXd& d
   const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
   for (int row = 0; row < n_rows; ++row) {
     const int b = slots ? (*slots)[row] : row;
-    const Slot& slot = slots_[b];
-    V[b] = 0;
-    if (slot.hull_L.empty()) continue;
-    // v(p) = Ω × p + c: Ω = Σ a_j dq_j, c = Σ (o_j × a_j) dq_j (+ a_j dq_j when prismatic).
-    Vec3 omega = Vec3::Zero(), c = Vec3::Zero();
-    for (int j : slot.chain) {
-      const Joint& joint = robot_.joints()[j];
-      const Isometry3& X_WC = kin.X_WL[joint.child_link];
-      const Vec3 a = (X_WC.linear() * joint.axis_J).normalized();
-      const double rate = dq[joint.q_index];
-      if (joint.type == JointType::Revolute) {
-        omega += rate * a;
-        c += rate * X_WC.translation().cross(a);
-      } else {
-        c += rate * a;
-      }
-    }
-    const Isometry3& X_WL = kin.X_WL[slot.link];
-    double v2 = 0;
-    for (const Vec3& p_L : slot.hull_L) {
-      v2 = std::max(v2, (omega.cross(X_WL * p_L) + c).squaredNorm());
-    }
-    V[b] = std::sqrt(v2) + kRadiusSlack;
+    V[b] = speed_row(b, kin, dq);
   }
+}
+
+double MotionBounds::speed_row(int b, const KinematicsData& kin, const Eigen::VectorXd& dq) const {
+  const Slot& slot = slots_[b];
+  if (slot.hull_L.empty()) return 0;
+  // v(p) = Ω × p + c: Ω = Σ a_j dq_j, c = Σ (o_j × a_j) dq_j (+ a_j dq_j when prismatic).
+  Vec3 omega = Vec3::Zero(), c = Vec3::Zero();
+  for (int j : slot.chain) {
+    const Joint& joint = robot_.joints()[j];
+    const Isometry3& X_WC = kin.X_WL[joint.child_link];
+    const Vec3 a = (X_WC.linear() * joint.axis_J).normalized();
+    const double rate = dq[joint.q_index];
+    if (joint.type == JointType::Revolute) {
+      omega += rate * a;
+      c += rate * X_WC.translation().cross(a);
+    } else {
+      c += rate * a;
+    }
+  }
+  const Isometry3& X_WL = kin.X_WL[slot.link];
+  double v2 = 0;
+  for (const Vec3& p_L : slot.hull_L) {
+    v2 = std::max(v2, (omega.cross(X_WL * p_L) + c).squaredNorm());
+  }
+  return std::sqrt(v2) + kRadiusSlack;
 }
 
 void MotionBounds::segment_rates(const RadiusTable& W, const Eigen::VectorXd& abs_dq,
@@ -234,7 +295,22 @@ void MotionBounds::edge_point(const Eigen::VectorXd& q, const Eigen::VectorXd& d
                               KinematicsData& kin, EdgePointBounds& out,
                               const std::vector<int>* slots) const {
   radii_at(q, kin, out.R, slots);
-  speeds_at(kin, dq, out.V, slots);
+  // The speeds for this dq at q: other groups certify the same segment (RecentPoint).
+  RecentPoint& recent = recent_point(kinematics_owner_, q, num_slots(), robot_.dof());
+  if (!bitwise_equal(recent.dq, dq)) {
+    recent.dq = dq;
+    std::fill(recent.have_V.begin(), recent.have_V.end(), 0);
+  }
+  out.V.setConstant(num_slots(), kNoSpeedBound);
+  const int n_rows = slots ? static_cast<int>(slots->size()) : num_slots();
+  for (int row = 0; row < n_rows; ++row) {
+    const int b = slots ? (*slots)[row] : row;
+    if (!recent.have_V[b]) {
+      recent.V[b] = speed_row(b, kin, dq);
+      recent.have_V[b] = 1;
+    }
+    out.V[b] = recent.V[b];
+  }
 }
 
 void MotionBounds::sub_segment(const EdgePointBounds& start, const EdgePointBounds& end,

@@ -99,7 +99,9 @@ class MotionBounds {
   /// prismatic ones, 0 off the chain), at most the whole-range weight. `kin`: scratch made from
   /// this robot. R is resized. `slots`: if given, only these rows are computed; the rest hold the
   /// whole-range weights (range_weights()), which bound them everywhere, so a body missing from
-  /// `slots` loosens bounds but never breaks them.
+  /// `slots` loosens bounds but never breaks them. Rows this thread computed at exactly this q
+  /// (bitwise) with this MotionBounds lately are taken over, bit for bit (a segment is certified
+  /// in each geometry group of a query in turn).
   void radii_at(const Eigen::VectorXd& q, KinematicsData& kin, RadiusTable& R,
                 const std::vector<int>* slots = nullptr) const;
 
@@ -119,7 +121,8 @@ class MotionBounds {
                      const Eigen::VectorXd& V_a, const Eigen::VectorXd* V_b,
                      Eigen::VectorXd& lambda, const std::vector<int>* slots = nullptr) const;
 
-  /// Radii and speeds (for the edge's whole dq) at configuration q of an edge, into `out`.
+  /// Radii and speeds (for the edge's whole dq) at configuration q of an edge, into `out`. Rows
+  /// computed lately at exactly this q and dq are taken over, as in radii_at.
   void edge_point(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, KinematicsData& kin,
                   EdgePointBounds& out, const std::vector<int>* slots = nullptr) const;
 
@@ -158,6 +161,10 @@ class MotionBounds {
     std::vector<int> chain;    ///< actuated joints of the link's chain, distal first
   };
   void add_slot(int link, const std::vector<Vec3>& points_L);
+  /// Row b of radii_at() at the configuration of `kin`, into R.row(b).
+  void radii_row(int b, const KinematicsData& kin, RadiusTable& R) const;
+  /// Entry b of speeds_at() at the configuration of `kin` for velocity dq.
+  double speed_row(int b, const KinematicsData& kin, const Eigen::VectorXd& dq) const;
 
   /// Radii of a point set rigidly fixed in `link`'s frame, given as the maximum distance of the
   /// points from the link origin (`reach`) and the points themselves (for the exact case).

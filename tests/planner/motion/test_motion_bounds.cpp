@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "core/kinematics.h"
@@ -485,6 +486,56 @@ TEST(MotionBounds, RowsOfASlotSubsetAreTheRowsOfAllSlots) {
     }
   }
   EXPECT_GT(rows_compared, kSegments);
+}
+
+TEST(MotionBounds, RecentRowsAreTheRowsComputedAfresh) {
+  // radii_at and edge_point take rows computed at the same configuration (and, for speeds, the
+  // same dq) from a per-thread memo of recent points: the groups of a query certify the same
+  // segments in turn. Every result of a long-used MotionBounds — subsets in random order,
+  // configurations revisited after more than the memo holds, one configuration with several
+  // dq — must equal, bit for bit, the result of a MotionBounds that never saw a configuration.
+  const Scene scene = tables();
+  const RobotModel& robot = *scene.robot;
+  const Attachment a = first_object_in_first_grasp(scene);
+  const MotionBounds warm(robot, a, &scene.movables.front().mesh_O);
+  KinematicsData kin(robot);
+  std::mt19937_64 rng(47);
+  std::vector<Eigen::VectorXd> seen;
+  int compared = 0;
+  for (int s = 0; s < 3 * kSegments; ++s) {
+    Eigen::VectorXd q, q_b;
+    random_segment(robot, rng, s, q, q_b);
+    // Every third point an earlier one, mostly evicted from the memo by then.
+    if (s % 3 == 2) q = seen[rng() % seen.size()];
+    // Every fifth point a hair from the previous one: a different key, different rows.
+    if (s % 5 == 4) {
+      q = seen.back();
+      q[s % q.size()] += 1e-7;
+    }
+    seen.push_back(q);
+    std::vector<int> subset;
+    for (int b = 0; b < warm.num_slots(); ++b)
+      if (rng() % 2 == 0) subset.insert(subset.begin() + rng() % (subset.size() + 1), b);
+    const MotionBounds cold(robot, a, &scene.movables.front().mesh_O);
+    for (const Eigen::VectorXd& dq : {Eigen::VectorXd(q_b - q), Eigen::VectorXd(q - q_b).eval(),
+                                      Eigen::VectorXd(0.5 * (q_b - q))}) {
+      for (const std::vector<int>* slots :
+           std::array<const std::vector<int>*, 2>{&subset, nullptr}) {
+        EdgePointBounds w, c;
+        warm.edge_point(q, dq, kin, w, slots);
+        const MotionBounds fresh(robot, a, &scene.movables.front().mesh_O);
+        fresh.edge_point(q, dq, kin, c, slots);
+        ASSERT_TRUE(w.R == c.R) << "point " << s;
+        ASSERT_TRUE(w.V == c.V) << "point " << s;
+        RadiusTable R_w, R_c;
+        warm.radii_at(q, kin, R_w, slots);
+        cold.radii_at(q, kin, R_c, slots);
+        ASSERT_TRUE(R_w == R_c) << "point " << s;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3 * kSegments * 3 * 2);
 }
 
 }  // namespace
