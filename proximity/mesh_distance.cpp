@@ -52,6 +52,12 @@ SubMesh view(const DecompositionNode& n) {
   return s;
 }
 
+/// A triangle and how far it stays behind its hull's support plane (hash stage, before culling).
+struct SlabEntry {
+  std::uint32_t tri;
+  double slab;
+};
+
 struct Survivor {
   std::uint32_t tri;
   double slab;  // how far the triangle stays behind its hull's support plane
@@ -72,6 +78,7 @@ struct MeshDistanceScratch::Impl {
   std::vector<std::uint32_t> stamp[2];
   std::uint32_t stamp_counter[2] = {0, 0};
   std::vector<Vec3> xb;  // B's vertices in frame A, valid for the vertices of the current node
+  std::vector<SlabEntry> ca, cb;
   std::vector<Survivor> sa, sb;
   std::vector<std::uint32_t> candidate_stamp;
   SpatialHash2D hash;
@@ -114,18 +121,47 @@ class Search {
     if (static_cast<std::size_t>(c.triangle_a) >= A_.num_triangles() ||
         static_cast<std::size_t>(c.triangle_b) >= B_.num_triangles())
       return;
+    if (c.measured_a == &dA_ && c.measured_b == &dB_ &&
+        c.measured_X_AB.matrix() == X_AB_.matrix()) {
+      // The same pair at the same pose: the distance below would come out bit for bit the same.
+      TriangleDistance d;
+      d.distance = c.measured_distance;
+      d.p = c.measured_p_A;
+      d.q = c.measured_q_A;
+      d.intersecting = d.distance == 0;
+      record(c.triangle_a, c.triangle_b, d);
+      return;
+    }
     TriangleCorners tb = corners(B_, c.triangle_b);
     for (Vec3& v : tb.v) v = X_AB_ * v;
     offer(c.triangle_a, c.triangle_b, triangle_distance(corners(A_, c.triangle_a), tb));
   }
 
-  void run(const DistanceMesh& a, const DistanceMesh& b, const Vec3& initial_dir) {
-    initial_dir_ = initial_dir;
+  /// Remembers the best pair (if any) in `c` for the next query of this pair.
+  void keep(PairCoherence& c) const {
+    if (root_dir_.squaredNorm() > 0) c.direction_A = root_dir_;
+    if (best_ta_ < 0) return;
+    c.triangle_a = best_ta_;
+    c.triangle_b = best_tb_;
+    c.measured_a = &dA_;
+    c.measured_b = &dB_;
+    c.measured_X_AB = X_AB_;
+    c.measured_distance = best_;
+    c.measured_p_A = best_p_;
+    c.measured_q_A = best_q_;
+  }
+
+  void run(const DistanceMesh& a, const DistanceMesh& b, const PairCoherence* coherence) {
     SubMesh ra = view(a.root()), rb = view(b.root());
     // Without the cache, split in scratch and keep nothing but the roots' hulls (GJK on the
     // whole meshes' hulls, as the paper's stage 1).
     if (!options_.use_cache) ra.node = rb.node = nullptr;
-    visit(ra, rb, cheap_bound(ra, rb), true);
+    const double lb = cheap_bound(ra, rb);
+    if (coherence) {
+      initial_dir_ = coherence->direction_A;
+      seed(*coherence);
+    }
+    visit(ra, rb, lb, true);
   }
 
   DistanceResult result(const Isometry3& X_WA) const {
@@ -168,10 +204,6 @@ class Search {
     r.intersecting = best_ == 0;
     return r;
   }
-
-  const Vec3& root_direction() const { return root_dir_; }
-  int best_ta() const { return best_ta_; }
-  int best_tb() const { return best_tb_; }
 
  private:
   void prepare_side(int side, const TriangleMesh& m) {
@@ -218,6 +250,11 @@ class Search {
 
   void offer(std::uint32_t ta, std::uint32_t tb, const TriangleDistance& d) {
     ++stats_.triangle_tests;
+    record(ta, tb, d);
+  }
+
+  /// Takes a real pair's distance as the best so far if it is closer.
+  void record(std::uint32_t ta, std::uint32_t tb, const TriangleDistance& d) {
     if (d.distance < best_) {
       best_ = d.distance;
       best_p_ = d.p;
@@ -393,41 +430,56 @@ class Search {
   void hash_stage(const SubMesh& a, const SubMesh& b, const Vec3& n) {
     ++stats_.hash_stages;
     transform_b(b);
-    auto& sa = s_.sa;
-    auto& sb = s_.sb;
-    sa.clear();
-    sb.clear();
+    // Slabs first in small records (sorting them moves 16 bytes, not a whole Survivor), boxes
+    // only for the triangles that survive the cull.
+    auto& ca = s_.ca;
+    auto& cb = s_.cb;
+    if (ca.size() < a.ntris) ca.resize(a.ntris);
+    if (cb.size() < b.ntris) cb.resize(b.ntris);
     const auto& va = A_.vertices();
     double h_a = -kInf, h_b = kInf;
     for (std::uint32_t i = 0; i < a.ntris; ++i) {
       const Triangle& t = A_.triangles()[a.tris[i]];
       const double m = std::max({n.dot(va[t[0]]), n.dot(va[t[1]]), n.dot(va[t[2]])});
       h_a = std::max(h_a, m);
-      sa.push_back({a.tris[i], m, Aabb(), Rect()});
+      ca[i] = {a.tris[i], m};
     }
     for (std::uint32_t j = 0; j < b.ntris; ++j) {
       const Triangle& t = B_.triangles()[b.tris[j]];
       const double m = std::min({n.dot(s_.xb[t[0]]), n.dot(s_.xb[t[1]]), n.dot(s_.xb[t[2]])});
       h_b = std::min(h_b, m);
-      sb.push_back({b.tris[j], m, Aabb(), Rect()});
+      cb[j] = {b.tris[j], m};
     }
     // Any pair's distance is at least its projection onto n: gap + slab_a + slab_b.
     const double gap = std::max(0.0, h_b - h_a);
-    auto cull = [&](std::vector<Survivor>& list, bool is_a) {
+    auto cull = [&](std::vector<SlabEntry>& list, std::uint32_t count, bool is_a) {
       std::size_t k = 0;
-      for (Survivor& s : list) {
-        s.slab = is_a ? h_a - s.slab : s.slab - h_b;
-        if (!prune(gap + s.slab)) list[k++] = s;
+      for (std::uint32_t i = 0; i < count; ++i) {
+        SlabEntry e = list[i];
+        e.slab = is_a ? h_a - e.slab : e.slab - h_b;
+        if (!prune(gap + e.slab)) list[k++] = e;
       }
-      list.resize(k);
-      std::sort(list.begin(), list.end(),
-                [](const Survivor& x, const Survivor& y) { return x.slab < y.slab; });
+      std::sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(k),
+                [](const SlabEntry& x, const SlabEntry& y) { return x.slab < y.slab; });
+      return k;
     };
-    cull(sa, true);
-    cull(sb, false);
-    if (sa.empty() || sb.empty()) return;
-    for (Survivor& s : sa) s.box = box_of(corners(A_, s.tri));
-    for (Survivor& s : sb) s.box = box_of(corners_b(s.tri));
+    const std::size_t na = cull(ca, a.ntris, true);
+    const std::size_t nb = cull(cb, b.ntris, false);
+    if (na == 0 || nb == 0) return;
+    auto& sa = s_.sa;
+    auto& sb = s_.sb;
+    sa.resize(na);
+    sb.resize(nb);
+    for (std::size_t i = 0; i < na; ++i) {
+      sa[i].tri = ca[i].tri;
+      sa[i].slab = ca[i].slab;
+      sa[i].box = box_of(corners(A_, ca[i].tri));
+    }
+    for (std::size_t j = 0; j < nb; ++j) {
+      sb[j].tri = cb[j].tri;
+      sb[j].slab = cb[j].slab;
+      sb[j].box = box_of(corners_b(cb[j].tri));
+    }
 
     auto try_pair = [&](const Survivor& x, const Survivor& y) {
       if (prune(gap + x.slab + y.slab)) return false;  // sorted: the rest of y's list too
@@ -525,19 +577,8 @@ DistanceResult mesh_distance(const DistanceMesh& a, const Isometry3& X_WA, const
   QueryStats& st = stats ? *stats : local;
   const Isometry3 X_AB = X_WA.inverse() * X_WB;
   Search search(a, b, X_AB, request, options, scratch.impl(), st);
-  Vec3 dir = Vec3::Zero();
-  if (coherence) {
-    search.seed(*coherence);
-    dir = coherence->direction_A;
-  }
-  search.run(a, b, dir);
-  if (coherence) {
-    if (search.root_direction().squaredNorm() > 0) coherence->direction_A = search.root_direction();
-    if (search.best_ta() >= 0) {
-      coherence->triangle_a = search.best_ta();
-      coherence->triangle_b = search.best_tb();
-    }
-  }
+  search.run(a, b, coherence);
+  if (coherence) search.keep(*coherence);
   return search.result(X_WA);
 }
 

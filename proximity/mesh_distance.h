@@ -77,6 +77,15 @@ struct QueryStats {
 struct PairCoherence {
   Vec3 direction_A = Vec3::Zero();
   int triangle_a = -1, triangle_b = -1;
+  /// The triangles' distance as last measured (frame A points), at relative pose X_AB between
+  /// meshes mesh_a and mesh_b: a query of the same meshes at exactly that pose (e.g. a
+  /// lower-bound refinement after a bounded check) takes it instead of measuring again. Kept
+  /// by mesh_distance(); valid iff measured_a is not null.
+  const void* measured_a = nullptr;
+  const void* measured_b = nullptr;
+  Isometry3 measured_X_AB = Isometry3::Identity();
+  double measured_distance = 0;
+  Vec3 measured_p_A = Vec3::Zero(), measured_q_A = Vec3::Zero();
 };
 
 struct MeshDistanceOptions {

@@ -60,14 +60,23 @@ Vec3 closest_on_edges(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c
 /// is their distance (up to the certificate slack).
 bool separates(const TriangleCorners& a, const TriangleCorners& b, const Vec3& p, const Vec3& q) {
   const Vec3 v = q - p;
-  const double vn = v.norm();
+  // The slack term is >= 0, so a corner on the right side of its plane (the usual case) passes
+  // without it: the square roots are taken only for corners slightly beyond the plane. The
+  // answer is the same as with the slack always evaluated.
+  double vn = -1;
   for (int k = 0; k < 3; ++k) {
     const Vec3 da = a.v[k] - p;
-    if (v.dot(da) > kCertificateSlack * vn * da.norm()) return false;
+    const double s = v.dot(da);
+    if (!(s > 0)) continue;
+    if (vn < 0) vn = v.norm();
+    if (s > kCertificateSlack * vn * da.norm()) return false;
   }
   for (int k = 0; k < 3; ++k) {
     const Vec3 db = b.v[k] - q;
-    if (v.dot(db) < -kCertificateSlack * vn * db.norm()) return false;
+    const double s = v.dot(db);
+    if (!(s < 0)) continue;
+    if (vn < 0) vn = v.norm();
+    if (s < -kCertificateSlack * vn * db.norm()) return false;
   }
   return true;
 }
