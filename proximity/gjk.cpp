@@ -211,11 +211,15 @@ GjkResult gjk_distance(const VertexSet& a, const VertexSet& b, const Isometry3& 
   double v2 = v.squaredNorm();
   double lower = 0;
   Vec3 lower_dir = Vec3::Zero();
+  const double give_up2 =
+      options.give_up_below > 0 ? options.give_up_below * options.give_up_below : -1.0;
   bool overlap = false;
 
   for (int it = 0; it < options.max_iterations; ++it) {
     result.iterations = it + 1;
     if (result.upper_bound < options.stop_upper_bound) break;
+    // |v| bounds the hull distance from above, and the hull distance bounds every gap.
+    if (v2 < give_up2) break;
     const double scale_tol = options.absolute_tolerance;
     if (v2 <= scale_tol * scale_tol) {
       overlap = true;

@@ -26,6 +26,10 @@ struct GjkOptions {
   double stop_lower_bound = std::numeric_limits<double>::infinity();
   /// Stop as soon as a real vertex pair closer than this is found.
   double stop_upper_bound = -1;
+  /// Stop as soon as the hull distance is proven below this (the closest point of the current
+  /// simplex is nearer): for a caller that only asks whether the lower bound reaches
+  /// stop_lower_bound, which it then cannot. Negative: never.
+  double give_up_below = -1;
   /// Converged when (upper - lower) <= relative_tolerance * upper + absolute_tolerance.
   double relative_tolerance = 1e-9;
   double absolute_tolerance = 1e-12;

@@ -306,6 +306,14 @@ class Search {
       // certified gap is what prunes, and it is valid at every iteration.
       if (request_.mode == QueryMode::LowerBound)
         go.absolute_tolerance = std::max(go.absolute_tolerance, kGjkToleranceShare * eps_);
+      // A pair too large to hash is split unless GJK prunes it: once the hulls are proven
+      // closer than the limit, more iterations could only tighten the upper bound (the triangle
+      // tests below the split do that). Bounded queries keep iterating (a vertex pair below the
+      // threshold ends them), exact ones too (measured no faster), and the roots, for the
+      // warm-start direction they leave.
+      const bool hashable = !options_.use_cache || a.ntris + b.ntris <= options_.hash_max_triangles;
+      if (!root && !hashable && request_.mode == QueryMode::LowerBound)
+        go.give_up_below = go.stop_lower_bound;
       go.initial_direction_A =
           root && initial_dir_.squaredNorm() > 0 ? initial_dir_ : Vec3(X_AB_ * b.center - a.center);
       const ConvexHull* hull_a = a.hull_node ? a.hull_node->hull(A_) : nullptr;

@@ -129,6 +129,50 @@ TEST(GjkHullSupport, SameDistancesAsTheLinearScanOnSceneMeshes) {
   }
 }
 
+// give_up_below (lower-bound queries on pairs they split anyway): a run whose hulls are at
+// least that far apart never gives up and answers exactly as without it; a closer one may stop
+// early, with a lower bound that is still certified and below the give-up level.
+TEST(Gjk, GiveUpBelowStopsOnlyOnceTheHullsAreProvenCloser) {
+  std::mt19937 rng(17);
+  const Scene scene = load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity_board.yaml");
+  std::vector<std::unique_ptr<DistanceMesh>> keep;
+  std::vector<Set> sets;
+  collect_sets(scene, keep, sets);
+  std::uniform_int_distribution<std::size_t> pick(0, sets.size() - 1);
+  int farther = 0, closer = 0, gave_up = 0;
+  for (int k = 0; k < 600; ++k) {
+    const Set& a = sets[pick(rng)];
+    const Set& b = sets[pick(rng)];
+    const Isometry3 X_AB = testing::random_pose(rng, 0.6);
+    const GjkResult full = gjk_distance(view(a, true), view(b, true), X_AB);
+    if (full.overlap) continue;
+    for (double level : {0.5 * full.hull_distance, 0.999 * full.hull_distance,
+                         1.2 * full.hull_distance + 1e-3, 3.0 * full.hull_distance + 1e-2}) {
+      GjkOptions o;
+      o.give_up_below = level;
+      const GjkResult g = gjk_distance(view(a, true), view(b, true), X_AB, o);
+      EXPECT_LE(g.lower_bound, full.hull_distance * (1 + kRelative) + 1e-15) << k;
+      if (level <= full.hull_distance) {
+        ++farther;
+        EXPECT_EQ(g.lower_bound, full.lower_bound) << k;
+        EXPECT_EQ(g.hull_distance, full.hull_distance) << k;
+        EXPECT_EQ(g.upper_bound, full.upper_bound) << k;
+        EXPECT_EQ(g.iterations, full.iterations) << k;
+      } else {
+        ++closer;
+        EXPECT_LE(g.iterations, full.iterations) << k;
+        if (g.iterations < full.iterations) {
+          ++gave_up;
+          EXPECT_LT(g.hull_distance, level) << k;  // stopped on a proof of "closer"
+          EXPECT_LT(g.lower_bound, level) << k;
+        }
+      }
+    }
+  }
+  EXPECT_GT(farther, 200);
+  EXPECT_GT(gave_up, 50) << "of " << closer;
+}
+
 TEST(GjkHullSupport, SameDistancesOnDegenerateSets) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> u(-0.1, 0.1);
