@@ -78,11 +78,14 @@ class Trees {
     n.root = root;
     if (!checker_.clearance(q, n.c, lazy_ ? zero_ : typical_)) return false;
     tree_[t].push_back(std::move(n));
+    ++live_[t];
     return true;
   }
 
   bool empty(int t) const { return tree_[t].empty(); }
   int size(int t) const { return static_cast<int>(tree_[t].size()); }
+  /// Nodes of tree t not cut off.
+  int live(int t) const { return live_[t]; }
   const TreeNode& node(int t, int i) const { return tree_[t][i]; }
 
   /// Nearest node of tree t that is not cut off (roots never are).
@@ -122,6 +125,7 @@ class Trees {
     n.parent = from;
     n.root = near.root;
     tree_[t].push_back(std::move(n));
+    ++live_[t];
     ++added_;
     return reaches ? Extend::Reached : Extend::Advanced;
   }
@@ -189,8 +193,12 @@ class Trees {
       ++rejected_;
       // Children come after their parents, so one pass in insertion order cuts the subtree.
       child.cut = true;
+      --live_[e.tree];
       for (std::size_t k = static_cast<std::size_t>(e.child) + 1; k < tree.size(); ++k) {
-        if (tree[k].parent >= 0 && tree[tree[k].parent].cut) tree[k].cut = true;
+        if (!tree[k].cut && tree[k].parent >= 0 && tree[tree[k].parent].cut) {
+          tree[k].cut = true;
+          --live_[e.tree];
+        }
       }
     }
     return free;
@@ -204,6 +212,7 @@ class Trees {
   Eigen::VectorXd typical_;
   Eigen::VectorXd zero_;  ///< |Δq| = 0: validity-only checks
   std::vector<TreeNode> tree_[2];
+  int live_[2] = {0, 0};
   int added_ = 0;
   int certified_ = 0;
   int rejected_ = 0;
@@ -275,8 +284,12 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     }
     result.samples = round + 1;
     for (int j = 0; j < q_rand.size(); ++j) q_rand[j] = lo[j] + uniform01(rng) * (hi[j] - lo[j]);
-    // Alternate which tree explores; the other one then tries to reach the new node greedily.
-    const int a = round % 2 == 0 ? kStart : kGoal;
+    // Which tree explores; the other one then tries to reach the new node greedily. The trees
+    // alternate, but lazy trees of unequal size let the smaller one explore (balanced
+    // bidirectional search; TreeOptions::balance).
+    int a = round % 2 == 0 ? kStart : kGoal;
+    if (options.lazy && options.balance && trees.live(kStart) != trees.live(kGoal))
+      a = trees.live(kStart) < trees.live(kGoal) ? kStart : kGoal;
     const int b = 1 - a;
     if (trees.extend(a, trees.nearest(a, q_rand), q_rand) == Extend::Trapped) continue;
     const int fresh = trees.size(a) - 1;

@@ -17,6 +17,8 @@
 //    ... — a filter, never a verdict). When the trees meet, the connecting path's edges are
 //    certified exactly; an edge that fails is cut from its tree with the subtree behind it and
 //    the rounds go on. Verdicts are cached per tree edge, so an edge is certified at most once.
+//    The smaller lazy tree explores (TreeOptions::balance): a goal in a narrow pocket gets the
+//    exploration rounds it needs to leave it, instead of a start tree filling free space.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -45,6 +47,16 @@ struct TreeOptions {
   bool lazy = true;
   /// Rounds of the lazy trees.
   int lazy_max_samples = 4000;
+  /// Lazy trees: the tree with fewer nodes (not cut off) explores toward the round's random
+  /// sample, the other connects to the new node; equal trees alternate (balanced bidirectional
+  /// search, Kuffner & LaValle 2000; LaValle, Planning Algorithms §5.5.4). Off: they alternate
+  /// every round. A goal in a narrow pocket (a rear cube's top grasp in the dexterity scene:
+  /// ~97 % of 0.3 rad steps from it end in collision) leaves its tree at a few nodes while the
+  /// start tree fills free space the roadmap covers already; the pocket is escaped by the goal
+  /// tree's own explorations (in the bench's logs nearly every goal-tree node of those queries
+  /// came from a goal-tree exploration round, not from a connect toward the start tree), which
+  /// balancing gives nearly every round.
+  bool balance = true;
   /// Lazy trees: rounds of certified trees (`step`, `max_samples` = this) tried first; fresh
   /// lazy trees only if those do not connect. Easy queries connect in a few certified rounds on
   /// short, cheaply certified edges, where a lazy path's long first step is a detour to certify

@@ -310,8 +310,10 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> top_grasp_query(
 }
 
 /// Lazy trees on the top grasp that do not connect in a few rounds; coarse probes, so
-/// connections whose edges fail certification happen (deterministic for the default seed).
-constexpr int kFewLazyRounds = 150;
+/// connections whose edges fail certification happen (deterministic for the default seed). 300
+/// rounds (150 before the trees were balanced: in 150 balanced rounds every goal-tree edge kept
+/// had been certified, and the tests below need merely probed ones too).
+constexpr int kFewLazyRounds = 300;
 constexpr double kCoarseProbes = 1.0;  ///< [rad]
 
 TreeOptions few_coarse_lazy_rounds() {
@@ -356,6 +358,34 @@ TEST(TreeConnector, LazyGoalTreeKeepsOnlyCertifiedEdges) {
   EXPECT_GT(unchecked, 0) << "every goal-tree edge certified: the test shows nothing";
   EXPECT_GT(certified, 0) << "no goal-tree edge certified: the test shows nothing";
   EXPECT_LE(certified, t.edges_certified - t.edges_rejected);
+}
+
+/// Balanced lazy trees (TreeOptions::balance) on the top grasp, whose goal lies in a pocket: the
+/// smaller goal tree explores nearly every round, so the start tree no longer fills free space
+/// while the goal tree is stuck. Both connect with the static group alone; the balanced trees
+/// add far fewer nodes, and their path is clear under the dense referee.
+TEST(TreeConnector, BalancedLazyTreesLetTheGoalTreeInAPocketExplore) {
+  const auto scene = std::make_shared<const Scene>(
+      load_scene(std::string(ATTACHE_SOURCE_DIR) + "/scenes/dexterity.yaml"));
+  const auto [start, goal] = top_grasp_query(scene);
+  const auto world = make_proximity_clearance_world(scene);
+  TreeOptions o;
+  o.lazy = true;
+  o.certified_rounds = 0;
+  o.balance = false;
+  Roadmap r0(*scene, *world, RoadmapOptions{});
+  const TreeResult alternating = connect_with_trees(r0, {}, start, {goal}, o, PlanControl{});
+  ASSERT_EQ(alternating.status, PlanStatus::Success) << "rounds " << alternating.samples;
+  o.balance = true;
+  Roadmap r1(*scene, *world, RoadmapOptions{});
+  const TreeResult balanced = connect_with_trees(r1, {}, start, {goal}, o, PlanControl{});
+  ASSERT_EQ(balanced.status, PlanStatus::Success) << "rounds " << balanced.samples;
+  EXPECT_LT(2 * balanced.nodes, alternating.nodes)
+      << "balanced " << balanced.nodes << " nodes in " << balanced.samples
+      << " rounds, alternating " << alternating.nodes << " in " << alternating.samples;
+  EXPECT_EQ(balanced.path.front(), start);
+  EXPECT_EQ(balanced.path.back(), goal);
+  expect_densely_clear(*scene, balanced.path, 0, balanced.path.size() - 1, false);
 }
 
 /// Roadmap node at exactly q, or -1.
