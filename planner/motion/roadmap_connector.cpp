@@ -221,7 +221,7 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     const int n = roadmap.add_configuration(q, c.eta[0], k_ends);
     if (n < 0) return n;
     for (std::size_t f = 0; f < factors.size(); ++f)
-      factors[f]->adopt_node_eta(roadmap, n, std::move(c.eta[f + 1]));
+      factors[f]->adopt_node_eta(roadmap, n, c.eta[f + 1]);  // copied: the trees use c too
     return n;
   };
   const int start_node = add_end(start, c_start);
@@ -292,9 +292,15 @@ ConnectResult connect_through_roadmap(Roadmap& roadmap, const std::vector<Dynami
     if (!tried_trees && (nodes.empty() || dropped >= options.searches_before_trees)) {
       tried_trees = true;
       std::vector<Eigen::VectorXd> tree_goals;
-      for (int g : valid) tree_goals.push_back(goals[g]);
+      // The ends' bounds at the margin, computed above: the trees' roots need no evaluation.
+      TreeRootBounds roots;
+      roots.start = &c_start;
+      for (int g : valid) {
+        tree_goals.push_back(goals[g]);
+        roots.goals.push_back(&c_goal[g]);
+      }
       TreeResult tr = connect_with_trees(roadmap, factors, start, tree_goals, options.trees,
-                                         tree_control(roadmap, factors, options, control));
+                                         tree_control(roadmap, factors, options, control), &roots);
       stats.tree_samples += tr.samples;
       stats.tree_nodes += tr.nodes;
       if (tr.status == PlanStatus::Success) {

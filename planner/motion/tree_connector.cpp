@@ -72,11 +72,18 @@ class Trees {
   /// Adds q as a root of tree t if it is clear in every group. Certified trees resolve its
   /// bounds for a typical step (their first edges are certified with them); lazy trees only
   /// check it valid, as every lazy node, and resolve it for the edges of a connecting path.
-  bool add_root(int t, const Eigen::VectorXd& q, int root) {
+  /// `known`: bounds of q resolved to each group's margin (PathChecker::clearance), taken
+  /// instead: they are at least as far as a typical step's (its ends are resolved at most
+  /// kMaxEndResolution <= the margin above s).
+  bool add_root(int t, const Eigen::VectorXd& q, int root, const GroupClearance* known) {
     TreeNode n;
     n.q = q;
     n.root = root;
-    if (!checker_.clearance(q, n.c, lazy_ ? zero_ : typical_)) return false;
+    if (known) {
+      n.c = *known;
+    } else if (!checker_.clearance(q, n.c, lazy_ ? zero_ : typical_)) {
+      return false;
+    }
     tree_[t].push_back(std::move(n));
     ++live_[t];
     return true;
@@ -223,7 +230,7 @@ class Trees {
 TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
                               const Eigen::VectorXd& start,
                               const std::vector<Eigen::VectorXd>& goals, const TreeOptions& options,
-                              const PlanControl& control) {
+                              const PlanControl& control, const TreeRootBounds* roots) {
   TreeResult result;
   // A step that is not positive would never get closer in the connect loop below.
   assert(options.step > 0 && options.lazy_step >= options.step && "tree steps must be positive");
@@ -239,14 +246,15 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     TreeOptions certified = options;
     certified.lazy = false;
     certified.max_samples = options.certified_rounds;
-    TreeResult first = connect_with_trees(roadmap, factors, start, goals, certified, control);
+    TreeResult first =
+        connect_with_trees(roadmap, factors, start, goals, certified, control, roots);
     // A stop in the last certified round still goes on to the lazy trees, which report it
     // before their first round: the same calls as before such stops were reported.
     if (first.status == PlanStatus::Success || first.samples < options.certified_rounds)
       return first;
     TreeOptions lazy = options;
     lazy.certified_rounds = 0;
-    result = connect_with_trees(roadmap, factors, start, goals, lazy, control);
+    result = connect_with_trees(roadmap, factors, start, goals, lazy, control, roots);
     result.samples += first.samples;
     result.nodes += first.nodes;
     return result;
@@ -268,9 +276,9 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
                       std::max(options.step, options.lazy_step));
   }
   Trees trees(roadmap, factors, options, step);
-  if (!trees.add_root(kStart, start, 0)) return result;
+  if (!trees.add_root(kStart, start, 0, roots ? roots->start : nullptr)) return result;
   for (std::size_t g = 0; g < goals.size(); ++g)
-    trees.add_root(kGoal, goals[g], static_cast<int>(g));
+    trees.add_root(kGoal, goals[g], static_cast<int>(g), roots ? roots->goals[g] : nullptr);
   if (trees.empty(kGoal)) return result;
 
   const Eigen::VectorXd& lo = roadmap.scene().robot->lower_limits();

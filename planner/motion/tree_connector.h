@@ -26,6 +26,7 @@
 
 #include "planner/motion/dynamic_factor.h"
 #include "planner/motion/motion_types.h"
+#include "planner/motion/path_checker.h"
 #include "planner/motion/roadmap.h"
 
 namespace attache::motion {
@@ -93,11 +94,20 @@ struct TreeResult {
   std::vector<char> goal_tree_certified;
 };
 
+/// Bounds of the start and goals the caller has already computed with PathChecker::clearance
+/// (each group's margin): the trees take them for their roots instead of evaluating the roots
+/// again. Pointers parallel to the start and the goal list; they must outlive the call.
+struct TreeRootBounds {
+  const GroupClearance* start = nullptr;
+  std::vector<const GroupClearance*> goals;
+};
+
 /// Not thread-safe; borrows the roadmap (static group) and the factors for the call. Start and
-/// goals must be valid in every group (else they are skipped / NoPath).
+/// goals must be valid in every group (else they are skipped / NoPath). `roots`: optional
+/// bounds of start and goals (then taken as valid).
 TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*>& factors,
                               const Eigen::VectorXd& start,
                               const std::vector<Eigen::VectorXd>& goals, const TreeOptions& options,
-                              const PlanControl& control);
+                              const PlanControl& control, const TreeRootBounds* roots = nullptr);
 
 }  // namespace attache::motion

@@ -164,6 +164,38 @@ TEST(TreeConnector, SameSeedSamePathAndZeroSamplesDisables) {
   }
 }
 
+/// Bounds of the start and goal the caller already resolved to the margin (the connector's
+/// end checks) are taken for the roots: the same tree and path, densely clear, with fewer
+/// configurations evaluated.
+TEST(TreeConnector, KnownRootBoundsSpareTheRootEvaluations) {
+  const auto scene = board_scene();
+  const auto [start, goal] = under_board_query(scene);
+  const auto world = make_proximity_clearance_world(scene);
+  TreeOptions o;
+  o.lazy = false;
+  o.seed = 7;
+  Roadmap plain(*scene, *world, RoadmapOptions{});
+  const TreeResult without = connect_with_trees(plain, {}, start, {goal}, o, PlanControl{});
+  ASSERT_EQ(without.status, PlanStatus::Success);
+
+  Roadmap known(*scene, *world, RoadmapOptions{});
+  PathChecker checker(known, {});
+  GroupClearance c_start, c_goal;
+  ASSERT_TRUE(checker.clearance(start, c_start));
+  ASSERT_TRUE(checker.clearance(goal, c_goal));
+  const std::uint64_t before = known.stats().certifier.configurations;
+  TreeRootBounds roots;
+  roots.start = &c_start;
+  roots.goals = {&c_goal};
+  const TreeResult with = connect_with_trees(known, {}, start, {goal}, o, PlanControl{}, &roots);
+  ASSERT_EQ(with.status, PlanStatus::Success);
+  EXPECT_EQ(with.path, without.path);
+  EXPECT_EQ(with.nodes, without.nodes);
+  EXPECT_LT(known.stats().certifier.configurations - before,
+            plain.stats().certifier.configurations);
+  expect_densely_clear(*scene, with.path, 0, with.path.size() - 1, false);
+}
+
 /// Without validity probes (a resolution longer than any step) lazy edges are only checked at
 /// their new node, so many that pass are blocked in between: certification must reject them,
 /// cut them from their trees and go on, and the path returned must still be clear everywhere.
