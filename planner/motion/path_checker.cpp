@@ -43,8 +43,12 @@ constexpr double kMaxEndResolution = 0.05;
 bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out,
                             const Eigen::VectorXd& abs_dq_in) {
   Eigen::VectorXd abs_dq = abs_dq_in;
-  const double lambda = roadmap_.certifier().max_motion_bound(abs_dq);
-  if (lambda > 2 * kMaxEndResolution) abs_dq *= 2 * kMaxEndResolution / lambda;
+  // A validity check (no motion: probes, tree nodes) needs no scaling, and max_motion_bound
+  // goes over every static pair (1.4 % of the board transit queries' instructions).
+  if (!abs_dq.isZero(0.0)) {
+    const double lambda = roadmap_.certifier().max_motion_bound(abs_dq);
+    if (lambda > 2 * kMaxEndResolution) abs_dq *= 2 * kMaxEndResolution / lambda;
+  }
   out.eta.resize(factors_.size() + 1);
   // Dynamic groups first: few pairs, and near the handled objects they fail most often.
   for (std::size_t f = 0; f < factors_.size(); ++f) {
