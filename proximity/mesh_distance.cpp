@@ -159,7 +159,10 @@ class Search {
     const double lb = cheap_bound(ra, rb);
     if (coherence) {
       initial_dir_ = coherence->direction_A;
-      seed(*coherence);
+      // A bounded query that the roots' boxes already answer needs no seed pair: a real pair is
+      // no closer than a lower bound, so the answer is the same without it (its distance, the
+      // root bound, may differ from min(seed, bound) by rounding, ~1e-17 m measured).
+      if (!(request_.mode == QueryMode::Bounded && lb >= request_.threshold)) seed(*coherence);
     }
     visit(ra, rb, lb, true);
   }
