@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -17,6 +18,9 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint32_t kClimbMinVertices = 24;
 /// Independent maxima the scan keeps (see support_scan()).
 constexpr std::uint32_t kLanes = 4;
+/// tan(22.5 deg): a direction component below this share of the largest rounds to 0 when a cold
+/// climb picks its start among the 26 cube directions.
+constexpr double kCellTan = 0.41421356237309503;
 /// Largest plateau (vertices tied at the maximum) support() searches for the scan's choice.
 constexpr int kMaxPlateau = 64;
 
@@ -336,7 +340,10 @@ void ConvexHull::finish(const std::vector<Vec3>& p, const std::uint32_t* indices
     ys_.push_back(p[u].y());
     zs_.push_back(p[u].z());
   }
-  for (int k = 0; k < 6; ++k) extreme_[k] = support_scan(Vec3::Unit(k / 2) * (k % 2 ? -1 : 1));
+  for (int k = 0; k < 27; ++k) {
+    const Vec3 d(k / 9 - 1, (k / 3) % 3 - 1, k % 3 - 1);
+    start_[k] = d.squaredNorm() > 0 ? support_scan(d) : 0;
+  }
   offsets_.assign(used.size() + 1, 0);
   for (const auto& [a, b] : edge_list) {
     ++offsets_[position[a] + 1];
@@ -394,16 +401,11 @@ std::uint32_t ConvexHull::support_scan(const Vec3& d) const {
 std::uint32_t ConvexHull::support(const Vec3& d, std::uint32_t start) const {
   if (points_.size() <= kClimbMinVertices) return support_scan(d);
   if (start >= points_.size()) {
-    // Cold: the best of the six axis-extreme vertices is already near the answer.
-    start = extreme_[0];
-    double v0 = dot(d, points_[start]);
-    for (int k = 1; k < 6; ++k) {
-      const double v = dot(d, points_[extreme_[k]]);
-      if (v > v0) {
-        v0 = v;
-        start = extreme_[k];
-      }
-    }
+    // Cold: the support of the nearest of the 26 cube directions (each component of d rounded
+    // to -1, 0 or 1 relative to the largest, at tan 22.5 deg) is already near the answer.
+    const double m = kCellTan * std::max({std::abs(d.x()), std::abs(d.y()), std::abs(d.z())});
+    auto sign = [m](double c) { return c > m ? 2 : (c < -m ? 0 : 1); };
+    start = start_[9 * sign(d.x()) + 3 * sign(d.y()) + sign(d.z())];
   }
   // Steepest ascent: strictly increasing values, so it ends, at a vertex no neighbour beats.
   std::uint32_t at = start;

@@ -47,9 +47,9 @@ class ConvexHull {
   static constexpr std::uint32_t kColdStart = 0xffffffffu;
 
   /// A hull vertex maximising d·v, found by hill climbing from `start` (the previous answer for
-  /// a nearby direction is a good start; kColdStart or any value >= size() starts from the best
-  /// axis-extreme vertex), or by a scan when the hull is small. Of
-  /// several tied vertices it returns the first in input order, as a scan would (up to
+  /// a nearby direction is a good start; kColdStart or any value >= size() starts from the
+  /// support of the nearest of 26 precomputed cube directions), or by a scan when the hull is
+  /// small. Of several tied vertices it returns the first in input order, as a scan would (up to
   /// plateaus of more than 64 vertices). Pure; const and thread-safe.
   std::uint32_t support(const Vec3& d, std::uint32_t start) const;
   /// The same by scanning every hull vertex (reference for tests and small hulls).
@@ -69,7 +69,10 @@ class ConvexHull {
   std::vector<Vec3> points_;
   std::vector<std::uint32_t> mesh_index_;
   std::vector<double> xs_, ys_, zs_;  ///< points_ again, one array per coordinate, for scans
-  std::uint32_t extreme_[6] = {0, 0, 0, 0, 0, 0};  ///< support along +x, -x, +y, -y, +z, -z
+  /// Support along the 26 directions (s_x, s_y, s_z), s in {-1, 0, 1}, not all 0, indexed by
+  /// 9 (s_x + 1) + 3 (s_y + 1) + (s_z + 1) (entry 13 unused): a cold climb starts from the
+  /// entry of the direction nearest to its own, a step or two from the answer.
+  std::uint32_t start_[27] = {};
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> adjacency_;
   /// adjacency_ again with each neighbour's coordinates inline: a climb step reads one
