@@ -95,18 +95,23 @@ std::size_t DecompositionNode::built_nodes() const {
   return 1 + children_[0]->built_nodes() + children_[1]->built_nodes();
 }
 
-std::size_t DistanceMesh::warm_cache(std::size_t max_indices) const {
+std::size_t DistanceMesh::warm_cache(const WarmLimits& limits,
+                                     const std::function<bool()>& should_stop) const {
+  constexpr std::size_t kNodesPerPoll = 256;
   const auto indices = [](const DecompositionNode& n) {
     return n.triangles.size() + n.vertices.size();
   };
-  std::size_t held = indices(root_);
+  std::size_t held = indices(root_), visited = 0;
   std::deque<const DecompositionNode*> open{&root_};
   while (!open.empty()) {
+    if (should_stop && ++visited % kNodesPerPoll == 0 && should_stop()) break;
     const DecompositionNode& node = *open.front();
     open.pop_front();
-    node.hull(*mesh_);
+    if (node.vertices.size() <= limits.hull_max_vertices) node.hull(*mesh_);
     // Breadth-first, so a budget cut keeps the levels every query passes through.
-    if (node.triangles.size() < 2 || held >= max_indices) continue;
+    if (node.triangles.size() <= std::max<std::size_t>(limits.leaf_triangles, 1) ||
+        held >= limits.max_indices)
+      continue;
     for (int i = 0; i < 2; ++i) {
       const DecompositionNode* c = node.child(i, *mesh_);
       held += indices(*c);

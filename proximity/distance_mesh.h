@@ -7,6 +7,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -58,12 +60,25 @@ class DistanceMesh {
   int triangle_of_vertex(std::uint32_t v) const { return vertex_triangle_[v]; }
   /// Nodes of the lazily built cache that exist now (1 = only the root).
   std::size_t cached_nodes() const { return root_.built_nodes(); }
+  /// What warm_cache() builds: the nodes and hulls queries can reach, within a budget.
+  struct WarmLimits {
+    /// Splitting stops once the tree holds this many triangle and vertex indices (it may pass
+    /// it by one split), so a huge mesh gets its upper levels and stays lazy below.
+    std::size_t max_indices = std::numeric_limits<std::size_t>::max();
+    /// Nodes of at most this many triangles are not split (MeshDistanceOptions::leaf_triangles:
+    /// queries resolve them triangle by triangle).
+    std::uint32_t leaf_triangles = 4;
+    /// Nodes of more vertices get no hull (MeshDistanceOptions::gjk_max_vertices: queries never
+    /// run GJK on them).
+    std::uint32_t hull_max_vertices = 256;
+  };
   /// Builds the cache ahead of the queries: the decomposition breadth-first from the root, each
-  /// node with its hull, so that a query never pays for a node's first use. Splitting stops once
-  /// the tree holds `max_indices` triangle and vertex indices (it may pass that by one split), so
-  /// a huge mesh gets its upper levels and stays lazy below. Returns the indices the tree holds.
-  /// Queries answer the same warm or cold. Thread-safe (the nodes' once_flags); idempotent.
-  std::size_t warm_cache(std::size_t max_indices) const;
+  /// node with its hull, so that a query never pays for a node's first use. `should_stop`, if
+  /// given, is polled every few hundred nodes; what is not built stays lazy. Returns the indices
+  /// the tree holds. Queries answer the same warm or cold. Thread-safe (the nodes' once_flags);
+  /// idempotent.
+  std::size_t warm_cache(const WarmLimits& limits,
+                         const std::function<bool()>& should_stop = nullptr) const;
 
  private:
   std::shared_ptr<const TriangleMesh> mesh_;

@@ -270,10 +270,16 @@ ProximityClearanceWorld::ProximityClearanceWorld(const Scene& scene)
 ProximityClearanceWorld::~ProximityClearanceWorld() = default;
 
 void ProximityClearanceWorld::precompute(const std::function<bool()>& should_stop) const {
+  // What this world's queries can reach (they run with the default MeshDistanceOptions).
+  const px::MeshDistanceOptions queries;
+  px::DistanceMesh::WarmLimits limits;
+  limits.max_indices = kWarmIndicesPerMesh;
+  limits.leaf_triangles = queries.leaf_triangles;
+  limits.hull_max_vertices = queries.gjk_max_vertices;
   for (const auto* bodies : {&impl_->links, &impl_->statics, &impl_->movables}) {
     for (const BodyGeometry& g : *bodies) {
       if (should_stop()) return;
-      if (g.mesh) g.mesh->warm_cache(kWarmIndicesPerMesh);
+      if (g.mesh) g.mesh->warm_cache(limits, should_stop);
     }
   }
 }

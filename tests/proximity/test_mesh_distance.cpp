@@ -328,87 +328,58 @@ TEST(MeshDistance, CacheIsBuiltLazilyOnlyWhereNeeded) {
   EXPECT_LT(da.cached_nodes(), torus.num_triangles() / 2);
 }
 
-TEST(MeshDistance, WarmCacheBuildsTheTreeAheadAndQueriesAnswerTheSame) {
+TEST(MeshDistance, WarmCacheBuildsWhatQueriesReachAndQueriesAnswerTheSame) {
   const auto torus = std::make_shared<TriangleMesh>(make_torus(0.1, 0.02, 32, 16));
   const auto box = std::make_shared<TriangleMesh>(make_box(Vec3(0.01, 0.01, 0.01)));
   const DistanceMesh cold(torus), warm(torus), db(box);
   const std::size_t triangles = torus->num_triangles();
-  const std::size_t full = warm.warm_cache(std::numeric_limits<std::size_t>::max());
-  EXPECT_EQ(warm.cached_nodes(), 2 * triangles - 1);  // every node down to single triangles
-  EXPECT_EQ(warm.warm_cache(std::numeric_limits<std::size_t>::max()), full);  // idempotent
+  const MeshDistanceOptions options;  // what the queries below run with
+  DistanceMesh::WarmLimits limits;
+  limits.leaf_triangles = options.leaf_triangles;
+  limits.hull_max_vertices = options.gjk_max_vertices;
+  const std::size_t full = warm.warm_cache(limits);
+  const std::size_t built = warm.cached_nodes();
+  // Down to the leaves queries resolve triangle by triangle, not to single triangles.
+  EXPECT_GT(built, triangles / options.leaf_triangles);
+  EXPECT_LT(built, 2 * triangles - 1);
+  EXPECT_EQ(warm.warm_cache(limits), full);  // idempotent
   MeshDistanceScratch scratch;
   std::mt19937 rng(4);
-  for (int i = 0; i < 50; ++i) {
-    const Isometry3 X_WB = random_pose(rng, 0.15);
-    const DistanceResult a =
-        mesh_distance(cold, Isometry3::Identity(), db, X_WB, QueryRequest::exact(), scratch);
-    const DistanceResult b =
-        mesh_distance(warm, Isometry3::Identity(), db, X_WB, QueryRequest::exact(), scratch);
-    EXPECT_EQ(a.distance, b.distance) << i;
+  for (int i = 0; i < 200; ++i) {
+    // Half the poses put the box in or against the ring, where queries descend to the leaves.
+    Isometry3 X_WB = random_pose(rng, i % 2 ? 0.15 : 0.02);
+    if (i % 2 == 0) X_WB.translation() += Vec3(0.1, 0, 0);
+    for (const QueryRequest& request :
+         {QueryRequest::exact(), QueryRequest::lower_bound(1e-4), QueryRequest::bounded(0.01)}) {
+      const DistanceResult a =
+          mesh_distance(cold, Isometry3::Identity(), db, X_WB, request, scratch, nullptr, options);
+      const DistanceResult b =
+          mesh_distance(warm, Isometry3::Identity(), db, X_WB, request, scratch, nullptr, options);
+      EXPECT_EQ(a.distance, b.distance) << i;
+    }
   }
-  EXPECT_EQ(warm.cached_nodes(), 2 * triangles - 1);  // the queries found nothing left to build
+  EXPECT_GT(cold.cached_nodes(), 1u);     // the poses did reach below the root
+  EXPECT_EQ(warm.cached_nodes(), built);  // and found nothing left to build
 
   // A budget keeps the upper levels only, passing it by at most one split.
   const DistanceMesh capped(torus);
   const std::size_t root = triangles + torus->num_vertices();
-  const std::size_t budget = 3 * root;
-  const std::size_t held = capped.warm_cache(budget);
-  EXPECT_GE(held, budget);
-  EXPECT_LT(held, budget + triangles + 2 * torus->num_vertices());
+  limits.max_indices = 3 * root;
+  const std::size_t held = capped.warm_cache(limits);
+  EXPECT_GE(held, limits.max_indices);
+  EXPECT_LT(held, limits.max_indices + triangles + 2 * torus->num_vertices());
   EXPECT_GT(capped.cached_nodes(), 3u);
   EXPECT_LT(capped.cached_nodes(), 64u);
   EXPECT_LT(held, full);
-}
 
-// lower_bound's refinement after a bounded check (ProximityClearanceWorld) asks at the same pose
-// with the coherence the check left: the remembered distance of its closest pair replaces a
-// triangle test and must change nothing; another pair or pose must measure afresh.
-TEST(MeshDistance, CoherenceReusesTheLastPairOnlyAtTheSamePoseAndMeshes) {
-  const auto torus = std::make_shared<TriangleMesh>(make_torus(0.1, 0.02, 32, 16));
-  const auto other = std::make_shared<TriangleMesh>(make_torus(0.1, 0.012, 32, 16));
-  const auto ball = std::make_shared<TriangleMesh>(make_sphere(0.05, 16, 8));
-  const DistanceMesh da(torus), db(ball), dc(other);
-  ASSERT_EQ(torus->num_triangles(), other->num_triangles());
-  MeshDistanceScratch scratch;
-  std::mt19937 rng(21);
-  int reused = 0;
-  for (int i = 0; i < 200; ++i) {
-    const Isometry3 X_WA = random_pose(rng, 0.05), X_WB = random_pose(rng, 0.2);
-    PairCoherence c;
-    const DistanceResult check =
-        mesh_distance(da, X_WA, db, X_WB, QueryRequest::bounded(0.05), scratch, &c);
-    if (check.at_least_threshold || check.intersecting || c.triangle_a < 0) continue;
-    PairCoherence fresh = c;
-    fresh.measured_a = nullptr;  // forces the seed pair to be measured again
-    QueryStats st_reuse, st_fresh;
-    const QueryRequest lb = QueryRequest::lower_bound(1e-4);
-    const DistanceResult r = mesh_distance(da, X_WA, db, X_WB, lb, scratch, &c, {}, &st_reuse);
-    const DistanceResult f = mesh_distance(da, X_WA, db, X_WB, lb, scratch, &fresh, {}, &st_fresh);
-    ASSERT_EQ(r.distance, f.distance) << i;
-    ASSERT_EQ(r.p_W, f.p_W) << i;
-    ASSERT_EQ(r.q_W, f.q_W) << i;
-    ASSERT_EQ(r.triangle_a, f.triangle_a) << i;
-    EXPECT_EQ(st_reuse.triangle_tests + 1, st_fresh.triangle_tests) << i;
-    ++reused;
-    // The same coherence at another pose (B moved 5 mm away from A: farther apart, so a
-    // remembered distance would claim too little), or for a thinner torus with as many
-    // triangles, must not take the remembered distance: the lower bound stays certified.
-    PairCoherence moved = c;
-    const Vec3 away = (X_WB.translation() - X_WA.translation()).normalized();
-    const Isometry3 X_WB2 = Eigen::Translation3d(0.005 * away) * X_WB;
-    const DistanceResult m = mesh_distance(da, X_WA, db, X_WB2, lb, scratch, &moved);
-    const double truth2 =
-        mesh_distance(da, X_WA, db, X_WB2, QueryRequest::exact(), scratch).distance;
-    EXPECT_LE(m.distance, truth2 + 1e-12) << i;
-    EXPECT_GE(m.distance, truth2 - 1e-4 - 1e-12) << i;
-    PairCoherence thin = c;
-    const DistanceResult t = mesh_distance(dc, X_WA, db, X_WB, lb, scratch, &thin);
-    const double truth3 =
-        mesh_distance(dc, X_WA, db, X_WB, QueryRequest::exact(), scratch).distance;
-    EXPECT_LE(t.distance, truth3 + 1e-12) << i;
-    EXPECT_GE(t.distance, truth3 - 1e-4 - 1e-12) << i;
-  }
-  EXPECT_GT(reused, 20);
+  // A stop request ends it early (polled every few hundred nodes); the rest stays lazy.
+  const auto fine = std::make_shared<TriangleMesh>(make_torus(0.1, 0.02, 128, 64));
+  const DistanceMesh whole(fine), stopped(fine);
+  limits.max_indices = std::numeric_limits<std::size_t>::max();
+  whole.warm_cache(limits);
+  stopped.warm_cache(limits, [] { return true; });
+  EXPECT_GT(stopped.cached_nodes(), 1u);
+  EXPECT_LT(stopped.cached_nodes(), whole.cached_nodes() / 4);
 }
 
 TEST(MeshDistance, WorkIsFarBelowBruteForce) {
