@@ -1,5 +1,8 @@
 #include "planner/motion/path_checker.h"
 
+#include <algorithm>
+#include <cassert>
+
 namespace attache::motion {
 
 bool PathChecker::clearance(const Eigen::VectorXd& q, GroupClearance& out) {
@@ -100,6 +103,10 @@ bool PathChecker::probe(const Eigen::VectorXd& a, const Eigen::VectorXd& b, doub
   const double length = dq.norm();
   const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(a.size());
   GroupClearance scratch;
+  // 2^depth parts: past 30 levels the count overflows (and 2^30 probes is no probe anyway).
+  constexpr int kMaxDepth = 30;
+  assert(max_depth <= kMaxDepth);
+  max_depth = std::min(max_depth, kMaxDepth);
   for (int depth = 1, parts = 2; depth <= max_depth && length / (parts / 2) > resolution;
        ++depth, parts *= 2) {
     for (int k = 1; k < parts; k += 2) {

@@ -275,6 +275,7 @@ TreeResult connect_with_trees(Roadmap& roadmap, const std::vector<DynamicFactor*
     step = std::clamp(kLazyStepPerDistance * nearest_goal, options.step,
                       std::max(options.step, options.lazy_step));
   }
+  assert(!roots || roots->goals.size() == goals.size());
   Trees trees(roadmap, factors, options, step);
   if (!trees.add_root(kStart, start, 0, roots ? roots->start : nullptr)) return result;
   for (std::size_t g = 0; g < goals.size(); ++g)
