@@ -382,6 +382,54 @@ TEST(MeshDistance, WarmCacheBuildsWhatQueriesReachAndQueriesAnswerTheSame) {
   EXPECT_LT(stopped.cached_nodes(), whole.cached_nodes() / 4);
 }
 
+TEST(MeshDistance, CoherenceReusesTheLastPairOnlyAtTheSamePoseAndMeshes) {
+  const auto torus = std::make_shared<TriangleMesh>(make_torus(0.1, 0.02, 32, 16));
+  const auto other = std::make_shared<TriangleMesh>(make_torus(0.1, 0.012, 32, 16));
+  const auto ball = std::make_shared<TriangleMesh>(make_sphere(0.05, 16, 8));
+  const DistanceMesh da(torus), db(ball), dc(other);
+  ASSERT_EQ(torus->num_triangles(), other->num_triangles());
+  MeshDistanceScratch scratch;
+  std::mt19937 rng(21);
+  int reused = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Isometry3 X_WA = random_pose(rng, 0.05), X_WB = random_pose(rng, 0.2);
+    PairCoherence c;
+    const DistanceResult check =
+        mesh_distance(da, X_WA, db, X_WB, QueryRequest::bounded(0.05), scratch, &c);
+    if (check.at_least_threshold || check.intersecting || c.triangle_a < 0) continue;
+    PairCoherence fresh = c;
+    fresh.measured_a = nullptr;  // forces the seed pair to be measured again
+    QueryStats st_reuse, st_fresh;
+    const QueryRequest lb = QueryRequest::lower_bound(1e-4);
+    const DistanceResult r = mesh_distance(da, X_WA, db, X_WB, lb, scratch, &c, {}, &st_reuse);
+    const DistanceResult f = mesh_distance(da, X_WA, db, X_WB, lb, scratch, &fresh, {}, &st_fresh);
+    ASSERT_EQ(r.distance, f.distance) << i;
+    ASSERT_EQ(r.p_W, f.p_W) << i;
+    ASSERT_EQ(r.q_W, f.q_W) << i;
+    ASSERT_EQ(r.triangle_a, f.triangle_a) << i;
+    EXPECT_EQ(st_reuse.triangle_tests + 1, st_fresh.triangle_tests) << i;
+    ++reused;
+    // The same coherence at another pose (B moved 5 mm away from A: farther apart, so a
+    // remembered distance would claim too little), or for a thinner torus with as many
+    // triangles, must not take the remembered distance: the lower bound stays certified.
+    PairCoherence moved = c;
+    const Vec3 away = (X_WB.translation() - X_WA.translation()).normalized();
+    const Isometry3 X_WB2 = Eigen::Translation3d(0.005 * away) * X_WB;
+    const DistanceResult m = mesh_distance(da, X_WA, db, X_WB2, lb, scratch, &moved);
+    const double truth2 =
+        mesh_distance(da, X_WA, db, X_WB2, QueryRequest::exact(), scratch).distance;
+    EXPECT_LE(m.distance, truth2 + 1e-12) << i;
+    EXPECT_GE(m.distance, truth2 - 1e-4 - 1e-12) << i;
+    PairCoherence thin = c;
+    const DistanceResult t = mesh_distance(dc, X_WA, db, X_WB, lb, scratch, &thin);
+    const double truth3 =
+        mesh_distance(dc, X_WA, db, X_WB, QueryRequest::exact(), scratch).distance;
+    EXPECT_LE(t.distance, truth3 + 1e-12) << i;
+    EXPECT_GE(t.distance, truth3 - 1e-4 - 1e-12) << i;
+  }
+  EXPECT_GT(reused, 20);
+}
+
 TEST(MeshDistance, WorkIsFarBelowBruteForce) {
   const TriangleMesh a = make_torus(0.1, 0.02, 64, 32), b = make_sphere(0.05, 24, 12);
   const DistanceMesh da(std::make_shared<TriangleMesh>(a)), db(std::make_shared<TriangleMesh>(b));
