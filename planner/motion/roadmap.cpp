@@ -9,6 +9,7 @@
 
 #include "planner/motion/parallel_for.h"
 #include "planner/motion/scene_bodies.h"
+#include "planner/motion/seed_mix.h"
 
 namespace attache::motion {
 
@@ -18,15 +19,6 @@ namespace {
 
 /// Smallest candidate batch: keeps the threads busy even when few nodes are requested.
 constexpr int kMinBatch = 16;
-
-std::uint32_t mix_seed(std::uint64_t x) {
-  // splitmix64 finaliser: spreads nearby user seeds over the 32-bit OMPL seed space.
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return static_cast<std::uint32_t>(x) | 1u;  // OMPL treats seed 0 as "unset"
-}
 
 /// OMPL's uniform real-vector sampler with its own seeded generator, so the roadmap does not
 /// depend on (or disturb) OMPL's process-wide seed.

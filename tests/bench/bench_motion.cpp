@@ -72,6 +72,7 @@
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/proximity_clearance_world.h"
 #include "planner/motion/scene_bodies.h"
+#include "planner/motion/seed_mix.h"
 #include "tests/planner/motion/support/fcl_clearance_world.h"
 
 using namespace attache;
@@ -108,15 +109,6 @@ std::uint64_t fnv1a(const std::string& text) {
     h *= kPrime;
   }
   return h;
-}
-
-/// splitmix64 finaliser folded to OMPL's 32-bit seeds (the same mix as the roadmap's seeds).
-std::uint32_t mix_seed(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return static_cast<std::uint32_t>(x) | 1u;  // OMPL treats seed 0 as "unset"
 }
 
 /// OMPL's uniform real-vector sampler with a generator seeded by the bench, so a run's draws do
