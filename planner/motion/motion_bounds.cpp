@@ -4,7 +4,6 @@
 #include <array>
 #include <cassert>
 #include <cmath>
-#include <cstring>
 
 #include "planner/motion/recent_kinematics.h"
 
@@ -69,19 +68,13 @@ struct RecentPoint {
 /// evaluates the same ones.
 constexpr int kRecentPoints = 16;
 
-bool bitwise_equal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  // Bitwise, as RecentKinematics: -0.0 and 0.0 differ, a NaN never matches.
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
-
 /// This thread's entry of `owner` for exactly q; a fresh one (no rows) in the oldest slot if
 /// none. Valid until the thread's next call.
 RecentPoint& recent_point(std::uint64_t owner, const Eigen::VectorXd& q, int slots, int dof) {
   thread_local std::array<RecentPoint, kRecentPoints> entries;
   thread_local int next = 0;
   for (RecentPoint& e : entries) {
-    if (e.owner == owner && bitwise_equal(e.q, q)) return e;
+    if (e.owner == owner && RecentKinematics::same_configuration(e.q, q)) return e;
   }
   RecentPoint& e = entries[next];
   next = (next + 1) % kRecentPoints;
@@ -297,7 +290,7 @@ void MotionBounds::edge_point(const Eigen::VectorXd& q, const Eigen::VectorXd& d
   radii_at(q, kin, out.R, slots);
   // The speeds for this dq at q: other groups certify the same segment (RecentPoint).
   RecentPoint& recent = recent_point(kinematics_owner_, q, num_slots(), robot_.dof());
-  if (!bitwise_equal(recent.dq, dq)) {
+  if (!RecentKinematics::same_configuration(recent.dq, dq)) {
     recent.dq = dq;
     std::fill(recent.have_V.begin(), recent.have_V.end(), 0);
   }

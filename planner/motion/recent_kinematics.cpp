@@ -21,14 +21,12 @@ struct Entries {
   int next = 0;  ///< the oldest entry, overwritten on a miss
 };
 
-bool same_configuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  // Bitwise: -0.0 and 0.0 are different keys (their kinematics could differ in the sign of a
-  // zero), and a NaN never matches, so it is recomputed like forward_kinematics() would.
+}  // namespace
+
+bool RecentKinematics::same_configuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() &&
          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
-
-}  // namespace
 
 std::uint64_t RecentKinematics::new_owner() {
   static std::atomic<std::uint64_t> counter{0};

@@ -31,6 +31,10 @@ class RecentKinematics {
   /// Entries per thread: a certified segment's bisection in one group evaluates a few
   /// midpoints before the next group evaluates the same ones.
   static constexpr int kEntries = 8;
+
+  /// The key comparison of get(), for memos keyed like it: bitwise, so -0.0 and 0.0 differ
+  /// (their kinematics could differ in the sign of a zero) and a NaN never matches.
+  static bool same_configuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 };
 
 }  // namespace attache::motion
